@@ -1,0 +1,37 @@
+# The two set-up commands are `make run` and `make check`; everything else is a helper.
+JOBS ?= 2
+BUILD ?= build
+ASAN_BUILD ?= build-asan
+CMAKE_FLAGS ?=
+
+.PHONY: deps configure build run check check-asan bench install-test format clean
+
+deps:
+	@bash scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) > /dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j$(JOBS)
+
+# The main job on the built-in default: measure the built-in tight-ish trefoil.
+run: build
+	@$(BUILD)/bin/taut measure builtin:trefoil --smooth
+
+check: build
+	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+check-asan: deps
+	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DTAUT_SANITIZE=ON > /dev/null
+	@cmake --build $(ASAN_BUILD) -j$(JOBS)
+	@cd $(ASAN_BUILD) && ctest --output-on-failure -j$(JOBS) -LE slow
+
+bench: build
+	@$(BUILD)/bin/taut_bench
+
+format:
+	@clang-format -i $$(git ls-files '*.hpp' '*.cpp')
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD)

@@ -1,0 +1,16 @@
+#pragma once
+// Sub-commands of the taut CLI. Each registers its options and returns the exit code.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace taut::cli {
+
+/// Exit codes: 0 success, 1 failure of a run, 2 bad input or usage.
+constexpr int kExitOk = 0;
+constexpr int kExitBadInput = 2;
+
+/// Adds `measure` to the app; the returned function runs it after parsing.
+std::function<int()> add_measure_command(CLI::App& app);
+
+}  // namespace taut::cli

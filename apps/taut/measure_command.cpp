@@ -1,0 +1,166 @@
+// `taut measure FILE`: thickness, ropelength, struts and kinks of a polygon; writes no files.
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "commands.hpp"
+#include "taut/catalog/builtin.hpp"
+#include "taut/io/curve_file.hpp"
+#include "taut/io/parse_error.hpp"
+#include "taut/thickness/smooth_bound.hpp"
+#include "taut/thickness/thickness.hpp"
+
+namespace taut::cli {
+namespace {
+
+struct MeasureArgs {
+  std::string input;
+  std::string format;
+  bool json = false;
+  bool smooth = false;
+  thickness::ThicknessOptions thickness;
+  thickness::SmoothBoundOptions smooth_options;
+};
+
+geom::Link load(const MeasureArgs& a) {
+  const std::string prefix = "builtin:";
+  if (a.input.rfind(prefix, 0) == 0) return catalog::builtin_curve(a.input.substr(prefix.size()));
+  if (a.format.empty()) return io::read_curve_file(a.input);
+  return io::read_curve_file(a.input, io::parse_format(a.format));
+}
+
+// JSON has no infinity: unbounded values are null.
+nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+nlohmann::json to_json(const geom::Link& link, const thickness::ThicknessReport& r,
+                       const std::optional<thickness::SmoothBoundReport>& s) {
+  nlohmann::json j;
+  j["components"] = link.component_count();
+  j["vertices"] = link.vertex_count();
+  j["edges"] = link.edge_count();
+  j["length"] = r.length;
+  j["thickness"] = r.thickness;
+  j["ropelength"] = number(r.ropelength);
+  j["minrad_min"] = number(r.minrad_min);
+  j["strut_min_half"] = number(r.strut_min_half);
+  j["struts"] = r.struts.size();
+  j["kinks"] = r.kinks.size();
+  j["rho_g_min"] = number(r.rho_g_min);
+  j["constraint_thickness"] = r.constraint_thickness;
+  j["tau"] = r.tau;
+  j["vb_gap"] = r.vb_gap;
+  j["edge_length_max"] = r.longest_edge;
+  j["edge_length_min"] = r.shortest_edge;
+  j["self_intersecting"] = r.self_intersection.has_value();
+  if (s) {
+    j["smooth_thickness"] = s->thickness;
+    j["smooth_ropelength"] = number(s->ropelength);
+    j["smooth_length"] = s->length;
+    j["smooth_converged"] = s->converged;
+  }
+  return j;
+}
+
+void print_table(const std::string& name, const geom::Link& link,
+                 const thickness::ThicknessReport& r,
+                 const std::optional<thickness::SmoothBoundReport>& s) {
+  auto row = [](const std::string& key, const std::string& value) {
+    fmt::print("{:<22}{}\n", key, value);
+  };
+  row("curve", name);
+  row("components", fmt::format("{}", link.component_count()));
+  row("vertices", fmt::format("{}", link.vertex_count()));
+  row("length", fmt::format("{:.10g}", r.length));
+  row("edge length", fmt::format("{:.6g} .. {:.6g}", r.shortest_edge, r.longest_edge));
+  row("thickness (Thi_p)", fmt::format("{:.10g}", r.thickness));
+  row("ropelength (Rop_p)", fmt::format("{:.10g}", r.ropelength));
+  row("min MinRad", fmt::format("{:.10g}  (component {}, vertex {})", r.minrad_min,
+                                r.minrad_component, r.minrad_vertex));
+  row("shortest chord / 2", fmt::format("{:.10g}", r.strut_min_half));
+  row("CThi(tau, l)", fmt::format("{:.10g}  (tau {}, VB gap {} edges)", r.constraint_thickness,
+                                  r.tau, r.vb_gap));
+  row("struts", fmt::format("{}", r.struts.size()));
+  row("kinks", fmt::format("{}", r.kinks.size()));
+  row("min rho_G", fmt::format("{:.10g}", r.rho_g_min));
+  if (s) {
+    row("smooth thickness >=", fmt::format("{:.10g}", s->thickness));
+    row("smooth ropelength <=", fmt::format("{:.10g}{}", s->ropelength,
+                                            s->converged ? "" : "  (box budget reached)"));
+  }
+}
+
+int run(const MeasureArgs& a) {
+  geom::Link link;
+  try {
+    link = load(a);
+    geom::validate_link(link);
+  } catch (const io::ParseError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << a.input << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  try {
+    a.thickness.validate();
+    a.smooth_options.validate();
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "taut measure: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const auto report = thickness::measure_thickness(link, a.thickness);
+  std::optional<thickness::SmoothBoundReport> smooth;
+  if (a.smooth && !report.self_intersection)
+    smooth = thickness::smooth_ropelength_bound(link, a.smooth_options);
+  if (a.json) {
+    std::cout << to_json(link, report, smooth).dump(2) << "\n";
+  } else {
+    print_table(a.input, link, report, smooth);
+  }
+  if (report.self_intersection) {
+    const auto& x = *report.self_intersection;
+    std::cerr << fmt::format(
+        "{}: component {} edge {} meets component {} edge {} near ({:.6g}, {:.6g}, {:.6g}): the "
+        "curve intersects itself (thickness 0)\n",
+        a.input, x.comp_a, x.edge_a, x.comp_b, x.edge_b, x.point.x(), x.point.y(), x.point.z());
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+std::function<int()> add_measure_command(CLI::App& app) {
+  auto args = std::make_shared<MeasureArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "measure",
+      "Thickness, ropelength, struts and kinks of a polygonal knot or link. Writes no files.");
+  cmd->add_option("input", args->input,
+                  "Curve file (.vect, .tsv/.xyz/.txt, .json) or builtin:trefoil[:N], "
+                  "builtin:figure-eight[:N], builtin:circle[:N]")
+      ->required();
+  cmd->add_option("--format", args->format, "Input format when the extension does not tell")
+      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "json"}));
+  cmd->add_flag("--json", args->json, "Print a JSON object instead of a table");
+  cmd->add_flag("--smooth", args->smooth,
+                "Also bound the smooth ropelength from above (MinRad arcs spliced into corners)");
+  cmd->add_option("--tau", args->thickness.tau, "Stiffness tau >= 1 of CThi(tau, l)")
+      ->capture_default_str();
+  cmd->add_option("--ell", args->thickness.ell,
+                  "Edge length l of the VB set (default 0 = the longest edge)")
+      ->capture_default_str();
+  cmd->add_option("--strut-tol", args->thickness.tolerance,
+                  "Relative tolerance of the strut and kink sets")
+      ->capture_default_str();
+  cmd->add_option("--smooth-accuracy", args->smooth_options.accuracy,
+                  "Relative accuracy of the smooth bound's chord search")
+      ->capture_default_str();
+  return [args] { return run(*args); };
+}
+
+}  // namespace taut::cli

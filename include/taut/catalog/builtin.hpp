@@ -1,0 +1,23 @@
+#pragma once
+// Built-in curves named on the command line as "builtin:NAME[:VERTICES]".
+
+#include <string>
+#include <vector>
+
+#include "taut/geom/link.hpp"
+
+namespace taut::catalog {
+
+/// The parametric trefoil (sin t + 2 sin 2t, cos t - 2 cos 2t, -sin 3t), uniform in t.
+geom::Link parametric_trefoil(int vertices);
+/// The parametric figure-eight ((2 + cos 2t) cos 3t, (2 + cos 2t) sin 3t, sin 4t).
+geom::Link parametric_figure_eight(int vertices);
+/// A regular polygon of unit circumradius.
+geom::Link circle(int vertices);
+
+/// Names accepted by builtin_curve().
+std::vector<std::string> builtin_names();
+/// "trefoil", "trefoil:300", "figure-eight", "circle:64", ... Throws std::invalid_argument.
+geom::Link builtin_curve(const std::string& spec);
+
+}  // namespace taut::catalog

@@ -1,0 +1,76 @@
+#pragma once
+// Polygonal thickness Thi_p (Ashton et al. Def. 2.3), constraint thickness CThi(tau, l)
+// (Def. 2.5) with its strut and kink sets (Defs. 2.9, 2.10), and polygonal ropelength.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "taut/geom/link.hpp"
+#include "taut/thickness/critical_pairs.hpp"
+
+namespace taut::thickness {
+
+struct ThicknessOptions {
+  /// Stiffness tau >= 1 of CThi(tau, l): curvature radius >= tau x tube radius.
+  double tau = 1.0;
+  /// Edge length l of the VB set; 0 means the longest edge (the safe choice for polygons that are
+  /// not equilateral: every turning angle is then below theta(tau, l) when MinRad >= tau).
+  double ell = 0.0;
+  /// Relative tolerance of the strut and kink sets: a chord is a strut when d/2 <= CThi (1 + tol),
+  /// a vertex side a kink when MinRad^{+-}/tau <= CThi (1 + tol).
+  double tolerance = 1e-4;
+  /// Compute the per-vertex global radius of curvature (rho_g).
+  bool rho_g = true;
+
+  /// Throws std::invalid_argument naming the bad field.
+  void validate() const;
+  std::string to_string() const;
+};
+
+struct Kink {
+  int component = 0, vertex = 0;
+  int side = 1;  ///< +1 for MinRad+, -1 for MinRad-
+  double minrad = 0;
+};
+
+struct SelfIntersection {
+  int comp_a = 0, edge_a = 0, comp_b = 0, edge_b = 0;
+  Vec3 point = Vec3::Zero();
+};
+
+struct ThicknessReport {
+  double length = 0;
+  double longest_edge = 0, shortest_edge = 0;
+  double minrad_min = 0;
+  int minrad_component = 0, minrad_vertex = 0;
+  /// Half the shortest doubly-critical chord (+inf when there is none).
+  double strut_min_half = 0;
+  std::optional<CriticalPair> shortest_chord;
+  /// Thi_p = min(minrad_min, strut_min_half); 0 for a self-intersecting polygon.
+  double thickness = 0;
+  /// length / thickness (+inf when the thickness is 0).
+  double ropelength = 0;
+  /// CThi(tau, l) in the units of the curve, the VB gap used and its tau, l.
+  double constraint_thickness = 0;
+  int vb_gap = 0;
+  double tau = 1, ell = 0;
+  std::vector<CriticalPair> struts;
+  std::vector<Kink> kinks;
+  /// Global radius of curvature per component per vertex, and its minimum (empty/inf if off).
+  std::vector<std::vector<double>> rho_g;
+  double rho_g_min = 0;
+  std::optional<SelfIntersection> self_intersection;
+};
+
+/// Measures a link. Throws std::invalid_argument for an invalid link (see geom::validate_link).
+ThicknessReport measure_thickness(const geom::Link& link, const ThicknessOptions& options = {});
+
+/// Number of edges a pair must be apart to lie in VB(tau, l) at tube radius r:
+/// ceil(pi / theta) with theta = 2 atan(l / (2 tau r)), at least 2.
+int vb_gap(double tau, double ell, double radius);
+
+/// Gradient of d(p,q)/2 for a chord (Prop. 3.3) as 4 x 3 rows for v_a, v_{a+1}, v_b, v_{b+1}.
+Eigen::Matrix<double, 4, 3> strut_gradient(const CriticalPair& pair);
+
+}  // namespace taut::thickness

@@ -1,0 +1,67 @@
+#include "taut/catalog/builtin.hpp"
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <stdexcept>
+
+namespace taut::catalog {
+namespace {
+
+geom::Link sample_closed(int n, const std::function<geom::Vec3(double)>& f) {
+  if (n < 3) throw std::invalid_argument("a closed curve needs at least 3 vertices");
+  geom::Component c;
+  c.closed = true;
+  c.vertices.resize(n, 3);
+  for (int i = 0; i < n; ++i) c.vertices.row(i) = f(2 * std::numbers::pi * i / n).transpose();
+  geom::Link link;
+  link.components.push_back(std::move(c));
+  return link;
+}
+
+}  // namespace
+
+geom::Link parametric_trefoil(int vertices) {
+  return sample_closed(vertices, [](double t) {
+    return geom::Vec3(std::sin(t) + 2 * std::sin(2 * t), std::cos(t) - 2 * std::cos(2 * t),
+                      -std::sin(3 * t));
+  });
+}
+
+geom::Link parametric_figure_eight(int vertices) {
+  return sample_closed(vertices, [](double t) {
+    const double r = 2 + std::cos(2 * t);
+    return geom::Vec3(r * std::cos(3 * t), r * std::sin(3 * t), std::sin(4 * t));
+  });
+}
+
+geom::Link circle(int vertices) {
+  geom::Link link;
+  link.components.push_back(geom::regular_polygon(vertices));
+  return link;
+}
+
+std::vector<std::string> builtin_names() { return {"trefoil", "figure-eight", "circle"}; }
+
+geom::Link builtin_curve(const std::string& spec) {
+  const size_t colon = spec.find(':');
+  const std::string name = spec.substr(0, colon);
+  int n = 0;
+  if (colon != std::string::npos) {
+    const std::string count = spec.substr(colon + 1);
+    size_t used = 0;
+    try {
+      n = std::stoi(count, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != count.size() || n < 3 || n > 100'000'000)
+      throw std::invalid_argument("builtin:" + spec + ": expected a vertex count of at least 3");
+  }
+  if (name == "trefoil") return parametric_trefoil(n ? n : 300);
+  if (name == "figure-eight") return parametric_figure_eight(n ? n : 360);
+  if (name == "circle") return circle(n ? n : 100);
+  throw std::invalid_argument("builtin:" + spec + ": unknown curve (expected trefoil, figure-eight or circle)");
+}
+
+}  // namespace taut::catalog

@@ -1,0 +1,88 @@
+#include "taut/geom/chain_tree.hpp"
+
+#include <stdexcept>
+
+namespace taut::geom {
+
+double box_distance(const Aabb& a, const Aabb& b) {
+  const Vec3 gap = (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0);
+  return gap.norm();
+}
+
+ChainTree::ChainTree(std::vector<Aabb> boxes, std::vector<int> component, int leaf_size)
+    : boxes_(std::move(boxes)), component_(std::move(component)) {
+  if (boxes_.size() != component_.size())
+    throw std::invalid_argument("ChainTree: one component id per box is required");
+  if (leaf_size < 1) throw std::invalid_argument("ChainTree: leaf_size must be at least 1");
+  if (boxes_.empty()) return;
+  nodes_.reserve(2 * boxes_.size() / leaf_size + 2);
+  build(0, static_cast<int>(boxes_.size()), leaf_size);
+}
+
+int ChainTree::build(int first, int last, int leaf_size) {
+  const int id = static_cast<int>(nodes_.size());
+  nodes_.emplace_back();
+  ChainNode node;
+  node.first = first;
+  node.last = last;
+  node.component = component_[first] == component_[last - 1] ? component_[first] : -1;
+  for (int i = first; i < last; ++i) node.box.extend(boxes_[i]);
+  if (last - first > leaf_size) {
+    int mid = first + (last - first) / 2;
+    if (node.component < 0) {
+      // Split at the component boundary nearest the middle, so every child below a mixed node
+      // eventually belongs to a single component.
+      int best = -1;
+      for (int i = first + 1; i < last; ++i) {
+        if (component_[i] != component_[i - 1] && (best < 0 || std::abs(i - mid) < std::abs(best - mid)))
+          best = i;
+      }
+      mid = best;
+    }
+    node.left = build(first, mid, leaf_size);
+    node.right = build(mid, last, leaf_size);
+  } else if (node.component < 0) {
+    int cut = first + 1;
+    while (component_[cut] == component_[first]) ++cut;
+    node.left = build(first, cut, leaf_size);
+    node.right = build(cut, last, leaf_size);
+  }
+  nodes_[id] = node;
+  return id;
+}
+
+std::vector<Aabb> EdgeTree::edge_boxes(const Link& link) {
+  std::vector<Aabb> boxes;
+  boxes.reserve(link.edge_count());
+  for (const auto& c : link.components) {
+    for (int e = 0; e < c.edge_count(); ++e) {
+      Aabb b;
+      b.extend(c.vertex(e));
+      b.extend(c.vertex(c.edge_end(e)));
+      boxes.push_back(b);
+    }
+  }
+  return boxes;
+}
+
+std::vector<int> EdgeTree::edge_components(const Link& link) {
+  std::vector<int> comp;
+  comp.reserve(link.edge_count());
+  for (int k = 0; k < link.component_count(); ++k)
+    comp.insert(comp.end(), link.components[k].edge_count(), k);
+  return comp;
+}
+
+EdgeTree::EdgeTree(const Link& link, int leaf_size)
+    : tree_(edge_boxes(link), edge_components(link), leaf_size) {
+  offsets_.push_back(0);
+  for (const auto& c : link.components) offsets_.push_back(offsets_.back() + c.edge_count());
+}
+
+std::pair<int, int> EdgeTree::edge_of(int k) const {
+  const auto it = std::upper_bound(offsets_.begin(), offsets_.end(), k);
+  const int comp = static_cast<int>(it - offsets_.begin()) - 1;
+  return {comp, k - offsets_[comp]};
+}
+
+}  // namespace taut::geom

@@ -1,0 +1,104 @@
+#include "taut/io/curve_file.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "taut/io/parse_error.hpp"
+
+namespace taut::io {
+namespace fs = std::filesystem;
+
+CurveFormat parse_format(const std::string& name) {
+  if (name == "vect") return CurveFormat::vect;
+  if (name == "tsv" || name == "xyz" || name == "txt") return CurveFormat::tsv;
+  if (name == "json") return CurveFormat::json;
+  throw std::invalid_argument("unknown curve format '" + name + "' (expected vect, tsv or json)");
+}
+
+const char* format_name(CurveFormat f) {
+  switch (f) {
+    case CurveFormat::vect: return "vect";
+    case CurveFormat::tsv: return "tsv";
+    case CurveFormat::json: return "json";
+  }
+  return "?";
+}
+
+CurveFormat format_from_path(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  if (ext.empty())
+    throw std::invalid_argument(path + ": no file extension; give the format with --format");
+  ext.erase(0, 1);
+  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return parse_format(ext);
+}
+
+geom::Link parse_curve(const std::string& text, CurveFormat format, const std::string& name) {
+  switch (format) {
+    case CurveFormat::vect: return read_vect(text, name);
+    case CurveFormat::tsv: return read_tsv(text, name);
+    case CurveFormat::json: return read_json(text, name);
+  }
+  throw std::invalid_argument("unknown curve format");
+}
+
+std::string format_curve(const geom::Link& link, CurveFormat format) {
+  switch (format) {
+    case CurveFormat::vect: return write_vect(link);
+    case CurveFormat::tsv: return write_tsv(link);
+    case CurveFormat::json: return write_json(link);
+  }
+  throw std::invalid_argument("unknown curve format");
+}
+
+geom::Link read_curve_file(const std::string& path) {
+  CurveFormat format{};
+  try {
+    format = format_from_path(path);
+  } catch (const std::invalid_argument& e) {
+    throw ParseError(path, 0, std::string("cannot tell the format: ") + e.what() +
+                                  " (expected .vect, .tsv, .xyz, .txt or .json)");
+  }
+  return read_curve_file(path, format);
+}
+
+geom::Link read_curve_file(const std::string& path, CurveFormat format) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw ParseError(path, 0, "expected a curve file, found a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path, 0, "cannot open the file for reading");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  geom::Link link = parse_curve(buf.str(), format, path);
+  try {
+    geom::validate_link(link);
+  } catch (const std::invalid_argument& e) {
+    throw ParseError(path, 0, e.what());
+  }
+  return link;
+}
+
+void write_curve_file(const std::string& path, const geom::Link& link, CurveFormat format,
+                      bool overwrite) {
+  std::error_code ec;
+  if (!overwrite && fs::exists(path, ec))
+    throw std::runtime_error(path + ": exists; refusing to overwrite it");
+  const std::string text = format_curve(link, format);
+  const std::string tmp = path + ".tmp-taut";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(tmp + ": cannot open for writing");
+    out << text;
+    if (!out.flush()) throw std::runtime_error(tmp + ": write failed");
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error(path + ": cannot move the written file into place");
+  }
+}
+
+}  // namespace taut::io

@@ -1,0 +1,134 @@
+#include "taut/thickness/thickness.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "taut/geom/chain_tree.hpp"
+#include "taut/thickness/minrad.hpp"
+#include "taut/thickness/rho_g.hpp"
+
+namespace taut::thickness {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void edge_lengths(const geom::Link& link, ThicknessReport& r) {
+  r.longest_edge = 0;
+  r.shortest_edge = kInf;
+  for (const auto& c : link.components) {
+    for (int e = 0; e < c.edge_count(); ++e) {
+      const double len = (c.vertex(c.edge_end(e)) - c.vertex(e)).norm();
+      r.longest_edge = std::max(r.longest_edge, len);
+      r.shortest_edge = std::min(r.shortest_edge, len);
+    }
+  }
+}
+
+// A chord this short (relative to the longest edge) between non-adjacent edges is a crossing.
+constexpr double kIntersectionScale = 1e-12;
+
+std::vector<Kink> find_kinks(const std::vector<std::vector<VertexMinRad>>& minrads, double tau,
+                             double limit) {
+  std::vector<Kink> kinks;
+  for (int k = 0; k < static_cast<int>(minrads.size()); ++k) {
+    for (int i = 0; i < static_cast<int>(minrads[k].size()); ++i) {
+      const auto& m = minrads[k][i];
+      if (m.minus / tau <= limit) kinks.push_back({k, i, -1, m.minus});
+      if (m.plus / tau <= limit) kinks.push_back({k, i, +1, m.plus});
+    }
+  }
+  return kinks;
+}
+
+}  // namespace
+
+void ThicknessOptions::validate() const {
+  if (!(tau >= 1.0) || !std::isfinite(tau))
+    throw std::invalid_argument("ThicknessOptions.tau must be a finite number >= 1");
+  if (!(ell >= 0.0) || !std::isfinite(ell))
+    throw std::invalid_argument("ThicknessOptions.ell must be a finite number >= 0");
+  if (!(tolerance >= 0.0) || !(tolerance < 1.0))
+    throw std::invalid_argument("ThicknessOptions.tolerance must be in [0, 1)");
+}
+
+std::string ThicknessOptions::to_string() const {
+  return fmt::format("tau={} ell={} tolerance={} rho_g={}", tau, ell, tolerance, rho_g);
+}
+
+int vb_gap(double tau, double ell, double radius) {
+  if (!(radius > 0) || !std::isfinite(radius)) return 2;
+  const double theta = 2 * std::atan(ell / (2 * tau * radius));
+  const double ratio = std::numbers::pi / theta;
+  const int gap = static_cast<int>(std::ceil(ratio - 1e-12));
+  return std::max(2, gap);
+}
+
+Eigen::Matrix<double, 4, 3> strut_gradient(const CriticalPair& pair) {
+  Eigen::Matrix<double, 4, 3> g = Eigen::Matrix<double, 4, 3>::Zero();
+  if (pair.distance == 0) return g;
+  const Vec3 u = (pair.p - pair.q) / (2 * pair.distance);
+  g.row(0) = (1 - pair.s) * u.transpose();
+  g.row(1) = pair.s * u.transpose();
+  g.row(2) = -(1 - pair.t) * u.transpose();
+  g.row(3) = -pair.t * u.transpose();
+  return g;
+}
+
+ThicknessReport measure_thickness(const geom::Link& link, const ThicknessOptions& options) {
+  options.validate();
+  geom::validate_link(link);
+  ThicknessReport r;
+  r.length = link.length();
+  edge_lengths(link, r);
+
+  const auto minrads = vertex_minrads(link);
+  r.minrad_min = kInf;
+  for (int k = 0; k < link.component_count(); ++k) {
+    for (int i = 0; i < static_cast<int>(minrads[k].size()); ++i) {
+      if (minrads[k][i].value() < r.minrad_min) {
+        r.minrad_min = minrads[k][i].value();
+        r.minrad_component = k;
+        r.minrad_vertex = i;
+      }
+    }
+  }
+
+  const geom::EdgeTree tree(link);
+  const ArcData arcs(link);
+  r.shortest_chord = shortest_critical_pair(link, tree, arcs);
+  r.strut_min_half = r.shortest_chord ? r.shortest_chord->distance / 2 : kInf;
+  if (r.shortest_chord && r.shortest_chord->distance <= kIntersectionScale * r.longest_edge) {
+    const auto& c = *r.shortest_chord;
+    r.self_intersection = SelfIntersection{c.comp_a, c.edge_a, c.comp_b, c.edge_b, c.p};
+  }
+  r.thickness = r.self_intersection ? 0.0 : std::min(r.minrad_min, r.strut_min_half);
+  r.ropelength = r.thickness > 0 ? r.length / r.thickness : kInf;
+
+  // CThi(tau, l) at the scale of the curve: the VB set is set by l relative to the tube radius.
+  r.tau = options.tau;
+  r.ell = options.ell > 0 ? options.ell : r.longest_edge;
+  r.vb_gap = vb_gap(options.tau, r.ell, r.thickness);
+  const double vb_half = shortest_vb_distance(link, tree, arcs, r.vb_gap) / 2;
+  r.constraint_thickness =
+      r.self_intersection ? 0.0 : std::min(r.minrad_min / options.tau, vb_half);
+
+  const double limit = r.constraint_thickness * (1 + options.tolerance);
+  if (std::isfinite(limit) && limit > 0) {
+    r.struts = critical_pairs_within(link, tree, arcs, 2 * limit, r.vb_gap);
+    r.kinks = find_kinks(minrads, options.tau, limit);
+  }
+
+  r.rho_g_min = kInf;
+  if (options.rho_g) {
+    r.rho_g = global_radius_of_curvature(link);
+    for (const auto& comp : r.rho_g)
+      for (const double v : comp) r.rho_g_min = std::min(r.rho_g_min, v);
+  }
+  return r;
+}
+
+}  // namespace taut::thickness
