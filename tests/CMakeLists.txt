@@ -1,1 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(taut_tests
+  geom/link_test.cpp
+  geom/segment_distance_test.cpp
+  geom/chain_tree_test.cpp
+  io/vect_test.cpp
+  io/tsv_test.cpp
+  io/json_curve_test.cpp
+  thickness/minrad_test.cpp
+  thickness/critical_pairs_test.cpp
+  thickness/thickness_test.cpp
+  thickness/rho_g_test.cpp
+  thickness/smooth_bound_test.cpp
+  catalog/builtin_test.cpp
+  cli/measure_cli_test.cpp
+)
+target_include_directories(taut_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(taut_tests PRIVATE taut GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(taut_tests PRIVATE
+  TAUT_DEFAULT_SHARED="${PROJECT_SOURCE_DIR}/../shared"
+  TAUT_CLI="$<TARGET_FILE:taut_cli>")
+add_dependencies(taut_tests taut_cli)
+gtest_discover_tests(taut_tests DISCOVERY_TIMEOUT 60)
+
+# A consumer project builds against the installed tree through find_package(taut).
+add_test(NAME install.find_package_consumer
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
+set_tests_properties(install.find_package_consumer PROPERTIES LABELS slow)

@@ -152,7 +152,7 @@ std::function<int()> add_measure_command(CLI::App& app) {
   cmd->add_option("--tau", args->thickness.tau, "Stiffness tau >= 1 of CThi(tau, l)")
       ->capture_default_str();
   cmd->add_option("--ell", args->thickness.ell,
-                  "Edge length l of the VB set (default 0 = the longest edge)")
+                  "Edge length l of the VB set (default 0: from the largest turning angle)")
       ->capture_default_str();
   cmd->add_option("--strut-tol", args->thickness.tolerance,
                   "Relative tolerance of the strut and kink sets")

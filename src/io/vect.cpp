@@ -47,7 +47,7 @@ Tokens tokenize(const std::string& text) {
       i = j;
     }
   }
-  t.last_line = line;
+  t.last_line = t.list.empty() ? 1 : t.list.back().line;  // where the data stops
   return t;
 }
 
@@ -71,12 +71,14 @@ geom::Link read_vect(const std::string& text, const std::string& name) {
   const Token& nc_tok = take(t, name, "the number of colours");
   const long ncol = parse_integer(nc_tok, name, "the number of colours", 0, kMaxVertices);
   // Every count and coordinate is a token, so a short file is detected before allocating.
-  if (t.list.size() - t.next < static_cast<size_t>(2 * npoly + 3 * nvert + 4 * ncol)) {
-    throw ParseError(name, t.last_line,
+  auto require = [&](long tokens) {
+    if (t.list.size() - t.next >= static_cast<size_t>(tokens)) return;
+    throw ParseError(name, t.list.back().line,
                      fmt::format("expected {} polylines with {} vertices and {} colours; the "
                                  "file ends early (truncated?)",
                                  npoly, nvert, ncol));
-  }
+  };
+  require(2 * npoly);
 
   geom::Link link;
   long vsum = 0;
@@ -113,6 +115,7 @@ geom::Link read_vect(const std::string& text, const std::string& name) {
                      fmt::format("the header says {} colours but the polylines have {}", ncol,
                                  csum));
   }
+  require(3 * nvert + 4 * ncol);
   for (auto& c : link.components) {
     for (int i = 0; i < c.vertex_count(); ++i)
       for (int d = 0; d < 3; ++d)

@@ -52,14 +52,31 @@ double turning_angle(const Vec3& prev, const Vec3& v, const Vec3& next) {
   return std::atan2(t1.cross(t2).norm(), t1.dot(t2));
 }
 
+// The value alone is computed in extended precision: the thickness of a fine polygon is a
+// minimum of these, and double rounding of the small cross product would dominate its error.
+double minrad_value(const Vec3& prev, const Vec3& v, const Vec3& next, bool plus) {
+  using L = long double;
+  L a[3], b[3];
+  for (int d = 0; d < 3; ++d) {
+    a[d] = L(prev[d]) - L(v[d]);
+    b[d] = L(next[d]) - L(v[d]);
+  }
+  const L cx = a[1] * b[2] - a[2] * b[1], cy = a[2] * b[0] - a[0] * b[2],
+          cz = a[0] * b[1] - a[1] * b[0];
+  const L u = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  const L w = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+  const L c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const L s = std::sqrt(cx * cx + cy * cy + cz * cz);
+  if (!(s > 0)) return c > 0 ? 0.0 : kInf;
+  return static_cast<double>((plus ? w : u) * (u * w - c) / (2 * s));
+}
+
 double minrad_plus(const Vec3& prev, const Vec3& v, const Vec3& next) {
-  const Corner k(prev, v, next);
-  return k.s > 0 ? k.w * (k.u * k.w - k.c) / (2 * k.s) : k.degenerate_value();
+  return minrad_value(prev, v, next, true);
 }
 
 double minrad_minus(const Vec3& prev, const Vec3& v, const Vec3& next) {
-  const Corner k(prev, v, next);
-  return k.s > 0 ? k.u * (k.u * k.w - k.c) / (2 * k.s) : k.degenerate_value();
+  return minrad_value(prev, v, next, false);
 }
 
 MinRadValue minrad_plus_with_gradient(const Vec3& prev, const Vec3& v, const Vec3& next) {

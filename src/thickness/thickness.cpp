@@ -67,6 +67,14 @@ int vb_gap(double tau, double ell, double radius) {
   return std::max(2, gap);
 }
 
+int vb_gap_from_turning(const geom::Link& link) {
+  double largest = 0;
+  for (const auto& comp : turning_angles(link))
+    for (const double t : comp) largest = std::max(largest, t);
+  if (!(largest > 0)) return 2;
+  return std::max(2, static_cast<int>(std::ceil(std::numbers::pi / largest - 1e-12)));
+}
+
 Eigen::Matrix<double, 4, 3> strut_gradient(const CriticalPair& pair) {
   Eigen::Matrix<double, 4, 3> g = Eigen::Matrix<double, 4, 3>::Zero();
   if (pair.distance == 0) return g;
@@ -110,8 +118,9 @@ ThicknessReport measure_thickness(const geom::Link& link, const ThicknessOptions
 
   // CThi(tau, l) at the scale of the curve: the VB set is set by l relative to the tube radius.
   r.tau = options.tau;
-  r.ell = options.ell > 0 ? options.ell : r.longest_edge;
-  r.vb_gap = vb_gap(options.tau, r.ell, r.thickness);
+  r.ell = options.ell;
+  r.vb_gap = options.ell > 0 ? vb_gap(options.tau, options.ell, r.thickness)
+                             : vb_gap_from_turning(link);
   const double vb_half = shortest_vb_distance(link, tree, arcs, r.vb_gap) / 2;
   r.constraint_thickness =
       r.self_intersection ? 0.0 : std::min(r.minrad_min / options.tau, vb_half);

@@ -14,8 +14,9 @@ namespace taut::thickness {
 struct ThicknessOptions {
   /// Stiffness tau >= 1 of CThi(tau, l): curvature radius >= tau x tube radius.
   double tau = 1.0;
-  /// Edge length l of the VB set; 0 means the longest edge (the safe choice for polygons that are
-  /// not equilateral: every turning angle is then below theta(tau, l) when MinRad >= tau).
+  /// Edge length l of the VB set (Def. 2.4), in the units of the curve. 0 (the default) takes
+  /// theta from the largest turning angle instead, so that VB holds every doubly-critical pair
+  /// whether or not the polygon is equilateral (the first half of Lemma 2.7).
   double ell = 0.0;
   /// Relative tolerance of the strut and kink sets: a chord is a strut when d/2 <= CThi (1 + tol),
   /// a vertex side a kink when MinRad^{+-}/tau <= CThi (1 + tol).
@@ -51,7 +52,7 @@ struct ThicknessReport {
   double thickness = 0;
   /// length / thickness (+inf when the thickness is 0).
   double ropelength = 0;
-  /// CThi(tau, l) in the units of the curve, the VB gap used and its tau, l.
+  /// CThi(tau, l) in the units of the curve, the VB gap used and its tau, l (0: from turning).
   double constraint_thickness = 0;
   int vb_gap = 0;
   double tau = 1, ell = 0;
@@ -69,6 +70,9 @@ ThicknessReport measure_thickness(const geom::Link& link, const ThicknessOptions
 /// Number of edges a pair must be apart to lie in VB(tau, l) at tube radius r:
 /// ceil(pi / theta) with theta = 2 atan(l / (2 tau r)), at least 2.
 int vb_gap(double tau, double ell, double radius);
+
+/// ceil(pi / largest turning angle), at least 2: every arc turning by pi has that many vertices.
+int vb_gap_from_turning(const geom::Link& link);
 
 /// Gradient of d(p,q)/2 for a chord (Prop. 3.3) as 4 x 3 rows for v_a, v_{a+1}, v_b, v_{b+1}.
 Eigen::Matrix<double, 4, 3> strut_gradient(const CriticalPair& pair);

@@ -1,0 +1,153 @@
+// End-to-end tests of `taut measure`: output contract, bad input, no files written.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "support/shared_data.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class MeasureCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("taut-cli-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "work");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result run(const std::string& args) {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string cmd = "cd '" + (dir_ / "work").string() + "' && timeout 60 '" TAUT_CLI "' " +
+                            args + " > '" + out.string() + "' 2> '" + err.string() + "'";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / "work" / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
+
+  std::vector<std::string> listing() {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_ / "work")) names.push_back(e.path().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(MeasureCli, JsonHasTheContractFields) {
+  const Result r = run("measure builtin:trefoil:200 --json --smooth");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"components", "vertices", "length", "thickness", "ropelength",
+                          "minrad_min", "strut_min_half", "struts", "kinks", "rho_g_min",
+                          "smooth_thickness", "smooth_ropelength"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["vertices"], 200);
+  EXPECT_NEAR(j["ropelength"].get<double>(),
+              j["length"].get<double>() / j["thickness"].get<double>(), 1e-9);
+  EXPECT_TRUE(r.err.empty());
+}
+
+TEST_F(MeasureCli, TableForAnAtlasFile) {
+  TAUT_REQUIRE_SHARED(path, "tight_cc0/4_1.tsv");
+  const Result r = run("measure '" + path + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("ropelength (Rop_p)    42.097"), std::string::npos) << r.out;
+}
+
+TEST_F(MeasureCli, HelpAndUsageErrors) {
+  EXPECT_EQ(run("measure --help").code, 0);
+  EXPECT_EQ(run("measure").code, 2);
+  EXPECT_EQ(run("measure builtin:trefoil --tau 0.5").code, 2);
+}
+
+struct BadCase {
+  const char* name;
+  const char* text;
+  const char* expected;  // fragment of the single error line
+};
+
+TEST_F(MeasureCli, BadInputIsExitTwoWithOneLineAndNoFiles) {
+  const BadCase cases[] = {
+      {"truncated.vect", "VECT\n1 4 0\n-4\n0\n0 0 0\n1 0 0\n", ":6: expected 1 polylines"},
+      {"counts.vect", "VECT\n1 5 0\n-4\n0\n0 0 0 1 0 0 1 1 0 0 1 0\n", ":2: the header says"},
+      {"nan.vect", "VECT\n1 3 0\n-3\n0\n0 0 0\nnan 0 0\n0 1 0\n", ":6: expected a coordinate"},
+      {"inf.tsv", "0 0 0\n1 0 inf\n0 1 0\n", ":2: expected a coordinate"},
+      {"garbage.vect", "\x7f\x45\x4c\x46\x02\x01\x01\x00\x00", ":1: expected the 'VECT' header"},
+      {"empty.vect", "", ":1: expected the 'VECT' header"},
+      {"empty.tsv", "", "expected vertices"},
+      {"absurd.vect", "VECT\n1 2000000000 0\n", ":2: expected the number of vertices"},
+      {"one.vect", "VECT\n1 1 0\n-1\n0\n0 0 0\n", "at least 3 vertices"},
+      {"onevert.tsv", "0 0 0\n", "at least 3 vertices"},
+      {"repeat.tsv", "0 0 0\n1 0 0\n1 0 0\n0 1 0\n", "component 0 vertex 2"},
+      {"bad.json", "{\"components\": [", ":1: expected valid JSON"},
+      {"noext", "0 0 0\n1 0 0\n0 1 0\n", "cannot tell the format"},
+  };
+  int checked = 0;
+  for (const auto& c : cases) {
+    const std::string path = write(c.name, c.text);
+    const auto before = listing();
+    const Result r = run("measure '" + path + "'");
+    EXPECT_EQ(r.code, 2) << c.name << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.name;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << ": " << r.err;
+    EXPECT_EQ(r.err.rfind(path, 0), 0u) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_EQ(listing(), before) << c.name;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 13);
+  const Result missing = run("measure /nonexistent/k.vect");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("/nonexistent/k.vect: cannot open"), std::string::npos);
+}
+
+TEST_F(MeasureCli, SelfIntersectingCurveIsMeasuredAsThicknessZeroAndSaysSo) {
+  // Two components that cross, and a bow tie.
+  const std::string crossing = write("crossing.tsv",
+                                     "-1 0 0\n1 0 0\n1 1 0\n-1 1 0\n\n0 -1 0\n0 2 0\n0.5 2 1\n");
+  Result r = run("measure --json '" + crossing + "'");
+  EXPECT_EQ(r.code, 2);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["thickness"], 0.0);
+  EXPECT_TRUE(j["self_intersecting"].get<bool>());
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("intersects itself"), std::string::npos) << r.err;
+  const std::string bowtie = write("bowtie.vect", "VECT\n1 4 0\n-4\n0\n-1 -1 0 1 1 0 1 -1 0 -1 1 0\n");
+  r = run("measure '" + bowtie + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("thickness (Thi_p)     0"), std::string::npos) << r.out;
+}
+
+}  // namespace

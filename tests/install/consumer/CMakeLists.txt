@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.20)
+project(taut_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(taut REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE taut::taut)

@@ -1,0 +1,39 @@
+#include <gtest/gtest.h>
+
+#include "taut/io/curve_file.hpp"
+#include "taut/io/parse_error.hpp"
+
+namespace taut::io {
+namespace {
+
+TEST(Tsv, BlankLinesSeparateClosedComponents) {
+  const auto link = read_tsv("0\t0\t0\n1\t0\t0\n0\t1\t0\n\n\n5 5 5\n6 5 5\n5 6 5\n5 5 6\n", "l.tsv");
+  ASSERT_EQ(link.component_count(), 2);
+  EXPECT_TRUE(link.components[0].closed);
+  EXPECT_TRUE(link.components[1].closed);
+  EXPECT_EQ(link.components[1].vertex_count(), 4);
+  const auto again = read_tsv(write_tsv(link), "again.tsv");
+  EXPECT_EQ(again.components[1].vertices, link.components[1].vertices);
+}
+
+TEST(Tsv, ReportsLineOfBadRow) {
+  try {
+    read_tsv("0 0 0\n1 0 0\n1 2\n", "bad.tsv");
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_EQ(std::string(e.what()), "bad.tsv:3: expected 3 coordinates 'x y z', found 2 fields");
+  }
+  EXPECT_THROW(read_tsv("", "empty.tsv"), ParseError);
+  EXPECT_THROW(read_tsv("0 0 x\n", "x.tsv"), ParseError);
+}
+
+TEST(CurveFile, FormatFromExtension) {
+  EXPECT_EQ(format_from_path("a/b.vect"), CurveFormat::vect);
+  EXPECT_EQ(format_from_path("k.TSV"), CurveFormat::tsv);
+  EXPECT_EQ(format_from_path("3_1.txt"), CurveFormat::tsv);
+  EXPECT_EQ(format_from_path("k.json"), CurveFormat::json);
+  EXPECT_THROW(format_from_path("k.obj"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace taut::io

@@ -1,0 +1,143 @@
+#include "taut/thickness/thickness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "support/shared_data.hpp"
+#include "taut/catalog/builtin.hpp"
+#include "taut/io/curve_file.hpp"
+
+namespace taut::thickness {
+namespace {
+
+geom::Link polygon(int n) {
+  geom::Link link;
+  link.components.push_back(geom::regular_polygon(n));
+  return link;
+}
+
+// Rop_p of the polygon exactly as stored (double vertices), in extended precision.
+long double stored_polygon_ropelength(const geom::Component& c) {
+  using L = long double;
+  const int n = c.vertex_count();
+  L length = 0, minrad = 1e300L;
+  for (int i = 0; i < n; ++i) {
+    L a[3], b[3];
+    for (int d = 0; d < 3; ++d) {
+      a[d] = L(c.vertices((i + n - 1) % n, d)) - L(c.vertices(i, d));
+      b[d] = L(c.vertices((i + 1) % n, d)) - L(c.vertices(i, d));
+    }
+    const L u = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    const L w = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+    const L cr = std::abs(a[0] * b[1] - a[1] * b[0]);  // planar polygon
+    minrad = std::min(minrad, std::min(u, w) * (u * w - (a[0] * b[0] + a[1] * b[1])) / (2 * cr));
+    length += w;
+  }
+  return length / minrad;
+}
+
+TEST(Thickness, RegularPolygonRopelengthIsTwoNTanPiOverN) {
+  ThicknessOptions options;
+  options.rho_g = false;
+  int checked = 0;
+  for (int n = 3; n <= 1000; ++n) {
+    const auto link = polygon(n);
+    const auto r = measure_thickness(link, options);
+    const double expected = 2 * n * std::tan(std::numbers::pi / n);
+    // Our arithmetic adds less than 1e-12 to the polygon as stored.
+    const long double stored = stored_polygon_ropelength(link.components[0]);
+    ASSERT_NEAR(r.ropelength / double(stored), 1.0, 1e-12) << "n = " << n;
+    // Storing cos and sin in doubles moves each turning angle by ~2^-53 / edge, a relative
+    // change of ~2^-53 n^2 / (2 pi^2): above 1e-12 from n ~ 400 (measured: 6.5e-12 at n = 943).
+    const double stored_tolerance = std::max(1e-12, 0x1p-53 * n * n / 10);
+    ASSERT_NEAR(r.ropelength / expected, 1.0, stored_tolerance) << "n = " << n;
+    if (n <= 300) ASSERT_NEAR(r.ropelength / expected, 1.0, 1e-12) << "n = " << n;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 998);
+}
+
+TEST(Thickness, FinelySampledCircleTendsToTwoPi) {
+  const auto r = measure_thickness(polygon(20000));
+  EXPECT_NEAR(r.ropelength, 2 * std::numbers::pi, 1e-7);
+  EXPECT_NEAR(r.rho_g_min, r.minrad_min, 1e-12);
+}
+
+TEST(Thickness, SelfIntersectionIsThicknessZeroAndNamed) {
+  geom::Link link;
+  geom::Component c;
+  // A bow tie: edges 0 and 2 cross at the origin.
+  c.vertices.resize(4, 3);
+  c.vertices << -1, -1, 0, 1, 1, 0, 1, -1, 0, -1, 1, 0;
+  link.components.push_back(c);
+  const auto r = measure_thickness(link);
+  ASSERT_TRUE(r.self_intersection.has_value());
+  EXPECT_EQ(r.thickness, 0.0);
+  EXPECT_TRUE(std::isinf(r.ropelength));
+  EXPECT_NEAR(r.self_intersection->point.norm(), 0.0, 1e-15);
+}
+
+TEST(Thickness, TwoFarCirclesAreSetByCurvature) {
+  geom::Link link;
+  link.components.push_back(geom::regular_polygon(64));
+  link.components.push_back(geom::regular_polygon(64));
+  link.components[1].vertices.col(0).array() += 10;
+  const auto r = measure_thickness(link);
+  EXPECT_DOUBLE_EQ(r.thickness, r.minrad_min);
+  EXPECT_FALSE(r.self_intersection.has_value());
+  EXPECT_EQ(r.kinks.size(), 2u * 2 * 64);  // every vertex, both sides, is a kink
+}
+
+TEST(Thickness, OptionsValidateNamesTheField) {
+  ThicknessOptions o;
+  o.tau = 0.5;
+  try {
+    o.validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("tau"), std::string::npos);
+  }
+  EXPECT_NE(ThicknessOptions{}.to_string().find("tolerance="), std::string::npos);
+}
+
+TEST(Thickness, VbGapFollowsTheta) {
+  // theta(1, l) = 2 atan(l / 2); l = 2 tan(pi/8) gives theta = pi/4 and a gap of 4.
+  EXPECT_EQ(vb_gap(1.0, 2 * std::tan(std::numbers::pi / 8), 1.0), 4);
+  EXPECT_EQ(vb_gap_from_turning(polygon(12)), 6);
+}
+
+struct AtlasCase {
+  const char* file;
+  double ropelength;
+};
+
+class AtlasFiles : public ::testing::TestWithParam<AtlasCase> {};
+
+TEST_P(AtlasFiles, RopelengthMatchesPublishedToOneInTenThousandths) {
+  TAUT_REQUIRE_SHARED(path, std::string("tight_cc0/") + GetParam().file);
+  const auto r = measure_thickness(io::read_curve_file(path));
+  EXPECT_NEAR(r.ropelength / GetParam().ropelength, 1.0, 1e-5);
+  // The atlas configurations satisfy Cor. 2.8: CThi and Thi_p agree.
+  EXPECT_NEAR(r.constraint_thickness, r.thickness, 1e-12);
+  EXPECT_GT(r.struts.size(), 0u);
+  EXPECT_GE(r.rho_g_min, r.thickness * (1 - 1e-9));
+}
+
+INSTANTIATE_TEST_SUITE_P(TightCc0, AtlasFiles,
+                         ::testing::Values(AtlasCase{"3_1.tsv", 32.74367},
+                                           AtlasCase{"4_1.tsv", 42.09703},
+                                           AtlasCase{"5_1.tsv", 47.21489},
+                                           AtlasCase{"2_2_1.tsv", 25.14142}),
+                         [](const auto& info) { return std::string(info.param.file).substr(0, 5) == "2_2_1" ? std::string("L2_2_1") : "K" + std::string(info.param.file).substr(0, 3); });
+
+TEST(Thickness, PlCurveReferenceTableForStartCurvesIsNotTight) {
+  // The parametric trefoil start curve is far from tight: Rop_p well above 32.74.
+  const auto r = measure_thickness(catalog::parametric_trefoil(150));
+  EXPECT_GT(r.ropelength, 40.0);
+  EXPECT_FALSE(r.self_intersection.has_value());
+}
+
+}  // namespace
+}  // namespace taut::thickness
