@@ -184,8 +184,7 @@ std::optional<CriticalPair> shortest_critical_pair(const geom::Link& link,
                                                    const ArcData& arcs) {
   double best = std::numeric_limits<double>::infinity();
   std::optional<CriticalPair> found;
-  auto keep = [&](const geom::ChainNode& a, const geom::ChainNode& b, double dist) {
-    if (dist > best) return false;
+  auto keep = [&](const geom::ChainNode& a, const geom::ChainNode& b, double /*dist*/) {
     if (!same_component(a, b)) return true;
     const Ranges r = local_ranges(tree, a, b);
     return arcs.may_turn(r.comp, r.a0, r.a1, r.b0, r.b1, kPi);
@@ -200,7 +199,7 @@ std::optional<CriticalPair> shortest_critical_pair(const geom::Link& link,
       }
     }
   };
-  tree.tree().for_each_pair(keep, visit);
+  tree.tree().for_each_pair_nearest_first([&] { return best; }, keep, visit);
   return found;
 }
 
@@ -264,8 +263,7 @@ std::vector<CriticalPair> critical_pairs_within_brute_force(const geom::Link& li
 double shortest_vb_distance(const geom::Link& link, const geom::EdgeTree& tree,
                             const ArcData& arcs, int min_gap) {
   double best = std::numeric_limits<double>::infinity();
-  auto keep = [&](const geom::ChainNode& a, const geom::ChainNode& b, double dist) {
-    if (dist >= best) return false;
+  auto keep = [&](const geom::ChainNode& a, const geom::ChainNode& b, double /*dist*/) {
     if (!same_component(a, b)) return true;
     const Ranges r = local_ranges(tree, a, b);
     return arcs.may_have_gap(r.comp, r.a0, r.a1, r.b0, r.b1, std::max(min_gap, 2));
@@ -281,7 +279,7 @@ double shortest_vb_distance(const geom::Link& link, const geom::EdgeTree& tree,
                          .distance;
     best = std::min(best, d);
   };
-  tree.tree().for_each_pair(keep, visit);
+  tree.tree().for_each_pair_nearest_first([&] { return best; }, keep, visit);
   return best;
 }
 

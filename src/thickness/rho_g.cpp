@@ -112,41 +112,78 @@ std::vector<std::vector<Vec3>> vertex_tangents(const geom::Link& link) {
   return out;
 }
 
-std::vector<std::vector<double>> global_radius_of_curvature(const geom::Link& link) {
-  const auto tangents = vertex_tangents(link);
-  auto rho = minrad_values(link);
-  const VertexArcs arcs(link);
-  const std::vector<int> comp = vertex_components(link);
-  std::vector<int> offset(link.component_count() + 1, 0);
-  for (int k = 0; k < link.component_count(); ++k)
-    offset[k + 1] = offset[k] + link.components[k].vertex_count();
-  const geom::ChainTree tree(vertex_boxes(link), comp);
+namespace {
 
-  // rho_G <= MinRad, so a node pair whose boxes are further apart than twice the largest MinRad
-  // in either node cannot lower any value (R_pt >= |a| / 2).
-  std::vector<double> node_bound(tree.nodes().size(), 0.0);
-  for (size_t n = 0; n < tree.nodes().size(); ++n) {
-    const auto& node = tree.nodes()[n];
-    for (int g = node.first; g < node.last; ++g)
-      node_bound[n] = std::max(node_bound[n], rho[comp[g]][g - offset[comp[g]]]);
+// The vertex tree and per-vertex data shared by the searches.
+struct VertexSearch {
+  std::vector<std::vector<Vec3>> tangents;
+  VertexArcs arcs;
+  std::vector<int> comp, offset;
+  geom::ChainTree tree;
+
+  explicit VertexSearch(const geom::Link& link)
+      : tangents(vertex_tangents(link)), arcs(link), comp(vertex_components(link)),
+        offset(link.component_count() + 1, 0), tree(vertex_boxes(link), comp) {
+    for (int k = 0; k < link.component_count(); ++k)
+      offset[k + 1] = offset[k] + link.components[k].vertex_count();
   }
-  const geom::ChainNode* base = tree.nodes().data();
-  auto keep = [&](const geom::ChainNode& a, const geom::ChainNode& b, double dist) {
-    if (dist / 2 >= std::max(node_bound[&a - base], node_bound[&b - base])) return false;
+  // Whether two vertex nodes may hold a pair whose arcs both turn by pi/2.
+  bool may_pair(const geom::ChainNode& a, const geom::ChainNode& b) const {
     if (a.component < 0 || a.component != b.component) return true;
     const int off = offset[a.component];
     const auto& lo = a.first <= b.first ? a : b;
     const auto& hi = a.first <= b.first ? b : a;
     return arcs.may_pair(a.component, lo.first - off, lo.last - off, hi.first - off, hi.last - off);
+  }
+};
+
+}  // namespace
+
+double min_global_radius_of_curvature(const geom::Link& link) {
+  double best = kInf;
+  for (const auto& comp : minrad_values(link))
+    for (const double v : comp) best = std::min(best, v);
+  const VertexSearch search(link);
+  auto keep = [&](const geom::ChainNode& a, const geom::ChainNode& b, double) {
+    return search.may_pair(a, b);
   };
-  const PairUpdater update{link, tangents, rho};
+  auto visit = [&](int gi, int gj) {
+    const int ka = search.comp[gi], kb = search.comp[gj];
+    const int i = gi - search.offset[ka], j = gj - search.offset[kb];
+    if (ka == kb && !search.arcs.pair_allowed(ka, i, j)) return;
+    const Vec3 a = link.components[ka].vertex(i) - link.components[kb].vertex(j);
+    best = std::min(best, point_tangent_radius(a, search.tangents[kb][j]));
+    best = std::min(best, point_tangent_radius(-a, search.tangents[ka][i]));
+  };
+  search.tree.for_each_pair_nearest_first([&] { return 2 * best; }, keep, visit);
+  return best;
+}
+
+std::vector<std::vector<double>> global_radius_of_curvature(const geom::Link& link) {
+  const VertexSearch search(link);
+  auto rho = minrad_values(link);
+  const auto& comp = search.comp;
+  const auto& offset = search.offset;
+  // rho_G <= MinRad, so a node pair whose boxes are further apart than twice the largest MinRad
+  // in either node cannot lower any value (R_pt >= |a| / 2).
+  const auto& nodes = search.tree.nodes();
+  std::vector<double> node_bound(nodes.size(), 0.0);
+  for (size_t n = 0; n < nodes.size(); ++n)
+    for (int g = nodes[n].first; g < nodes[n].last; ++g)
+      node_bound[n] = std::max(node_bound[n], rho[comp[g]][g - offset[comp[g]]]);
+  const geom::ChainNode* base = nodes.data();
+  auto keep = [&](const geom::ChainNode& a, const geom::ChainNode& b, double dist) {
+    if (dist / 2 >= std::max(node_bound[&a - base], node_bound[&b - base])) return false;
+    return search.may_pair(a, b);
+  };
+  const PairUpdater update{link, search.tangents, rho};
   auto visit = [&](int gi, int gj) {
     const int ka = comp[gi], kb = comp[gj];
     const int i = gi - offset[ka], j = gj - offset[kb];
-    if (ka == kb && !arcs.pair_allowed(ka, i, j)) return;
+    if (ka == kb && !search.arcs.pair_allowed(ka, i, j)) return;
     update(ka, i, kb, j);
   };
-  tree.for_each_pair(keep, visit);
+  search.tree.for_each_pair(keep, visit);
   return rho;
 }
 

@@ -191,6 +191,139 @@ std::string SmoothBoundOptions::to_string() const {
   return fmt::format("accuracy={} max_boxes={}", accuracy, max_boxes);
 }
 
+namespace {
+
+// Branch and bound over entries of one priority queue: pairs of tree nodes (lower bound: the
+// distance of their boxes) and boxes of the parameter square of two pieces (lower bound: the
+// Prop. 5.1 estimate for critical chords). Only the entry with the smallest bound is refined,
+// so regions far from the shortest chord are never opened.
+class ChordSearch {
+ public:
+  ChordSearch(const SmoothCurve& sc, double cap) : sc_(sc), bounds_(sc), cap_(cap), tree_(make_tree(sc)) {
+    if (!sc.pieces.empty()) offer_nodes(0, 0, 0.0);
+  }
+
+  // Refines until the smallest bound is within `accuracy` of the shortest sampled chord (or of
+  // the cap), or the box budget is spent. Returns the certified lower bound.
+  double run(double accuracy, long max_boxes, bool& converged) {
+    converged = true;
+    while (!queue_.empty()) {
+      const Entry e = queue_.top();
+      const double target = std::min(cap_, sampled_);
+      if (e.lower >= cap_ * (1 - accuracy) || target - e.lower <= accuracy * target) return e.lower;
+      if (boxes_ >= max_boxes) {
+        converged = false;
+        return e.lower;
+      }
+      queue_.pop();
+      if (e.node_a >= 0) {
+        expand_nodes(e.node_a, e.node_b);
+      } else {
+        split_box(e.box);
+      }
+    }
+    return cap_;
+  }
+
+  double sampled() const { return sampled_; }
+  long boxes() const { return boxes_; }
+
+ private:
+  struct Entry {
+    double lower;
+    int node_a = -1, node_b = -1;
+    Box box{};
+    bool operator>(const Entry& o) const { return lower > o.lower; }
+  };
+
+  static geom::ChainTree make_tree(const SmoothCurve& sc) {
+    std::vector<geom::Aabb> boxes;
+    std::vector<int> comps;
+    for (const auto& p : sc.pieces) {
+      boxes.push_back(p.box);
+      comps.push_back(p.comp);
+    }
+    return geom::ChainTree(boxes, comps);
+  }
+
+  void offer_nodes(int a, int b, double dist) {
+    const geom::ChainNode& na = tree_.nodes()[a];
+    const geom::ChainNode& nb = tree_.nodes()[b];
+    if (dist >= cap_) return;
+    if (na.component >= 0 && na.component == nb.component) {
+      const auto& lo = na.first <= nb.first ? na : nb;
+      const auto& hi = na.first <= nb.first ? nb : na;
+      if (!bounds_.may_be_critical(lo.first, lo.last, hi.first, hi.last)) return;
+    }
+    Entry e;
+    e.lower = dist;
+    e.node_a = a;
+    e.node_b = b;
+    queue_.push(e);
+  }
+
+  void offer_box(Box b) {
+    ++boxes_;
+    if (!bounds_.may_be_critical(b)) return;
+    b.lower = bounds_.lower_bound(b, sampled_);
+    if (b.lower >= cap_) return;
+    Entry e;
+    e.lower = b.lower;
+    e.box = b;
+    queue_.push(e);
+  }
+
+  void expand_nodes(int a, int b) {
+    const auto& nodes = tree_.nodes();
+    const geom::ChainNode& na = nodes[a];
+    const geom::ChainNode& nb = nodes[b];
+    auto child = [&](int x, int y) {
+      offer_nodes(x, y, x == y ? 0.0 : geom::box_distance(nodes[x].box, nodes[y].box));
+    };
+    if (na.leaf() && nb.leaf()) {
+      for (int i = na.first; i < na.last; ++i)
+        for (int j = (a == b ? i + 1 : nb.first); j < nb.last; ++j) {
+          const int lo = std::min(i, j), hi = std::max(i, j);
+          offer_box(Box{lo, hi, 0, sc_.pieces[lo].length, 0, sc_.pieces[hi].length, 0});
+        }
+    } else if (a == b) {
+      child(na.left, na.left);
+      child(na.right, na.right);
+      child(na.left, na.right);
+    } else if (!na.leaf() && (nb.leaf() || na.last - na.first >= nb.last - nb.first)) {
+      child(na.left, b);
+      child(na.right, b);
+    } else {
+      child(a, nb.left);
+      child(a, nb.right);
+    }
+  }
+
+  void split_box(const Box& b) {
+    const double su = b.u1 - b.u0, sw = b.w1 - b.w0;
+    const bool split_u = su >= 0.5 * sw, split_w = sw >= 0.5 * su;
+    const double um = (b.u0 + b.u1) / 2, wm = (b.w0 + b.w1) / 2;
+    for (int x = 0; x < (split_u ? 2 : 1); ++x) {
+      for (int y = 0; y < (split_w ? 2 : 1); ++y) {
+        Box child = b;
+        if (split_u) (x == 0 ? child.u1 : child.u0) = um;
+        if (split_w) (y == 0 ? child.w1 : child.w0) = wm;
+        offer_box(child);
+      }
+    }
+  }
+
+  const SmoothCurve& sc_;
+  BoxBounds bounds_;
+  double cap_;
+  geom::ChainTree tree_;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue_;
+  double sampled_ = kInf;
+  long boxes_ = 0;
+};
+
+}  // namespace
+
 SmoothBoundReport smooth_ropelength_bound(const geom::Link& link,
                                           const SmoothBoundOptions& options) {
   options.validate();
@@ -201,64 +334,16 @@ SmoothBoundReport smooth_ropelength_bound(const geom::Link& link,
   r.minrad_min = sc.minrad_min;
   // Chords longer than twice the smallest radius of curvature never set the thickness.
   const double cap = 2 * sc.minrad_min;
-  double sampled = kInf;
-  const BoxBounds bounds(sc);
-  std::priority_queue<Box, std::vector<Box>, std::greater<>> queue;
-  auto offer = [&](Box b) {
-    ++r.boxes;
-    if (!bounds.may_be_critical(b)) return;
-    b.lower = bounds.lower_bound(b, sampled);
-    if (b.lower < cap) queue.push(b);
-  };
-
-  if (std::isfinite(cap) && cap > 0) {
-    std::vector<geom::Aabb> boxes;
-    std::vector<int> comps;
-    for (const auto& p : sc.pieces) {
-      boxes.push_back(p.box);
-      comps.push_back(p.comp);
-    }
-    const geom::ChainTree tree(boxes, comps);
-    auto keep = [&](const geom::ChainNode& a, const geom::ChainNode& b, double dist) {
-      if (dist >= cap) return false;
-      if (a.component < 0 || a.component != b.component) return true;
-      const auto& lo = a.first <= b.first ? a : b;
-      const auto& hi = a.first <= b.first ? b : a;
-      return bounds.may_be_critical(lo.first, lo.last, hi.first, hi.last);
-    };
-    tree.for_each_pair(keep, [&](int i, int j) {
-      offer(Box{i, j, 0, sc.pieces[i].length, 0, sc.pieces[j].length, 0});
-    });
-  }
-
   double lower = cap;
   r.converged = true;
-  while (!queue.empty()) {
-    const Box b = queue.top();
-    lower = b.lower;
-    const double target = std::min(cap, sampled);
-    if (lower >= cap * (1 - options.accuracy) || target - lower <= options.accuracy * target)
-      break;
-    if (r.boxes >= options.max_boxes) {
-      r.converged = false;
-      break;
-    }
-    queue.pop();
-    const double su = b.u1 - b.u0, sw = b.w1 - b.w0;
-    const bool split_u = su >= 0.5 * sw, split_w = sw >= 0.5 * su;
-    const double um = (b.u0 + b.u1) / 2, wm = (b.w0 + b.w1) / 2;
-    for (int a = 0; a < (split_u ? 2 : 1); ++a) {
-      for (int c = 0; c < (split_w ? 2 : 1); ++c) {
-        Box child = b;
-        if (split_u) (a == 0 ? child.u1 : child.u0) = um;
-        if (split_w) (c == 0 ? child.w1 : child.w0) = wm;
-        offer(child);
-      }
-    }
-    lower = queue.empty() ? cap : queue.top().lower;
+  r.chord_sampled = kInf;
+  if (std::isfinite(cap) && cap > 0) {
+    ChordSearch search(sc, cap);
+    lower = search.run(options.accuracy, options.max_boxes, r.converged);
+    r.boxes = search.boxes();
+    r.chord_sampled = search.sampled();
   }
   r.chord_lower = std::min(lower, cap);
-  r.chord_sampled = sampled;
   r.thickness = std::min(sc.minrad_min, r.chord_lower / 2);
   r.ropelength = r.thickness > 0 ? r.length / r.thickness : kInf;
   return r;

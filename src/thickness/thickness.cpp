@@ -56,7 +56,8 @@ void ThicknessOptions::validate() const {
 }
 
 std::string ThicknessOptions::to_string() const {
-  return fmt::format("tau={} ell={} tolerance={} rho_g={}", tau, ell, tolerance, rho_g);
+  return fmt::format("tau={} ell={} tolerance={} rho_g={} rho_g_per_vertex={}", tau, ell, tolerance,
+                     rho_g, rho_g_per_vertex);
 }
 
 int vb_gap(double tau, double ell, double radius) {
@@ -131,12 +132,8 @@ ThicknessReport measure_thickness(const geom::Link& link, const ThicknessOptions
     r.kinks = find_kinks(minrads, options.tau, limit);
   }
 
-  r.rho_g_min = kInf;
-  if (options.rho_g) {
-    r.rho_g = global_radius_of_curvature(link);
-    for (const auto& comp : r.rho_g)
-      for (const double v : comp) r.rho_g_min = std::min(r.rho_g_min, v);
-  }
+  r.rho_g_min = options.rho_g ? min_global_radius_of_curvature(link) : kInf;
+  if (options.rho_g_per_vertex) r.rho_g = global_radius_of_curvature(link);
   return r;
 }
 

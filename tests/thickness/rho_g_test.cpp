@@ -37,8 +37,16 @@ TEST(RhoG, TreeAndBruteForceAgree) {
         EXPECT_EQ(fast[k][i], slow[k][i]) << "trial " << trial;
         ++compared;
       }
+    double brute_min = 1e300;
+    for (const auto& comp : slow)
+      for (const double v : comp) brute_min = std::min(brute_min, v);
+    EXPECT_EQ(min_global_radius_of_curvature(link), brute_min) << "trial " << trial;
   }
   const auto t = catalog::parametric_trefoil(200);
+  double brute_min = 1e300;
+  for (const auto& comp : global_radius_of_curvature_brute_force(t))
+    for (const double v : comp) brute_min = std::min(brute_min, v);
+  EXPECT_EQ(min_global_radius_of_curvature(t), brute_min);
   EXPECT_EQ(global_radius_of_curvature(t), global_radius_of_curvature_brute_force(t));
   EXPECT_GT(compared, 1000);
 }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
 #include <utility>
 #include <vector>
 
@@ -60,7 +61,16 @@ class ChainTree {
   template <class Keep, class Visit>
   void for_each_pair(Keep&& keep, Visit&& visit) const;
 
+  /// Like for_each_pair, but node pairs are taken strictly in order of increasing box distance
+  /// and the search stops once that distance exceeds radius() (re-read after every visit): the
+  /// efficient form of a nearest-pair search whose radius shrinks as pairs are found.
+  template <class Radius, class Keep, class Visit>
+  void for_each_pair_nearest_first(Radius&& radius, Keep&& keep, Visit&& visit) const;
+
  private:
+  template <class Visit>
+  void visit_leaves(int ia, int ib, Visit& visit) const;
+
   int build(int first, int last, int leaf_size);
 
   std::vector<ChainNode> nodes_;
@@ -80,13 +90,7 @@ void ChainTree::for_each_pair(Keep&& keep, Visit&& visit) const {
     const double dist = ia == ib ? 0.0 : box_distance(a.box, b.box);
     if (!keep(a, b, dist)) continue;
     if (a.leaf() && b.leaf()) {
-      if (ia == ib) {
-        for (int i = a.first; i < a.last; ++i)
-          for (int j = i + 1; j < a.last; ++j) visit(i, j);
-      } else {
-        for (int i = a.first; i < a.last; ++i)
-          for (int j = b.first; j < b.last; ++j) visit(std::min(i, j), std::max(i, j));
-      }
+      visit_leaves(ia, ib, visit);
       continue;
     }
     if (ia == ib) {
@@ -105,6 +109,56 @@ void ChainTree::for_each_pair(Keep&& keep, Visit&& visit) const {
     const int far = near == split.left ? split.right : split.left;
     stack.emplace_back(far, keep_node);
     stack.emplace_back(near, keep_node);
+  }
+}
+
+template <class Visit>
+void ChainTree::visit_leaves(int ia, int ib, Visit& visit) const {
+  const ChainNode& a = nodes_[ia];
+  const ChainNode& b = nodes_[ib];
+  if (ia == ib) {
+    for (int i = a.first; i < a.last; ++i)
+      for (int j = i + 1; j < a.last; ++j) visit(i, j);
+  } else {
+    for (int i = a.first; i < a.last; ++i)
+      for (int j = b.first; j < b.last; ++j) visit(std::min(i, j), std::max(i, j));
+  }
+}
+
+template <class Radius, class Keep, class Visit>
+void ChainTree::for_each_pair_nearest_first(Radius&& radius, Keep&& keep, Visit&& visit) const {
+  if (nodes_.empty()) return;
+  struct Entry {
+    double dist;
+    int a, b;
+    bool operator>(const Entry& o) const { return dist > o.dist; }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  queue.push({0.0, 0, 0});
+  auto push = [&](int ia, int ib) {
+    const double d = ia == ib ? 0.0 : box_distance(nodes_[ia].box, nodes_[ib].box);
+    if (d <= radius()) queue.push({d, ia, ib});
+  };
+  while (!queue.empty()) {
+    const Entry e = queue.top();
+    queue.pop();
+    if (e.dist > radius()) break;
+    const ChainNode& a = nodes_[e.a];
+    const ChainNode& b = nodes_[e.b];
+    if (!keep(a, b, e.dist)) continue;
+    if (a.leaf() && b.leaf()) {
+      visit_leaves(e.a, e.b, visit);
+    } else if (e.a == e.b) {
+      push(a.left, a.left);
+      push(a.right, a.right);
+      push(a.left, a.right);
+    } else {
+      const bool split_a = !a.leaf() && (b.leaf() || a.last - a.first >= b.last - b.first);
+      const ChainNode& split = split_a ? a : b;
+      const int other = split_a ? e.b : e.a;
+      push(split.left, other);
+      push(split.right, other);
+    }
   }
 }
 

@@ -24,7 +24,12 @@ double point_tangent_radius(const geom::Vec3& a, const geom::Vec3& tau);
 /// at the ends of an open component).
 std::vector<std::vector<geom::Vec3>> vertex_tangents(const geom::Link& link);
 
-/// rho_G per component per vertex, computed with a vertex tree.
+/// min over all vertices of rho_G: a nearest-first search with radius 2 x (best so far), since
+/// R_pt(a, tau) >= |a| / 2. Fast (n log n on knots); this is what `taut measure` reports.
+double min_global_radius_of_curvature(const geom::Link& link);
+
+/// rho_G per component per vertex, computed with a vertex tree. Every vertex needs all partners
+/// within twice its own value, so this is quadratic for finely sampled round curves.
 std::vector<std::vector<double>> global_radius_of_curvature(const geom::Link& link);
 
 /// The same by testing every vertex pair; for tests.

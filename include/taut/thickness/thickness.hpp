@@ -21,8 +21,10 @@ struct ThicknessOptions {
   /// Relative tolerance of the strut and kink sets: a chord is a strut when d/2 <= CThi (1 + tol),
   /// a vertex side a kink when MinRad^{+-}/tau <= CThi (1 + tol).
   double tolerance = 1e-4;
-  /// Compute the per-vertex global radius of curvature (rho_g).
+  /// Compute the minimum of the global radius of curvature (rho_g_min).
   bool rho_g = true;
+  /// Also compute rho_G at every vertex (quadratic for finely sampled round curves).
+  bool rho_g_per_vertex = false;
 
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
@@ -58,7 +60,8 @@ struct ThicknessReport {
   double tau = 1, ell = 0;
   std::vector<CriticalPair> struts;
   std::vector<Kink> kinks;
-  /// Global radius of curvature per component per vertex, and its minimum (empty/inf if off).
+  /// Global radius of curvature per component per vertex (empty unless rho_g_per_vertex), and its
+  /// minimum (+inf unless rho_g).
   std::vector<std::vector<double>> rho_g;
   double rho_g_min = 0;
   std::optional<SelfIntersection> self_intersection;
