@@ -60,8 +60,14 @@ TEST(Thickness, RegularPolygonRopelengthIsTwoNTanPiOverN) {
 }
 
 TEST(Thickness, FinelySampledCircleTendsToTwoPi) {
-  const auto r = measure_thickness(polygon(20000));
-  EXPECT_NEAR(r.ropelength, 2 * std::numbers::pi, 1e-7);
+  // rho_G of a round curve needs every vertex pair (all point-tangent radii are equal), so it
+  // is checked on a smaller circle.
+  ThicknessOptions no_rho_g;
+  no_rho_g.rho_g = false;
+  const auto fine = measure_thickness(polygon(20000), no_rho_g);
+  EXPECT_NEAR(fine.ropelength, 2 * std::numbers::pi, 1e-7);
+  const auto r = measure_thickness(polygon(1500));
+  EXPECT_NEAR(r.ropelength, 2 * std::numbers::pi, 1e-5);
   EXPECT_NEAR(r.rho_g_min, r.minrad_min, 1e-12);
 }
 
