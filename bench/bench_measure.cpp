@@ -22,14 +22,22 @@ void BM_MeasureThickness(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(thickness::measure_thickness(link));
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_MeasureThickness)->RangeMultiplier(10)->Range(1000, 100000)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oNLogN);
+BENCHMARK(BM_MeasureThickness)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oNLogN);
 
 void BM_SmoothBound(benchmark::State& state) {
   const auto link = catalog::parametric_trefoil(static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(thickness::smooth_ropelength_bound(link));
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_SmoothBound)->RangeMultiplier(10)->Range(1000, 100000)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oNLogN);
+BENCHMARK(BM_SmoothBound)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oNLogN);
 
 // The 2400-vertex tight trefoil of the atlas (thousands of struts and kinks).
 void BM_AtlasTrefoil(benchmark::State& state) {

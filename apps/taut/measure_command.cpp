@@ -82,15 +82,15 @@ void print_table(const std::string& name, const geom::Link& link,
   row("min MinRad", fmt::format("{:.10g}  (component {}, vertex {})", r.minrad_min,
                                 r.minrad_component, r.minrad_vertex));
   row("shortest chord / 2", fmt::format("{:.10g}", r.strut_min_half));
-  row("CThi(tau, l)", fmt::format("{:.10g}  (tau {}, VB gap {} edges)", r.constraint_thickness,
-                                  r.tau, r.vb_gap));
+  row("CThi(tau, l)",
+      fmt::format("{:.10g}  (tau {}, VB gap {} edges)", r.constraint_thickness, r.tau, r.vb_gap));
   row("struts", fmt::format("{}", r.struts.size()));
   row("kinks", fmt::format("{}", r.kinks.size()));
   row("min rho_G", fmt::format("{:.10g}", r.rho_g_min));
   if (s) {
     row("smooth thickness >=", fmt::format("{:.10g}", s->thickness));
-    row("smooth ropelength <=", fmt::format("{:.10g}{}", s->ropelength,
-                                            s->converged ? "" : "  (box budget reached)"));
+    row("smooth ropelength <=",
+        fmt::format("{:.10g}{}", s->ropelength, s->converged ? "" : "  (box budget reached)"));
   }
 }
 

@@ -61,7 +61,8 @@ geom::Link builtin_curve(const std::string& spec) {
   if (name == "trefoil") return parametric_trefoil(n ? n : 300);
   if (name == "figure-eight") return parametric_figure_eight(n ? n : 360);
   if (name == "circle") return circle(n ? n : 100);
-  throw std::invalid_argument("builtin:" + spec + ": unknown curve (expected trefoil, figure-eight or circle)");
+  throw std::invalid_argument("builtin:" + spec +
+                              ": unknown curve (expected trefoil, figure-eight or circle)");
 }
 
 }  // namespace taut::catalog

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "taut/geom/segment_distance.hpp"
+
 namespace taut::geom {
 
 double box_distance(const Aabb& a, const Aabb& b) {
@@ -34,7 +36,8 @@ int ChainTree::build(int first, int last, int leaf_size) {
       // eventually belongs to a single component.
       int best = -1;
       for (int i = first + 1; i < last; ++i) {
-        if (component_[i] != component_[i - 1] && (best < 0 || std::abs(i - mid) < std::abs(best - mid)))
+        if (component_[i] != component_[i - 1] &&
+            (best < 0 || std::abs(i - mid) < std::abs(best - mid)))
           best = i;
       }
       mid = best;
@@ -83,6 +86,23 @@ std::pair<int, int> EdgeTree::edge_of(int k) const {
   const auto it = std::upper_bound(offsets_.begin(), offsets_.end(), k);
   const int comp = static_cast<int>(it - offsets_.begin()) - 1;
   return {comp, k - offsets_[comp]};
+}
+
+std::vector<std::pair<int, int>> EdgeTree::pairs_within(const Link& link, double r) const {
+  std::vector<std::pair<int, int>> out;
+  auto keep = [r](const ChainNode&, const ChainNode&, double dist) { return dist <= r; };
+  tree_.for_each_pair(keep, [&](int i, int j) {
+    const auto [ca, ea] = edge_of(i);
+    const auto [cb, eb] = edge_of(j);
+    const Component& A = link.components[ca];
+    const Component& B = link.components[cb];
+    const double d = closest_points(A.vertex(ea), A.vertex(A.edge_end(ea)), B.vertex(eb),
+                                    B.vertex(B.edge_end(eb)))
+                         .distance;
+    if (d <= r) out.emplace_back(i, j);
+  });
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 }  // namespace taut::geom

@@ -20,9 +20,12 @@ CurveFormat parse_format(const std::string& name) {
 
 const char* format_name(CurveFormat f) {
   switch (f) {
-    case CurveFormat::vect: return "vect";
-    case CurveFormat::tsv: return "tsv";
-    case CurveFormat::json: return "json";
+    case CurveFormat::vect:
+      return "vect";
+    case CurveFormat::tsv:
+      return "tsv";
+    case CurveFormat::json:
+      return "json";
   }
   return "?";
 }
@@ -38,18 +41,24 @@ CurveFormat format_from_path(const std::string& path) {
 
 geom::Link parse_curve(const std::string& text, CurveFormat format, const std::string& name) {
   switch (format) {
-    case CurveFormat::vect: return read_vect(text, name);
-    case CurveFormat::tsv: return read_tsv(text, name);
-    case CurveFormat::json: return read_json(text, name);
+    case CurveFormat::vect:
+      return read_vect(text, name);
+    case CurveFormat::tsv:
+      return read_tsv(text, name);
+    case CurveFormat::json:
+      return read_json(text, name);
   }
   throw std::invalid_argument("unknown curve format");
 }
 
 std::string format_curve(const geom::Link& link, CurveFormat format) {
   switch (format) {
-    case CurveFormat::vect: return write_vect(link);
-    case CurveFormat::tsv: return write_tsv(link);
-    case CurveFormat::json: return write_json(link);
+    case CurveFormat::vect:
+      return write_vect(link);
+    case CurveFormat::tsv:
+      return write_tsv(link);
+    case CurveFormat::json:
+      return write_json(link);
   }
   throw std::invalid_argument("unknown curve format");
 }
@@ -59,15 +68,17 @@ geom::Link read_curve_file(const std::string& path) {
   try {
     format = format_from_path(path);
   } catch (const std::invalid_argument& e) {
-    throw ParseError(path, 0, std::string("cannot tell the format: ") + e.what() +
-                                  " (expected .vect, .tsv, .xyz, .txt or .json)");
+    throw ParseError(path, 0,
+                     std::string("cannot tell the format: ") + e.what() +
+                         " (expected .vect, .tsv, .xyz, .txt or .json)");
   }
   return read_curve_file(path, format);
 }
 
 geom::Link read_curve_file(const std::string& path, CurveFormat format) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw ParseError(path, 0, "expected a curve file, found a directory");
+  if (fs::is_directory(path, ec))
+    throw ParseError(path, 0, "expected a curve file, found a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParseError(path, 0, "cannot open the file for reading");
   std::ostringstream buf;

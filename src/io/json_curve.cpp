@@ -3,10 +3,9 @@
 //    "components": [{"closed": true, "vertices": [[x, y, z], ...], "colors": [[r, g, b, a]]}],
 //    "constraints": ["# Constraint ..."]}
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
@@ -18,7 +17,8 @@ using nlohmann::json;
 
 int line_of_byte(const std::string& text, size_t byte) {
   const size_t end = std::min(byte, text.size());
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(end), '\n'));
+  return 1 +
+         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(end), '\n'));
 }
 
 double number_at(const json& v, const std::string& name, const std::string& where) {
@@ -70,15 +70,17 @@ geom::Link read_json(const std::string& text, const std::string& name) {
   } catch (const json::parse_error& e) {
     std::string what = e.what();
     const size_t cut = what.find("syntax error");
-    throw ParseError(name, line_of_byte(text, e.byte),
-                     "expected valid JSON: " + (cut == std::string::npos ? what : what.substr(cut)));
+    throw ParseError(
+        name, line_of_byte(text, e.byte),
+        "expected valid JSON: " + (cut == std::string::npos ? what : what.substr(cut)));
   }
   if (!doc.is_object() || !doc.contains("components") || !doc["components"].is_array())
     throw ParseError(name, 1, "expected an object with a \"components\" array");
   geom::Link link;
   const json& comps = doc["components"];
   for (size_t k = 0; k < comps.size(); ++k)
-    link.components.push_back(component_from(comps[k], name, "components[" + std::to_string(k) + "]"));
+    link.components.push_back(
+        component_from(comps[k], name, "components[" + std::to_string(k) + "]"));
   if (const auto cons = doc.find("constraints"); cons != doc.end()) {
     if (!cons->is_array()) throw ParseError(name, 0, "constraints: expected an array of strings");
     for (const auto& s : *cons) {

@@ -39,9 +39,9 @@ geom::Link read_tsv(const std::string& text, const std::string& name) {
       continue;
     }
     if (fields.size() != 3) {
-      throw ParseError(name, number,
-                       fmt::format("expected 3 coordinates 'x y z', found {} fields",
-                                   fields.size()));
+      throw ParseError(
+          name, number,
+          fmt::format("expected 3 coordinates 'x y z', found {} fields", fields.size()));
     }
     std::array<double, 3> v{};
     for (int d = 0; d < 3; ++d) v[d] = parse_finite(fields[d], name, "a coordinate");

@@ -42,7 +42,9 @@ Tokens tokenize(const std::string& text) {
       i = end == std::string::npos ? text.size() : end;
     } else {
       size_t j = i;
-      while (j < text.size() && std::string_view(" \t\r\n\f\v#").find(text[j]) == std::string_view::npos) ++j;
+      while (j < text.size() &&
+             std::string_view(" \t\r\n\f\v#").find(text[j]) == std::string_view::npos)
+        ++j;
       t.list.push_back({text.substr(i, j - i), line});
       i = j;
     }
@@ -63,7 +65,8 @@ geom::Link read_vect(const std::string& text, const std::string& name) {
   Tokens t = tokenize(text);
   const Token& head = take(t, name, "the 'VECT' header");
   if (head.text != "VECT")
-    throw ParseError(name, head.line, "expected the 'VECT' header, found " + quote_token(head.text));
+    throw ParseError(name, head.line,
+                     "expected the 'VECT' header, found " + quote_token(head.text));
   const long npoly = parse_integer(take(t, name, "the number of polylines"), name,
                                    "the number of polylines", 1, kMaxPolylines);
   const Token& nv_tok = take(t, name, "the number of vertices");
@@ -84,7 +87,8 @@ geom::Link read_vect(const std::string& text, const std::string& name) {
   long vsum = 0;
   for (long k = 0; k < npoly; ++k) {
     const Token& tok = take(t, name, "a polyline vertex count");
-    const long nv = parse_integer(tok, name, "a polyline vertex count", -kMaxVertices, kMaxVertices);
+    const long nv =
+        parse_integer(tok, name, "a polyline vertex count", -kMaxVertices, kMaxVertices);
     if (nv == 0) throw ParseError(name, tok.line, "expected a non-zero polyline vertex count");
     geom::Component c;
     c.closed = nv < 0;
@@ -93,9 +97,9 @@ geom::Link read_vect(const std::string& text, const std::string& name) {
     link.components.push_back(std::move(c));
   }
   if (vsum != nvert) {
-    throw ParseError(name, nv_tok.line,
-                     fmt::format("the header says {} vertices but the polylines have {}", nvert,
-                                 vsum));
+    throw ParseError(
+        name, nv_tok.line,
+        fmt::format("the header says {} vertices but the polylines have {}", nvert, vsum));
   }
   std::vector<long> ncolors(npoly);
   long csum = 0;
@@ -104,16 +108,16 @@ geom::Link read_vect(const std::string& text, const std::string& name) {
     const long nv = link.components[k].vertex_count();
     ncolors[k] = parse_integer(tok, name, "a polyline colour count", 0, nv);
     if (ncolors[k] != 0 && ncolors[k] != 1 && ncolors[k] != nv) {
-      throw ParseError(name, tok.line,
-                       fmt::format("expected 0, 1 or {} colours for polyline {}, found {}", nv,
-                                   k, ncolors[k]));
+      throw ParseError(
+          name, tok.line,
+          fmt::format("expected 0, 1 or {} colours for polyline {}, found {}", nv, k, ncolors[k]));
     }
     csum += ncolors[k];
   }
   if (csum != ncol) {
-    throw ParseError(name, nc_tok.line,
-                     fmt::format("the header says {} colours but the polylines have {}", ncol,
-                                 csum));
+    throw ParseError(
+        name, nc_tok.line,
+        fmt::format("the header says {} colours but the polylines have {}", ncol, csum));
   }
   require(3 * nvert + 4 * ncol);
   for (auto& c : link.components) {
@@ -124,15 +128,16 @@ geom::Link read_vect(const std::string& text, const std::string& name) {
   for (long k = 0; k < npoly; ++k) {
     for (long i = 0; i < ncolors[k]; ++i) {
       double rgba[4];
-      for (double& x : rgba) x = parse_finite(take(t, name, "a colour"), name, "a colour component");
+      for (double& x : rgba)
+        x = parse_finite(take(t, name, "a colour"), name, "a colour component");
       link.components[k].colors.push_back({rgba[0], rgba[1], rgba[2], rgba[3]});
     }
   }
   if (t.next < t.list.size()) {
     const Token& extra = t.list[t.next];
-    throw ParseError(name, extra.line,
-                     "expected end of file after the last colour, found " +
-                         quote_token(extra.text));
+    throw ParseError(
+        name, extra.line,
+        "expected end of file after the last colour, found " + quote_token(extra.text));
   }
   link.constraint_lines = std::move(t.constraints);
   return link;
@@ -156,7 +161,8 @@ std::string write_vect(const geom::Link& link) {
                          c.vertices(i, 2));
   if (ncol > 0) out += "\n";
   for (const auto& c : link.components)
-    for (const auto& col : c.colors) out += fmt::format("{} {} {} {}\n", col.r, col.g, col.b, col.a);
+    for (const auto& col : c.colors)
+      out += fmt::format("{} {} {} {}\n", col.r, col.g, col.b, col.a);
   return out;
 }
 

@@ -84,7 +84,8 @@ struct Ranges {
 Ranges local_ranges(const geom::EdgeTree& tree, const geom::ChainNode& a,
                     const geom::ChainNode& b) {
   const int off = tree.offsets()[a.component];
-  if (a.first <= b.first) return {a.component, a.first - off, a.last - off, b.first - off, b.last - off};
+  if (a.first <= b.first)
+    return {a.component, a.first - off, a.last - off, b.first - off, b.last - off};
   return {a.component, b.first - off, b.last - off, a.first - off, a.last - off};
 }
 
@@ -93,8 +94,8 @@ bool same_component(const geom::ChainNode& a, const geom::ChainNode& b) {
 }
 
 // Whether the edge pair (global ids i < j) can hold a doubly-critical chord at all.
-bool pair_may_be_critical(const geom::EdgeTree& tree, const ArcData& arcs, int i, int j,
-                          int& ca, int& ea, int& cb, int& eb) {
+bool pair_may_be_critical(const geom::EdgeTree& tree, const ArcData& arcs, int i, int j, int& ca,
+                          int& ea, int& cb, int& eb) {
   std::tie(ca, ea) = tree.edge_of(i);
   std::tie(cb, eb) = tree.edge_of(j);
   if (ca != cb) return true;
@@ -212,9 +213,8 @@ void add_unique(std::vector<CriticalPair>& out, std::set<PairKey>& seen,
 }
 
 void sort_pairs(std::vector<CriticalPair>& pairs) {
-  std::sort(pairs.begin(), pairs.end(), [](const CriticalPair& x, const CriticalPair& y) {
-    return key_of(x) < key_of(y);
-  });
+  std::sort(pairs.begin(), pairs.end(),
+            [](const CriticalPair& x, const CriticalPair& y) { return key_of(x) < key_of(y); });
 }
 }  // namespace
 
@@ -260,8 +260,8 @@ std::vector<CriticalPair> critical_pairs_within_brute_force(const geom::Link& li
   return out;
 }
 
-double shortest_vb_distance(const geom::Link& link, const geom::EdgeTree& tree,
-                            const ArcData& arcs, int min_gap) {
+double shortest_vb_distance(const geom::Link& link, const geom::EdgeTree& tree, const ArcData& arcs,
+                            int min_gap) {
   double best = std::numeric_limits<double>::infinity();
   auto keep = [&](const geom::ChainNode& a, const geom::ChainNode& b, double /*dist*/) {
     if (!same_component(a, b)) return true;

@@ -14,7 +14,12 @@ struct Corner {
   Vec3 a, b, cross;
   double u, w, c, s;
   Corner(const Vec3& prev, const Vec3& v, const Vec3& next)
-      : a(prev - v), b(next - v), cross(a.cross(b)), u(a.norm()), w(b.norm()), c(a.dot(b)),
+      : a(prev - v),
+        b(next - v),
+        cross(a.cross(b)),
+        u(a.norm()),
+        w(b.norm()),
+        c(a.dot(b)),
         s(cross.norm()) {}
   // Returns +inf for a straight corner and 0 for a fold, where |A x B| vanishes.
   double degenerate_value() const { return c > 0 ? 0.0 : kInf; }

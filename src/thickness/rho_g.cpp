@@ -122,8 +122,11 @@ struct VertexSearch {
   geom::ChainTree tree;
 
   explicit VertexSearch(const geom::Link& link)
-      : tangents(vertex_tangents(link)), arcs(link), comp(vertex_components(link)),
-        offset(link.component_count() + 1, 0), tree(vertex_boxes(link), comp) {
+      : tangents(vertex_tangents(link)),
+        arcs(link),
+        comp(vertex_components(link)),
+        offset(link.component_count() + 1, 0),
+        tree(vertex_boxes(link), comp) {
     for (int k = 0; k < link.component_count(); ++k)
       offset[k + 1] = offset[k] + link.components[k].vertex_count();
   }

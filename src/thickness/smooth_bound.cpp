@@ -24,7 +24,7 @@ constexpr double kTurningSlack = 1e-9;
 struct Piece {
   int comp = 0;
   double length = 0;
-  double kappa = 0;         // curvature: 0 or 1/radius
+  double kappa = 0;          // curvature: 0 or 1/radius
   double turning_start = 0;  // total turning of the component before this piece
   Vec3 start, dir;           // straight: start + u dir
   Vec3 center, e1, e2;       // arc: center + r (e1 cos(u/r) + e2 sin(u/r))
@@ -138,9 +138,9 @@ class BoxBounds {
     const Piece& first = sc_.pieces[a0];
     const Piece& last = sc_.pieces[b1 - 1];
     const double most = last.turning_at(last.length) - first.turning_start;
-    const double least =
-        a1 <= b0 ? sc_.pieces[b0].turning_start - sc_.pieces[a1 - 1].turning_at(sc_.pieces[a1 - 1].length)
-                 : 0.0;
+    const double least = a1 <= b0 ? sc_.pieces[b0].turning_start -
+                                        sc_.pieces[a1 - 1].turning_at(sc_.pieces[a1 - 1].length)
+                                  : 0.0;
     return turning_allows(first.comp, most, least);
   }
 
@@ -199,7 +199,8 @@ namespace {
 // so regions far from the shortest chord are never opened.
 class ChordSearch {
  public:
-  ChordSearch(const SmoothCurve& sc, double cap) : sc_(sc), bounds_(sc), cap_(cap), tree_(make_tree(sc)) {
+  ChordSearch(const SmoothCurve& sc, double cap)
+      : sc_(sc), bounds_(sc), cap_(cap), tree_(make_tree(sc)) {
     if (!sc.pieces.empty()) offer_nodes(0, 0, 0.0);
   }
 

@@ -120,8 +120,8 @@ ThicknessReport measure_thickness(const geom::Link& link, const ThicknessOptions
   // CThi(tau, l) at the scale of the curve: the VB set is set by l relative to the tube radius.
   r.tau = options.tau;
   r.ell = options.ell;
-  r.vb_gap = options.ell > 0 ? vb_gap(options.tau, options.ell, r.thickness)
-                             : vb_gap_from_turning(link);
+  r.vb_gap =
+      options.ell > 0 ? vb_gap(options.tau, options.ell, r.thickness) : vb_gap_from_turning(link);
   const double vb_half = shortest_vb_distance(link, tree, arcs, r.vb_gap) / 2;
   r.constraint_thickness =
       r.self_intersection ? 0.0 : std::min(r.minrad_min / options.tau, vb_half);

@@ -69,9 +69,9 @@ TEST_F(MeasureCli, JsonHasTheContractFields) {
   const Result r = run("measure builtin:trefoil:200 --json --smooth");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"components", "vertices", "length", "thickness", "ropelength",
-                          "minrad_min", "strut_min_half", "struts", "kinks", "rho_g_min",
-                          "smooth_thickness", "smooth_ropelength"})
+  for (const char* key :
+       {"components", "vertices", "length", "thickness", "ropelength", "minrad_min",
+        "strut_min_half", "struts", "kinks", "rho_g_min", "smooth_thickness", "smooth_ropelength"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["vertices"], 200);
   EXPECT_NEAR(j["ropelength"].get<double>(),
@@ -135,8 +135,8 @@ TEST_F(MeasureCli, BadInputIsExitTwoWithOneLineAndNoFiles) {
 
 TEST_F(MeasureCli, SelfIntersectingCurveIsMeasuredAsThicknessZeroAndSaysSo) {
   // Two components that cross, and a bow tie.
-  const std::string crossing = write("crossing.tsv",
-                                     "-1 0 0\n1 0 0\n1 1 0\n-1 1 0\n\n0 -1 0\n0 2 0\n0.5 2 1\n");
+  const std::string crossing =
+      write("crossing.tsv", "-1 0 0\n1 0 0\n1 1 0\n-1 1 0\n\n0 -1 0\n0 2 0\n0.5 2 1\n");
   Result r = run("measure --json '" + crossing + "'");
   EXPECT_EQ(r.code, 2);
   const auto j = nlohmann::json::parse(r.out);
@@ -144,7 +144,14 @@ TEST_F(MeasureCli, SelfIntersectingCurveIsMeasuredAsThicknessZeroAndSaysSo) {
   EXPECT_TRUE(j["self_intersecting"].get<bool>());
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("intersects itself"), std::string::npos) << r.err;
-  const std::string bowtie = write("bowtie.vect", "VECT\n1 4 0\n-4\n0\n-1 -1 0 1 1 0 1 -1 0 -1 1 0\n");
+  // Two copies of one triangle: overlapping components.
+  const std::string twice = write("twice.tsv", "0 0 0\n1 0 0\n0 1 0\n\n0 0 0\n1 0 0\n0 1 0\n");
+  r = run("measure --json '" + twice + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(nlohmann::json::parse(r.out)["self_intersecting"].get<bool>());
+  EXPECT_NE(r.err.find("component 0 edge"), std::string::npos) << r.err;
+  const std::string bowtie =
+      write("bowtie.vect", "VECT\n1 4 0\n-4\n0\n-1 -1 0 1 1 0 1 -1 0 -1 1 0\n");
   r = run("measure '" + bowtie + "'");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("thickness (Thi_p)     0"), std::string::npos) << r.out;

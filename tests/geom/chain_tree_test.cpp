@@ -53,15 +53,14 @@ TEST(ChainTree, DistancePruningFindsTheSamePairsAsBruteForce) {
                             B.vertex(B.edge_end(eb)))
           .distance;
     };
-    std::set<std::pair<int, int>> fast, slow;
-    tree.tree().for_each_pair([&](const ChainNode&, const ChainNode&, double d) { return d <= r; },
-                              [&](int i, int j) {
-                                if (dist(i, j) <= r) fast.insert({i, j});
-                              });
+    const auto listed = tree.pairs_within(link, r);
+    const std::set<std::pair<int, int>> fast(listed.begin(), listed.end());
+    std::set<std::pair<int, int>> slow;
     for (int i = 0; i < link.edge_count(); ++i)
       for (int j = i + 1; j < link.edge_count(); ++j)
         if (dist(i, j) <= r) slow.insert({i, j});
     EXPECT_EQ(fast, slow);
+    EXPECT_EQ(listed.size(), fast.size());
     compared += static_cast<int>(slow.size());
   }
   EXPECT_GT(compared, 100);

@@ -77,7 +77,8 @@ TEST(SegmentDistance, GradientMatchesFiniteDifferences) {
       return closest_points(y.segment<3>(0), y.segment<3>(3), y.segment<3>(6), y.segment<3>(9))
           .distance;
     };
-    const auto r = closest_points(x.segment<3>(0), x.segment<3>(3), x.segment<3>(6), x.segment<3>(9));
+    const auto r =
+        closest_points(x.segment<3>(0), x.segment<3>(3), x.segment<3>(6), x.segment<3>(9));
     const auto fd = test::check_gradient(f, x, distance_gradient(r));
     EXPECT_LT(fd.max_error, 1e-6);
     compared += fd.compared;

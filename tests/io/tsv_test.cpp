@@ -7,7 +7,8 @@ namespace taut::io {
 namespace {
 
 TEST(Tsv, BlankLinesSeparateClosedComponents) {
-  const auto link = read_tsv("0\t0\t0\n1\t0\t0\n0\t1\t0\n\n\n5 5 5\n6 5 5\n5 6 5\n5 5 6\n", "l.tsv");
+  const auto link =
+      read_tsv("0\t0\t0\n1\t0\t0\n0\t1\t0\n\n\n5 5 5\n6 5 5\n5 6 5\n5 5 6\n", "l.tsv");
   ASSERT_EQ(link.component_count(), 2);
   EXPECT_TRUE(link.components[0].closed);
   EXPECT_TRUE(link.components[1].closed);

@@ -20,8 +20,8 @@ inline std::string shared_data(const std::string& relative) {
 
 }  // namespace taut::test
 
-#define TAUT_REQUIRE_SHARED(var, relative)                                                  \
-  const std::string var = ::taut::test::shared_data(relative);                              \
-  if (var.empty())                                                                          \
-  GTEST_SKIP() << "reference data " << relative << " not found under " << ::taut::test::shared_dir() \
-               << "/data (set TAUT_SHARED)"
+#define TAUT_REQUIRE_SHARED(var, relative)                             \
+  const std::string var = ::taut::test::shared_data(relative);         \
+  if (var.empty())                                                     \
+  GTEST_SKIP() << "reference data " << relative << " not found under " \
+               << ::taut::test::shared_dir() << "/data (set TAUT_SHARED)"

@@ -118,6 +118,7 @@ struct AtlasCase {
   const char* file;
   double ropelength;
 };
+void PrintTo(const AtlasCase& c, std::ostream* os) { *os << c.file; }
 
 class AtlasFiles : public ::testing::TestWithParam<AtlasCase> {};
 
@@ -136,7 +137,11 @@ INSTANTIATE_TEST_SUITE_P(TightCc0, AtlasFiles,
                                            AtlasCase{"4_1.tsv", 42.09703},
                                            AtlasCase{"5_1.tsv", 47.21489},
                                            AtlasCase{"2_2_1.tsv", 25.14142}),
-                         [](const auto& info) { return std::string(info.param.file).substr(0, 5) == "2_2_1" ? std::string("L2_2_1") : "K" + std::string(info.param.file).substr(0, 3); });
+                         [](const auto& info) {
+                           return std::string(info.param.file).substr(0, 5) == "2_2_1"
+                                      ? std::string("L2_2_1")
+                                      : "K" + std::string(info.param.file).substr(0, 3);
+                         });
 
 TEST(Thickness, PlCurveReferenceTableForStartCurvesIsNotTight) {
   // The parametric trefoil start curve is far from tight: Rop_p well above 32.74.

@@ -172,6 +172,10 @@ class EdgeTree {
   const std::vector<int>& offsets() const { return offsets_; }
   std::pair<int, int> edge_of(int k) const;
 
+  /// All pairs of distinct edges (global ids i < j) whose distance is at most r, adjacent edges
+  /// included.
+  std::vector<std::pair<int, int>> pairs_within(const Link& link, double r) const;
+
  private:
   static std::vector<Aabb> edge_boxes(const Link& link);
   static std::vector<int> edge_components(const Link& link);

@@ -78,7 +78,7 @@ std::vector<CriticalPair> critical_pairs_within_brute_force(const geom::Link& li
 
 /// Shortest distance between any two points whose edges are at least min_gap apart (critical or
 /// not): the self-distance term of the constraint thickness CThi (Def. 2.5).
-double shortest_vb_distance(const geom::Link& link, const geom::EdgeTree& tree,
-                            const ArcData& arcs, int min_gap);
+double shortest_vb_distance(const geom::Link& link, const geom::EdgeTree& tree, const ArcData& arcs,
+                            int min_gap);
 
 }  // namespace taut::thickness

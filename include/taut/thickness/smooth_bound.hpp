@@ -28,14 +28,14 @@ struct SmoothBoundOptions {
 };
 
 struct SmoothBoundReport {
-  double length = 0;       ///< length of the smoothed curve
-  double minrad_min = 0;   ///< its smallest radius of curvature (= the polygon's min MinRad)
-  double chord_lower = 0;  ///< certified lower bound on the shortest doubly-critical chord
+  double length = 0;         ///< length of the smoothed curve
+  double minrad_min = 0;     ///< its smallest radius of curvature (= the polygon's min MinRad)
+  double chord_lower = 0;    ///< certified lower bound on the shortest doubly-critical chord
   double chord_sampled = 0;  ///< shortest chord seen among samples (an estimate from above)
-  double thickness = 0;    ///< certified lower bound on the thickness of the smoothed curve
-  double ropelength = 0;   ///< certified upper bound: length / thickness
-  long boxes = 0;          ///< boxes examined
-  bool converged = false;  ///< false when max_boxes stopped the refinement
+  double thickness = 0;      ///< certified lower bound on the thickness of the smoothed curve
+  double ropelength = 0;     ///< certified upper bound: length / thickness
+  long boxes = 0;            ///< boxes examined
+  bool converged = false;    ///< false when max_boxes stopped the refinement
 };
 
 SmoothBoundReport smooth_ropelength_bound(const geom::Link& link,
