@@ -1,6 +1,7 @@
 #pragma once
 // Reference data lives in ../shared (or $TAUT_SHARED); tests that need it skip without it.
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -16,6 +17,12 @@ inline std::string shared_dir() {
 inline std::string shared_data(const std::string& relative) {
   const std::filesystem::path p = std::filesystem::path(shared_dir()) / "data" / relative;
   return std::filesystem::exists(p) ? p.string() : std::string();
+}
+
+/// A test-name-safe label for an atlas file name: "3_1.tsv" -> "K3_1", "2_2_1.tsv" -> "L2_2_1".
+inline std::string atlas_label(const std::string& file) {
+  const std::string stem = file.substr(0, file.find('.'));
+  return (std::count(stem.begin(), stem.end(), '_') > 1 ? "L" : "K") + stem;
 }
 
 }  // namespace taut::test

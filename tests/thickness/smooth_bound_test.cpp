@@ -62,11 +62,7 @@ INSTANTIATE_TEST_SUITE_P(TightCc0, SmoothAtlas,
                                            Published{"4_1.tsv", 42.0887},
                                            Published{"5_1.tsv", 47.2016},
                                            Published{"2_2_1.tsv", 25.1334}),
-                         [](const auto& info) {
-                           return std::string(info.param.file).substr(0, 5) == "2_2_1"
-                                      ? std::string("L2_2_1")
-                                      : "K" + std::string(info.param.file).substr(0, 3);
-                         });
+                         [](const auto& info) { return test::atlas_label(info.param.file); });
 
 }  // namespace
 }  // namespace taut::thickness

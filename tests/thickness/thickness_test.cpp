@@ -137,13 +137,9 @@ INSTANTIATE_TEST_SUITE_P(TightCc0, AtlasFiles,
                                            AtlasCase{"4_1.tsv", 42.09703},
                                            AtlasCase{"5_1.tsv", 47.21489},
                                            AtlasCase{"2_2_1.tsv", 25.14142}),
-                         [](const auto& info) {
-                           return std::string(info.param.file).substr(0, 5) == "2_2_1"
-                                      ? std::string("L2_2_1")
-                                      : "K" + std::string(info.param.file).substr(0, 3);
-                         });
+                         [](const auto& info) { return test::atlas_label(info.param.file); });
 
-TEST(Thickness, PlCurveReferenceTableForStartCurvesIsNotTight) {
+TEST(Thickness, ParametricTrefoilStartIsLoose) {
   // The parametric trefoil start curve is far from tight: Rop_p well above 32.74.
   const auto r = measure_thickness(catalog::parametric_trefoil(150));
   EXPECT_GT(r.ropelength, 40.0);
