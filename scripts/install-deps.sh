@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake make pkg-config
   libeigen3-dev        # vectors and sparse matrices
+  libsuitesparse-dev   # CHOLMOD sparse Cholesky (NNLS of the tightening engine)
   libcli11-dev         # command-line parsing
   nlohmann-json3-dev   # JSON curve files and --json output
   libfmt-dev           # formatting of tables and messages

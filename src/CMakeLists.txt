@@ -13,11 +13,13 @@ add_library(taut
   thickness/rho_g.cpp
   thickness/smooth_bound.cpp
   catalog/builtin.cpp
+  tighten/nnls.cpp
+  tighten/rigidity.cpp
 )
 add_library(taut::taut ALIAS taut)
 target_include_directories(taut PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(taut PUBLIC Eigen3::Eigen PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(taut PUBLIC Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(taut PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(taut PROPERTIES POSITION_INDEPENDENT_CODE ON)

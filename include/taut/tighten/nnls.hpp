@@ -1,0 +1,63 @@
+#pragma once
+// Sparse nonnegative least squares min_{x >= 0} |A x - b| (Ashton et al. eq. 3-1): block
+// principal pivoting (Portugal, Judice, Vicente 1994) on the normal equations, factorised with
+// CHOLMOD, inside proximal-point iterations so that rank-deficient A (dependent or more columns
+// than rows) keeps positive definite normal matrices; a Lawson-Hanson active-set solver with a
+// complete orthogonal decomposition (minimum norm) as the dense reference and small fallback.
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <string>
+
+namespace taut::tighten {
+
+struct NnlsOptions {
+  /// Pivoting iterations per proximal step before falling back to the active-set method.
+  int max_iterations = 500;
+  /// Relative tolerance of the complementarity test (scaled by |A^T b|).
+  double tolerance = 1e-12;
+  /// Proximal weight mu, for A with its columns scaled to unit length: each step solves
+  /// min |A x - b|^2 + mu |x - x_k|^2, positive definite whatever the rank of A (more struts than
+  /// coordinates, dependent struts). The default makes one step a Tikhonov-regularised NNLS whose
+  /// A x differs from the exact one by O(mu); the block pivoting converges fast at this size.
+  double regularization = 1e-6;
+  /// Proximal steps (warm-started block-pivoting solves). 1 = Tikhonov-regularised NNLS; more
+  /// steps with a smaller regularization converge to the exact NNLS solution.
+  int max_proximal_steps = 1;
+  /// Start the pivoting with every column free (true) or none (false).
+  bool start_all_free = true;
+  /// The dense active-set fallback is used only below this many matrix entries.
+  long max_dense_entries = 20'000'000;
+
+  /// Settings that solve the NNLS problem exactly (to rounding): tiny mu, many proximal steps.
+  static NnlsOptions exact();
+
+  void validate() const;
+  std::string to_string() const;
+};
+
+enum class NnlsMethod { block_pivoting, active_set };
+
+struct NnlsResult {
+  Eigen::VectorXd x;
+  double residual_norm = 0;  ///< |A x - b|
+  int iterations = 0;
+  NnlsMethod method = NnlsMethod::block_pivoting;
+  /// Why the block pivoting gave up when method == active_set ("" otherwise).
+  std::string fallback_reason;
+};
+
+/// Solves min_{x >= 0} |A x - b|. Never throws for numerical trouble: it falls back.
+NnlsResult solve_nnls(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
+                      const NnlsOptions& options = {});
+
+/// Lawson-Hanson active-set NNLS on a dense matrix: the reference, and the fallback.
+NnlsResult solve_nnls_dense(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
+                            int max_iterations = 0);
+
+/// Largest violation of the KKT conditions of NNLS at x, relative to |A^T b|: negative x,
+/// negative gradient y = A^T (A x - b), and complementarity x_i y_i.
+double nnls_kkt_violation(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
+                          const Eigen::VectorXd& x);
+
+}  // namespace taut::tighten

@@ -1,0 +1,288 @@
+#include "taut/tighten/nnls.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/Dense>
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace taut::tighten {
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+
+// The columns of A listed in `cols`, as a sparse matrix.
+SpMat columns(const SpMat& A, const std::vector<int>& cols) {
+  SpMat out(A.rows(), static_cast<long>(cols.size()));
+  std::vector<Eigen::Triplet<double>> t;
+  for (size_t k = 0; k < cols.size(); ++k)
+    for (SpMat::InnerIterator it(A, cols[k]); it; ++it)
+      t.emplace_back(static_cast<int>(it.row()), static_cast<int>(k), it.value());
+  out.setFromTriplets(t.begin(), t.end());
+  return out;
+}
+
+// Solves the regularised normal equations of the columns F,
+//   (A_F^T A_F + mu I) z = A_F^T b + mu center_F,
+// the optimality condition of min |A_F z - b|^2 + mu |z - center_F|^2. For mu > 0 the matrix is
+// positive definite whatever the rank of A_F. The factorisation is kept while F stays the same
+// (successive proximal steps usually keep it).
+class FreeSolver {
+ public:
+  FreeSolver(const SpMat& A, const Eigen::VectorXd& b, double mu) : A_(A), b_(b), mu_(mu) {}
+
+  // False when CHOLMOD fails or the result is not finite.
+  bool solve(const std::vector<int>& F, const Eigen::VectorXd& center, Eigen::VectorXd& z) {
+    if (F.empty()) {
+      z.resize(0);
+      return true;
+    }
+    if (F != factored_ || !ready_) {
+      AF_ = columns(A_, F);
+      SpMat M = AF_.transpose() * AF_;
+      if (mu_ > 0) {
+        SpMat shift(M.rows(), M.cols());
+        shift.setIdentity();
+        M += mu_ * shift;
+      }
+      chol_.compute(M);
+      ready_ = chol_.info() == Eigen::Success;
+      factored_ = F;
+      if (!ready_) return false;
+      Atb_ = AF_.transpose() * b_;
+    }
+    Eigen::VectorXd rhs = Atb_;
+    for (size_t k = 0; k < F.size(); ++k) rhs[static_cast<long>(k)] += mu_ * center[F[k]];
+    z = chol_.solve(rhs);
+    return chol_.info() == Eigen::Success && z.allFinite();
+  }
+
+ private:
+  const SpMat& A_;
+  const Eigen::VectorXd& b_;
+  double mu_;
+  std::vector<int> factored_;
+  bool ready_ = false;
+  SpMat AF_;
+  Eigen::VectorXd Atb_;
+  Eigen::CholmodDecomposition<SpMat, Eigen::Lower> chol_;
+};
+
+// Block principal pivoting for min |A x - b|^2 + mu |x - center|^2 over x >= 0, a strictly
+// convex problem (for mu > 0) whose LCP matrix is positive definite, so Murty's backup rule
+// makes it terminate. `in_free` is the warm start and returns the final free set.
+bool block_pivoting(const SpMat& A, const Eigen::VectorXd& b, double mu, FreeSolver& solver,
+                    const Eigen::VectorXd& center, double tol, int max_iterations,
+                    std::vector<char>& in_free, Eigen::VectorXd& x, int& iterations,
+                    std::string& reason) {
+  const int n = static_cast<int>(A.cols());
+  int backup = 3, best_infeasible = n + 1;
+  for (int iter = 1; iter <= max_iterations; ++iter) {
+    ++iterations;
+    std::vector<int> F;
+    for (int i = 0; i < n; ++i)
+      if (in_free[i]) F.push_back(i);
+    Eigen::VectorXd z;
+    if (!solver.solve(F, center, z)) {
+      reason = "the sparse Cholesky factorisation failed";
+      return false;
+    }
+    x.setZero(n);
+    for (size_t k = 0; k < F.size(); ++k) x[F[k]] = z[static_cast<long>(k)];
+    const Eigen::VectorXd y = A.transpose() * (A * x - b) + mu * (x - center);
+    std::vector<int> infeasible;
+    for (int i = 0; i < n; ++i)
+      if ((in_free[i] && x[i] < -tol) || (!in_free[i] && y[i] < -tol)) infeasible.push_back(i);
+    if (infeasible.empty()) {
+      x = x.cwiseMax(0.0);
+      return true;
+    }
+    const int count = static_cast<int>(infeasible.size());
+    if (count < best_infeasible) {
+      best_infeasible = count;
+      backup = 3;
+    } else if (backup > 0) {
+      --backup;
+    } else {
+      infeasible = {infeasible.back()};  // Murty's rule: exchange the largest index only
+    }
+    for (const int i : infeasible) in_free[i] = !in_free[i];
+  }
+  reason = "no convergence in " + std::to_string(max_iterations) + " pivots";
+  return false;
+}
+
+NnlsResult finish(const SpMat& A, const Eigen::VectorXd& b, Eigen::VectorXd x, int iterations,
+                  NnlsMethod method, std::string reason) {
+  NnlsResult r;
+  r.x = std::move(x);
+  r.residual_norm = (A * r.x - b).norm();
+  r.iterations = iterations;
+  r.method = method;
+  r.fallback_reason = std::move(reason);
+  return r;
+}
+
+}  // namespace
+
+void NnlsOptions::validate() const {
+  if (max_iterations < 1) throw std::invalid_argument("NnlsOptions.max_iterations must be >= 1");
+  if (!(tolerance >= 0) || !(tolerance < 1))
+    throw std::invalid_argument("NnlsOptions.tolerance must be in [0, 1)");
+  if (!(regularization >= 0) || !(regularization < 1))
+    throw std::invalid_argument("NnlsOptions.regularization must be in [0, 1)");
+  if (max_proximal_steps < 1)
+    throw std::invalid_argument("NnlsOptions.max_proximal_steps must be >= 1");
+}
+
+NnlsOptions NnlsOptions::exact() {
+  NnlsOptions o;
+  o.regularization = 1e-10;
+  o.max_proximal_steps = 50;
+  o.max_iterations = 200;
+  return o;
+}
+
+std::string NnlsOptions::to_string() const {
+  return fmt::format("max_iterations={} tolerance={} regularization={} max_proximal_steps={}",
+                     max_iterations, tolerance, regularization, max_proximal_steps);
+}
+
+namespace {
+NnlsResult solve_scaled(const SpMat& A, const Eigen::VectorXd& b, const NnlsOptions& options);
+}  // namespace
+
+NnlsResult solve_nnls(const SpMat& A, const Eigen::VectorXd& b, const NnlsOptions& options) {
+  options.validate();
+  if (b.size() != A.rows()) throw std::invalid_argument("solve_nnls: b must have A.rows() entries");
+  // NNLS is invariant under positive column scaling; unit columns make one mu fit all of them
+  // (kink columns are ~1/l^2 longer than strut columns, Cor. 3.5).
+  Eigen::VectorXd scale = Eigen::VectorXd::Ones(A.cols());
+  for (int c = 0; c < A.cols(); ++c) {
+    const double norm = A.col(c).norm();
+    if (norm > 0) scale[c] = 1 / norm;
+  }
+  const SpMat unit = A * scale.asDiagonal();
+  NnlsResult r = solve_scaled(unit, b, options);
+  r.x = r.x.cwiseProduct(scale);
+  r.residual_norm = (A * r.x - b).norm();
+  return r;
+}
+
+namespace {
+NnlsResult solve_scaled(const SpMat& A, const Eigen::VectorXd& b, const NnlsOptions& options) {
+  const int n = static_cast<int>(A.cols());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  if (n == 0) return finish(A, b, x, 0, NnlsMethod::block_pivoting, "");
+  const double tol = options.tolerance * ((A.transpose() * b).norm() + 1e-300);
+  // Proximal point iterations: each subproblem adds mu |x - x_k|^2, which makes it strictly
+  // convex even when A has more columns than rows or dependent columns (many struts), and the
+  // iterates converge to a solution of the NNLS problem itself.
+  const double mu = options.regularization;  // columns have unit length here
+  // Start with every column free: at a nearly critical configuration most struts and kinks
+  // carry load, so this is close to the final partition.
+  std::vector<char> in_free(n, options.start_all_free ? 1 : 0);
+  Eigen::VectorXd center = x;
+  int iterations = 0;
+  std::string reason;
+  FreeSolver solver(A, b, mu);
+  for (int outer = 0; outer < options.max_proximal_steps; ++outer) {
+    if (!block_pivoting(A, b, mu, solver, center, tol, options.max_iterations, in_free, x,
+                        iterations, reason))
+      break;
+    // A x (the resolved part of b) is what is unique; stop when it no longer moves.
+    const double change = (A * (x - center)).norm();
+    center = x;
+    if (mu == 0 || change <= 1e-13 * (1 + b.norm()) || outer + 1 == options.max_proximal_steps)
+      return finish(A, b, x, iterations, NnlsMethod::block_pivoting, "");
+  }
+  if (reason.empty()) return finish(A, b, x, iterations, NnlsMethod::block_pivoting, "");
+  if (static_cast<long>(A.rows()) * n > options.max_dense_entries) {
+    // Too large for the dense fallback: return the last feasible iterate.
+    return finish(A, b, center.cwiseMax(0.0), iterations, NnlsMethod::block_pivoting, reason);
+  }
+  NnlsResult r = solve_nnls_dense(Eigen::MatrixXd(A), b);
+  r.fallback_reason = reason;
+  r.residual_norm = (A * r.x - b).norm();
+  return r;
+}
+}  // namespace
+
+NnlsResult solve_nnls_dense(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
+                            int max_iterations) {
+  const int n = static_cast<int>(A.cols());
+  if (max_iterations <= 0) max_iterations = 3 * n + 10;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  std::vector<char> passive(n, 0);
+  const double tol = 1e-12 * ((A.transpose() * b).norm() + 1e-300);
+  int iter = 0;
+  // Least squares on the passive columns, minimum norm (robust to rank deficiency).
+  auto passive_solution = [&](Eigen::VectorXd& s) {
+    std::vector<int> P;
+    for (int i = 0; i < n; ++i)
+      if (passive[i]) P.push_back(i);
+    Eigen::MatrixXd AP(A.rows(), static_cast<long>(P.size()));
+    for (size_t k = 0; k < P.size(); ++k) AP.col(static_cast<long>(k)) = A.col(P[k]);
+    const Eigen::VectorXd zP = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(AP).solve(b);
+    s.setZero(n);
+    for (size_t k = 0; k < P.size(); ++k) s[P[k]] = zP[static_cast<long>(k)];
+  };
+  while (iter < max_iterations) {
+    const Eigen::VectorXd w = A.transpose() * (b - A * x);
+    int best = -1;
+    for (int i = 0; i < n; ++i)
+      if (!passive[i] && w[i] > tol && (best < 0 || w[i] > w[best])) best = i;
+    if (best < 0) break;
+    passive[best] = 1;
+    ++iter;
+    Eigen::VectorXd s;
+    passive_solution(s);
+    // Inner loop: step back towards x until the passive solution is nonnegative.
+    while (true) {
+      double alpha = 1;
+      int leaving = -1;
+      for (int i = 0; i < n; ++i) {
+        if (passive[i] && s[i] <= 0) {
+          const double a = x[i] / (x[i] - s[i]);
+          if (a < alpha) {
+            alpha = a;
+            leaving = i;
+          }
+        }
+      }
+      if (leaving < 0) break;
+      x += alpha * (s - x);
+      for (int i = 0; i < n; ++i)
+        if (passive[i] && x[i] <= 1e-15 * (1 + std::abs(s[i]))) {
+          passive[i] = 0;
+          x[i] = 0;
+        }
+      passive_solution(s);
+      if (++iter >= max_iterations) break;
+    }
+    x = s;
+  }
+  NnlsResult r;
+  r.x = x.cwiseMax(0.0);
+  r.residual_norm = (A * r.x - b).norm();
+  r.iterations = iter;
+  r.method = NnlsMethod::active_set;
+  return r;
+}
+
+double nnls_kkt_violation(const SpMat& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x) {
+  const Eigen::VectorXd y = A.transpose() * (A * x - b);
+  const double scale = (A.transpose() * b).norm() + 1e-300;
+  double worst = 0;
+  for (int i = 0; i < x.size(); ++i) {
+    worst = std::max(worst, -x[i] / (1 + std::abs(x[i])));
+    worst = std::max(worst, -y[i] / scale);
+    worst = std::max(worst, std::abs(x[i] * y[i]) / (scale * (1 + std::abs(x[i]))));
+  }
+  return worst;
+}
+
+}  // namespace taut::tighten

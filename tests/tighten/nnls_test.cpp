@@ -1,0 +1,130 @@
+#include "taut/tighten/nnls.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace taut::tighten {
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+
+// A random sparse matrix with `per_column` non-zeros per column, like a rigidity matrix.
+SpMat random_sparse(std::mt19937& rng, int rows, int cols, int per_column) {
+  std::uniform_int_distribution<int> row(0, rows - 1);
+  std::normal_distribution<double> value;
+  std::vector<Eigen::Triplet<double>> t;
+  for (int c = 0; c < cols; ++c)
+    for (int k = 0; k < per_column; ++k) t.emplace_back(row(rng), c, value(rng));
+  SpMat A(rows, cols);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+Eigen::VectorXd random_vector(std::mt19937& rng, int n) {
+  std::normal_distribution<double> value;
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = value(rng);
+  return v;
+}
+
+TEST(Nnls, TinyProblemWithKnownAnswer) {
+  // min |x1 e1 + x2 e2 - (1, -1)| over x >= 0: x = (1, 0), residual 1.
+  SpMat A(2, 2);
+  A.insert(0, 0) = 1;
+  A.insert(1, 1) = 1;
+  const Eigen::Vector2d b(1, -1);
+  const auto r = solve_nnls(A, b, NnlsOptions::exact());
+  EXPECT_NEAR(r.x[0], 1.0, 1e-14);
+  EXPECT_EQ(r.x[1], 0.0);
+  EXPECT_NEAR(r.residual_norm, 1.0, 1e-14);
+  EXPECT_EQ(r.method, NnlsMethod::block_pivoting);
+}
+
+TEST(Nnls, MatchesDenseReferenceOnRandomSparseProblems) {
+  std::mt19937 rng(42);
+  int compared = 0, pivoting = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int rows = 30 + trial % 50, cols = 5 + trial % 40;
+    const SpMat A = random_sparse(rng, rows, cols, 1 + trial % 12);
+    const Eigen::VectorXd b = random_vector(rng, rows);
+    const auto fast = solve_nnls(A, b, NnlsOptions::exact());
+    const auto ref = solve_nnls_dense(Eigen::MatrixXd(A), b);
+    // The projection A x is unique even when x is not.
+    EXPECT_NEAR(fast.residual_norm, ref.residual_norm, 1e-9 * (1 + ref.residual_norm)) << trial;
+    EXPECT_LT((A * fast.x - A * ref.x).norm(), 1e-7 * (1 + b.norm())) << trial;
+    EXPECT_LT(nnls_kkt_violation(A, b, fast.x), 1e-8) << trial;
+    EXPECT_TRUE((fast.x.array() >= 0).all());
+    pivoting += fast.method == NnlsMethod::block_pivoting;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 200);
+  EXPECT_GT(pivoting, 150);  // the fast path is the usual one
+}
+
+// Problems with dependent columns, like repeated struts: b inside the cone, so that dependent
+// columns are active at the optimum.
+struct RankDeficient {
+  Eigen::MatrixXd D;
+  Eigen::VectorXd b;
+};
+RankDeficient rank_deficient(std::mt19937& rng) {
+  const int rows = 40, cols = 20;
+  Eigen::MatrixXd D(random_sparse(rng, rows, cols, 6));
+  D.conservativeResize(rows, cols + 3);
+  D.col(cols) = D.col(0);
+  D.col(cols + 1) = D.col(1) + D.col(2);
+  D.col(cols + 2) = 2 * D.col(3);
+  const Eigen::VectorXd w = random_vector(rng, cols + 3).cwiseAbs();
+  return {D, D * w + 1e-3 * random_vector(rng, rows)};
+}
+
+TEST(Nnls, RankDeficientProblemsAreSolvedExactlyByProximalSteps) {
+  std::mt19937 rng(7);
+  int compared = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const auto [D, b] = rank_deficient(rng);
+    const SpMat S = D.sparseView();
+    const auto fast = solve_nnls(S, b, NnlsOptions::exact());
+    const auto ref = solve_nnls_dense(D, b);
+    EXPECT_NEAR(fast.residual_norm, ref.residual_norm, 1e-8 * (1 + b.norm())) << trial;
+    EXPECT_LT(nnls_kkt_violation(S, b, fast.x), 1e-7) << trial;
+    EXPECT_EQ(fast.method, NnlsMethod::block_pivoting) << fast.fallback_reason;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 60);
+}
+
+TEST(Nnls, DefaultRegularisedSolveIsCloseToExact) {
+  std::mt19937 rng(9);
+  for (int trial = 0; trial < 60; ++trial) {
+    const auto [D, b] = rank_deficient(rng);
+    const auto fast = solve_nnls(D.sparseView(), b);
+    const auto ref = solve_nnls_dense(D, b);
+    EXPECT_LT((D * fast.x - D * ref.x).norm(), 1e-4 * b.norm()) << trial;
+  }
+}
+
+TEST(Nnls, WithoutRegularisationSingularNormalEquationsFallBackToTheActiveSetMethod) {
+  std::mt19937 rng(11);
+  const auto [D, b] = rank_deficient(rng);
+  NnlsOptions o;
+  o.regularization = 0;
+  const auto r = solve_nnls(D.sparseView(), b, o);
+  EXPECT_EQ(r.method, NnlsMethod::active_set);
+  EXPECT_FALSE(r.fallback_reason.empty());
+  EXPECT_NEAR(r.residual_norm, solve_nnls_dense(D, b).residual_norm, 1e-10 * b.norm());
+}
+
+TEST(Nnls, EmptyAndZeroProblems) {
+  SpMat A(5, 0);
+  const auto r = solve_nnls(A, Eigen::VectorXd::Ones(5));
+  EXPECT_EQ(r.x.size(), 0);
+  EXPECT_NEAR(r.residual_norm, std::sqrt(5.0), 1e-14);
+  NnlsOptions bad;
+  bad.max_iterations = 0;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace taut::tighten
