@@ -15,6 +15,7 @@ add_library(taut
   catalog/builtin.cpp
   tighten/nnls.cpp
   tighten/rigidity.cpp
+  topology/isotopy.cpp
 )
 add_library(taut::taut ALIAS taut)
 target_include_directories(taut PUBLIC

@@ -17,6 +17,7 @@ add_executable(taut_tests
   cli/measure_cli_test.cpp
   tighten/nnls_test.cpp
   tighten/rigidity_test.cpp
+  topology/isotopy_test.cpp
 )
 target_include_directories(taut_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(taut_tests PRIVATE taut GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)

@@ -1,0 +1,104 @@
+#include "taut/topology/isotopy.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "support/random_curves.hpp"
+#include "taut/catalog/builtin.hpp"
+
+namespace taut::topology {
+namespace {
+
+geom::Link square(double z, double shift) {
+  geom::Component c;
+  c.vertices.resize(4, 3);
+  c.vertices << 0, 0, z, 1, 0, z, 1, 1, z, 0, 1, z;
+  c.vertices.col(0).array() += shift;
+  geom::Link l;
+  l.components.push_back(c);
+  return l;
+}
+
+TEST(Isotopy, SmallPerturbationIsCertifiedByTheCheapTest) {
+  const geom::Link a = catalog::parametric_trefoil(100);
+  geom::Link b = a;
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+  for (int i = 0; i < 100; ++i)
+    for (int d = 0; d < 3; ++d) b.components[0].vertices(i, d) += u(rng);
+  const auto cert = certify_isotopy(a, b);
+  EXPECT_TRUE(cert.certified);
+  EXPECT_EQ(cert.depth, 0);
+  EXPECT_GT(cert.clearance, 2 * cert.max_displacement);
+}
+
+TEST(Isotopy, LargeRigidMotionIsCertifiedBySubdivision) {
+  const geom::Link a = catalog::parametric_trefoil(60);
+  geom::Link b = a;
+  b.components[0].vertices.col(2).array() += 5.0;
+  const auto cert = certify_isotopy(a, b);
+  EXPECT_TRUE(cert.certified);
+  EXPECT_GT(cert.depth, 0);
+  EXPECT_GT(cert.substeps, 1);
+}
+
+TEST(Isotopy, StrandPassageIsNotCertified) {
+  // A square ring slides down through a second, crossed one: edges pass through each other.
+  geom::Link a = square(0, 0);
+  geom::Component upright;
+  upright.vertices.resize(4, 3);
+  upright.vertices << 0.5, 0.5, 0.5, 0.5, -1, 0.5, 0.5, -1, 2, 0.5, 0.5, 2;
+  a.components.push_back(upright);
+  geom::Link b = a;
+  b.components[1].vertices.col(2).array() -= 1.0;  // its bottom edge moves from z=0.5 to z=-0.5
+  const auto cert = certify_isotopy(a, b);
+  EXPECT_FALSE(cert.certified);
+}
+
+TEST(Isotopy, FoldingAnEdgeBackIsNotCertified) {
+  geom::Component open;
+  open.closed = false;
+  open.vertices.resize(3, 3);
+  open.vertices << 0, 0, 0, 1, 0, 0, 2, 0.1, 0;
+  geom::Link a;
+  a.components.push_back(open);
+  geom::Link b = a;
+  b.components[0].vertices.row(2) << 0.5, 0, 0;  // turning angle passes pi: c lands on ab
+  EXPECT_FALSE(certify_isotopy(a, b).certified);
+}
+
+TEST(Isotopy, CertifiedRandomMotionsKeepPositiveClearanceAlongTheWay) {
+  std::mt19937 rng(3);
+  int certified = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const geom::Link a = test::random_link(rng, 1 + trial % 2, false);
+    geom::Link b = a;
+    std::normal_distribution<double> step(0.0, 0.02 + 0.1 * (trial % 3));
+    for (auto& c : b.components)
+      for (int i = 0; i < c.vertex_count(); ++i)
+        for (int d = 0; d < 3; ++d) c.vertices(i, d) += step(rng);
+    IsotopyOptions o;
+    o.max_depth = 8;
+    if (!certify_isotopy(a, b, o).certified) continue;
+    ++certified;
+    for (int s = 1; s < 64; ++s) {
+      geom::Link m = a;
+      for (int k = 0; k < a.component_count(); ++k)
+        m.components[k].vertices =
+            (1 - s / 64.0) * a.components[k].vertices + (s / 64.0) * b.components[k].vertices;
+      EXPECT_GT(clearance(m), 0.0) << "trial " << trial << " at t = " << s / 64.0;
+    }
+  }
+  EXPECT_GT(certified, 20);
+}
+
+TEST(Isotopy, ClearanceOfSquareAndMismatchedLinks) {
+  EXPECT_NEAR(clearance(square(0, 0)), 1.0, 1e-15);  // opposite sides; far ends of adjacent ones
+  geom::Link a = square(0, 0), b = square(0, 0);
+  b.components[0].vertices.conservativeResize(3, 3);
+  EXPECT_THROW(certify_isotopy(a, b), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace taut::topology
