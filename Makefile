@@ -15,9 +15,12 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
 
-# The main job on the built-in default: measure the built-in tight-ish trefoil.
+# The main job on the built-in default: tighten a trefoil, then measure the result.
+RUN_DIR ?= run/trefoil
 run: build
-	@$(BUILD)/bin/taut measure builtin:trefoil --smooth
+	@$(BUILD)/bin/taut tighten builtin:trefoil:150 -o $(RUN_DIR) --time-limit 20 --force
+	@$(BUILD)/bin/taut measure $(RUN_DIR)/final.vect --smooth
+	@echo "report: $(RUN_DIR)/summary.json, $(RUN_DIR)/log.csv, $(RUN_DIR)/final.vect, $(RUN_DIR)/final.struts"
 
 check: build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)

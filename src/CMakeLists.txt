@@ -16,6 +16,7 @@ add_library(taut
   tighten/nnls.cpp
   tighten/rigidity.cpp
   topology/isotopy.cpp
+  tighten/tighten.cpp
 )
 add_library(taut::taut ALIAS taut)
 target_include_directories(taut PUBLIC

@@ -18,6 +18,8 @@ add_executable(taut_tests
   tighten/nnls_test.cpp
   tighten/rigidity_test.cpp
   topology/isotopy_test.cpp
+  tighten/tighten_test.cpp
+  cli/tighten_cli_test.cpp
 )
 target_include_directories(taut_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(taut_tests PRIVATE taut GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)

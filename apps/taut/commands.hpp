@@ -12,5 +12,7 @@ constexpr int kExitBadInput = 2;
 
 /// Adds `measure` to the app; the returned function runs it after parsing.
 std::function<int()> add_measure_command(CLI::App& app);
+/// Adds `tighten`.
+std::function<int()> add_tighten_command(CLI::App& app);
 
 }  // namespace taut::cli

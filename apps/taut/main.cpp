@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "taut 0.1.0");
   app.require_subcommand(1);
   const auto run_measure = taut::cli::add_measure_command(app);
+  const auto run_tighten = taut::cli::add_tighten_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -21,5 +22,6 @@ int main(int argc, char** argv) {
     return taut::cli::kExitBadInput;
   }
   if (app.got_subcommand("measure")) return run_measure();
+  if (app.got_subcommand("tighten")) return run_tighten();
   return taut::cli::kExitBadInput;
 }

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "curve_input.hpp"
 #include "taut/catalog/builtin.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
@@ -26,13 +27,6 @@ struct MeasureArgs {
   thickness::ThicknessOptions thickness;
   thickness::SmoothBoundOptions smooth_options;
 };
-
-geom::Link load(const MeasureArgs& a) {
-  const std::string prefix = "builtin:";
-  if (a.input.rfind(prefix, 0) == 0) return catalog::builtin_curve(a.input.substr(prefix.size()));
-  if (a.format.empty()) return io::read_curve_file(a.input);
-  return io::read_curve_file(a.input, io::parse_format(a.format));
-}
 
 // JSON has no infinity: unbounded values are null.
 nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
@@ -97,8 +91,7 @@ void print_table(const std::string& name, const geom::Link& link,
 int run(const MeasureArgs& a) {
   geom::Link link;
   try {
-    link = load(a);
-    geom::validate_link(link);
+    link = load_curve(a.input, a.format);
   } catch (const io::ParseError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;

@@ -126,7 +126,9 @@ ThicknessReport measure_thickness(const geom::Link& link, const ThicknessOptions
   r.constraint_thickness =
       r.self_intersection ? 0.0 : std::min(r.minrad_min / options.tau, vb_half);
 
-  const double limit = r.constraint_thickness * (1 + options.tolerance);
+  // Struts and kinks are taken against the thickness that sets the (stiff) ropelength,
+  // min(Thi_p, min MinRad / tau); it equals CThi whenever Cor. 2.8 holds.
+  const double limit = std::min(r.thickness, r.minrad_min / options.tau) * (1 + options.tolerance);
   if (std::isfinite(limit) && limit > 0) {
     r.struts = critical_pairs_within(link, tree, arcs, 2 * limit, r.vb_gap);
     r.kinks = find_kinks(minrads, options.tau, limit);

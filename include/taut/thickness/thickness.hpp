@@ -18,8 +18,9 @@ struct ThicknessOptions {
   /// theta from the largest turning angle instead, so that VB holds every doubly-critical pair
   /// whether or not the polygon is equilateral (the first half of Lemma 2.7).
   double ell = 0.0;
-  /// Relative tolerance of the strut and kink sets: a chord is a strut when d/2 <= CThi (1 + tol),
-  /// a vertex side a kink when MinRad^{+-}/tau <= CThi (1 + tol).
+  /// Relative tolerance of the strut and kink sets: with t = min(Thi_p, min MinRad / tau), a
+  /// doubly-critical chord in VB is a strut when d/2 <= t (1 + tol), a vertex side a kink when
+  /// MinRad^{+-}/tau <= t (1 + tol). (t = CThi whenever Cor. 2.8 holds, as for the atlas.)
   double tolerance = 1e-4;
   /// Compute the minimum of the global radius of curvature (rho_g_min).
   bool rho_g = true;

@@ -1,0 +1,176 @@
+// `taut tighten INPUT -o RUNDIR`: ropelength minimisation; writes final.vect, final.struts,
+// log.csv and summary.json into RUNDIR.
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "curve_input.hpp"
+#include "taut/io/curve_file.hpp"
+#include "taut/io/parse_error.hpp"
+#include "taut/tighten/tighten.hpp"
+
+namespace taut::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Files are written at tube radius 1/2, the convention of ridgerunner and the atlas.
+constexpr double kOutputRadius = 0.5;
+
+struct TightenArgs {
+  std::string input, format, rundir;
+  bool force = false;
+  tighten::TightenOptions options;
+};
+
+const char* const kOutputs[] = {"final.vect", "final.struts", "log.csv", "summary.json"};
+
+// A run directory must be new or empty, or every file in it one of ours (with --force).
+std::string check_rundir(const TightenArgs& a) {
+  std::error_code ec;
+  if (!fs::exists(a.rundir, ec)) return "";
+  if (!fs::is_directory(a.rundir, ec)) return a.rundir + ": exists and is not a directory";
+  for (const auto& entry : fs::directory_iterator(a.rundir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool ours =
+        std::find(std::begin(kOutputs), std::end(kOutputs), name) != std::end(kOutputs);
+    if (!a.force) return a.rundir + ": not empty (use --force to replace a previous run's files)";
+    if (!ours)
+      return a.rundir + ": holds " + name + ", which taut did not write; refusing to use it";
+  }
+  return "";
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp-taut";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) throw std::runtime_error(tmp.string() + ": write failed");
+  }
+  fs::rename(tmp, path);
+}
+
+std::string struts_text(const tighten::TightenSummary& s) {
+  std::string out = fmt::format("STRUTS\n{} {}\n", s.final_struts.size(), s.final_kinks.size());
+  for (size_t k = 0; k < s.final_struts.size(); ++k) {
+    const auto& st = s.final_struts[k];
+    out += fmt::format("{} {} {} {} {:.17g} {:.17g} {:.17g} {:.17g}\n", st.comp_a, st.comp_b,
+                       st.edge_a, st.edge_b, st.s, st.t, st.distance * kOutputRadius,
+                       s.multipliers[static_cast<long>(k)]);
+  }
+  for (size_t k = 0; k < s.final_kinks.size(); ++k) {
+    const auto& kk = s.final_kinks[k];
+    out +=
+        fmt::format("{} {} {:.17g} {:.17g}\n", kk.component, kk.vertex, kk.minrad * kOutputRadius,
+                    s.multipliers[static_cast<long>(s.final_struts.size() + k)]);
+  }
+  return out;
+}
+
+nlohmann::json summary_json(const TightenArgs& a, const tighten::TightenSummary& s) {
+  nlohmann::json j;
+  j["input"] = a.input;
+  j["termination"] = tighten::termination_name(s.termination);
+  j["ropelength_initial"] = s.ropelength_initial;
+  j["ropelength"] = s.ropelength;
+  j["thickness"] = kOutputRadius;
+  j["residual"] = s.residual;
+  j["steps"] = s.steps;
+  j["certified_steps"] = s.certified_steps;
+  j["rejected_trials"] = s.rejected_trials;
+  j["failed_solves"] = s.failed_solves;
+  j["cpu_seconds"] = s.cpu_seconds;
+  j["wall_seconds"] = s.wall_seconds;
+  j["vertices"] = s.vertices;
+  j["struts"] = s.struts;
+  j["kinks"] = s.kinks;
+  j["options"] = a.options.to_string();
+  return j;
+}
+
+int run(const TightenArgs& a) {
+  geom::Link link;
+  try {
+    link = load_curve(a.input, a.format);
+    a.options.validate();
+  } catch (const io::ParseError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << a.input << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (const std::string problem = check_rundir(a); !problem.empty()) {
+    std::cerr << problem << "\n";
+    return kExitBadInput;
+  }
+  std::string log =
+      "step,wall_s,cpu_s,length,thickness,ropelength,residual,struts,kinks,step_size,failed_"
+      "solves\n";
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  auto progress = [&](const tighten::TightenProgress& p) {
+    log += fmt::format("{},{:.6f},{:.6f},{:.12g},{:.12g},{:.12g},{:.6g},{},{},{:.6g},{}\n", p.step,
+                       p.wall_seconds, p.cpu_seconds, p.length, p.thickness, p.ropelength,
+                       p.residual, p.struts, p.kinks, p.step_size, p.failed_solves);
+    if (terminal && p.step % 100 == 0)
+      std::cerr << fmt::format("\rstep {:>8}  Rop {:.6f}  residual {:.2e}  {:.0f} steps/s   ",
+                               p.step, p.ropelength, p.residual,
+                               p.step / std::max(p.wall_seconds, 1e-9));
+    return true;
+  };
+  tighten::TightenSummary s;
+  try {
+    s = tighten::tighten(link, a.options, progress);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << a.input << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (terminal) std::cerr << "\n";
+  for (auto& c : link.components) c.vertices *= kOutputRadius;
+  fs::create_directories(a.rundir);
+  io::write_curve_file((fs::path(a.rundir) / "final.vect").string(), link, io::CurveFormat::vect,
+                       true);
+  write_text(fs::path(a.rundir) / "final.struts", struts_text(s));
+  write_text(fs::path(a.rundir) / "log.csv", log);
+  write_text(fs::path(a.rundir) / "summary.json", summary_json(a, s).dump(2) + "\n");
+  std::cout << fmt::format(
+      "{}: Rop_p {:.6f} -> {:.6f}, residual {:.2e}, {} steps, {:.1f} CPU s ({})\n", a.input,
+      s.ropelength_initial, s.ropelength, s.residual, s.steps, s.cpu_seconds,
+      tighten::termination_name(s.termination));
+  std::cout << "results in " << a.rundir << "/ (final.vect, final.struts, log.csv, summary.json)\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+std::function<int()> add_tighten_command(CLI::App& app) {
+  auto args = std::make_shared<TightenArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "tighten", "Minimise ropelength by constrained gradient descent (Ashton et al. 2011).");
+  cmd->add_option("input", args->input, "Curve file or builtin:NAME[:N] (as for measure)")
+      ->required();
+  cmd->add_option("-o,--output", args->rundir, "Run directory for the results")->required();
+  cmd->add_option("--format", args->format, "Input format when the extension does not tell")
+      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "json"}));
+  cmd->add_option("--tau", args->options.tau, "Stiffness tau >= 1")->capture_default_str();
+  cmd->add_option("--stop-residual", args->options.stop_residual,
+                  "Stop when |(-grad L)_I| / |grad L| is at most this")
+      ->capture_default_str();
+  cmd->add_option("--max-steps", args->options.max_steps, "Stop after this many steps")
+      ->capture_default_str();
+  cmd->add_option("--time-limit", args->options.time_limit,
+                  "Stop after this many CPU seconds (0: none)")
+      ->capture_default_str();
+  cmd->add_flag("--force", args->force, "Replace the files of a previous run in the run directory");
+  return [args] { return run(*args); };
+}
+
+}  // namespace taut::cli

@@ -1,0 +1,74 @@
+#pragma once
+// Ropelength minimisation by constrained gradient descent (Ashton et al. Algorithm 1): steps
+// along the constrained gradient of length (the part of -grad Len that the struts and kinks
+// allow), step size chosen by backtracking on the polygonal ropelength, thickness restored by
+// rescaling (ropelength is scale-free), every accepted step certified an isotopy.
+//
+// First version: no Newton correction, refinement, equilateral term, open-curve constraints or
+// checkpoints yet (see issue 3).
+
+#include <functional>
+#include <string>
+
+#include "taut/geom/link.hpp"
+#include "taut/thickness/thickness.hpp"
+#include "taut/tighten/nnls.hpp"
+#include "taut/topology/isotopy.hpp"
+
+namespace taut::tighten {
+
+struct TightenOptions {
+  /// Stiffness tau >= 1: MinRad >= tau x thickness.
+  double tau = 1.0;
+  /// Stop when the residual |(-grad f)_I| / |grad f| is at most this (with contacts present).
+  double stop_residual = 1e-3;
+  /// Stop after this many accepted steps.
+  long max_steps = 1'000'000;
+  /// Stop after this much CPU time in seconds (0: no limit).
+  double time_limit = 0;
+  /// Struts and kinks within this relative distance of the thickness are active constraints.
+  double active_tolerance = 1e-4;
+  /// Largest and smallest vertex displacement of a step, relative to the thickness.
+  double max_step = 1e-2;
+  double min_step = 1e-7;
+  NnlsOptions nnls;
+  topology::IsotopyOptions isotopy;
+
+  void validate() const;
+  std::string to_string() const;
+};
+
+enum class Termination { converged, max_steps, time_limit, stalled, interrupted };
+const char* termination_name(Termination t);
+
+struct TightenProgress {
+  long step = 0;
+  double cpu_seconds = 0, wall_seconds = 0;
+  double length = 0, thickness = 0, ropelength = 0, residual = 1;
+  int struts = 0, kinks = 0;
+  double step_size = 0;  ///< largest vertex displacement of the step, relative to thickness
+  long failed_solves = 0;
+};
+
+struct TightenSummary {
+  Termination termination = Termination::max_steps;
+  long steps = 0, certified_steps = 0, rejected_trials = 0, failed_solves = 0;
+  double ropelength_initial = 0, ropelength = 0, thickness = 0, residual = 1;
+  int struts = 0, kinks = 0, vertices = 0;
+  double cpu_seconds = 0, wall_seconds = 0;
+  /// The final active constraints (at unit thickness) and their multipliers: strut
+  /// compressions, then kink multipliers, in the order of the two lists.
+  std::vector<thickness::CriticalPair> final_struts;
+  std::vector<thickness::Kink> final_kinks;
+  Eigen::VectorXd multipliers;
+};
+
+/// Called after every accepted step; return false to stop (termination "interrupted").
+using TightenCallback = std::function<bool(const TightenProgress&)>;
+
+/// Tightens `link` in place. Throws std::invalid_argument for an invalid or self-intersecting
+/// link or bad options; numerical trouble is reported in the summary, never thrown.
+TightenSummary tighten(geom::Link& link, const TightenOptions& options,
+                       const TightenCallback& callback = {});
+
+}  // namespace taut::tighten

@@ -1,0 +1,103 @@
+// End-to-end tests of `taut tighten`: run directory contract and refusals.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& args, std::string* err = nullptr) {
+  const fs::path errfile =
+      fs::temp_directory_path() / ("taut-tighten-err-" + std::to_string(::getpid()));
+  const std::string cmd =
+      "timeout 120 '" TAUT_CLI "' " + args + " > /dev/null 2> '" + errfile.string() + "'";
+  const int status = std::system(cmd.c_str());
+  if (err) {
+    std::ifstream in(errfile);
+    std::stringstream s;
+    s << in.rdbuf();
+    *err = s.str();
+  }
+  fs::remove(errfile);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class TightenCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("taut-tighten-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(TightenCli, WritesTheRunDirectory) {
+  const fs::path out = dir_ / "run";
+  ASSERT_EQ(run("tighten builtin:trefoil:80 -o '" + out.string() + "' --max-steps 50"), 0);
+  for (const char* f : {"final.vect", "final.struts", "log.csv", "summary.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  std::ifstream in(out / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  for (const char* key :
+       {"ropelength", "thickness", "residual", "steps", "cpu_seconds", "wall_seconds",
+        "termination", "vertices", "struts", "kinks", "certified_steps", "options"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["steps"], 50);
+  EXPECT_EQ(j["termination"], "max_steps");
+  EXPECT_LT(j["ropelength"].get<double>(), j["ropelength_initial"].get<double>());
+  std::ifstream log(out / "log.csv");
+  std::string header;
+  std::getline(log, header);
+  EXPECT_EQ(header.rfind("step,wall_s,cpu_s,length,thickness,ropelength,residual,struts,kinks", 0),
+            0u);
+  std::ifstream struts(out / "final.struts");
+  std::string first;
+  std::getline(struts, first);
+  EXPECT_EQ(first, "STRUTS");
+}
+
+TEST_F(TightenCli, RefusesNonEmptyRunDirectoriesAndForeignFiles) {
+  const fs::path out = dir_ / "run";
+  fs::create_directories(out);
+  std::ofstream(out / "notes.txt") << "mine";
+  std::string err;
+  EXPECT_EQ(run("tighten builtin:trefoil:60 -o '" + out.string() + "' --max-steps 5", &err), 2);
+  EXPECT_NE(err.find("not empty"), std::string::npos) << err;
+  EXPECT_EQ(run("tighten builtin:trefoil:60 -o '" + out.string() + "' --max-steps 5 --force", &err),
+            2);
+  EXPECT_NE(err.find("notes.txt"), std::string::npos) << err;
+  EXPECT_TRUE(fs::exists(out / "notes.txt"));
+  EXPECT_FALSE(fs::exists(out / "final.vect"));
+  fs::remove(out / "notes.txt");
+  ASSERT_EQ(run("tighten builtin:trefoil:60 -o '" + out.string() + "' --max-steps 5"), 0);
+  EXPECT_EQ(run("tighten builtin:trefoil:60 -o '" + out.string() + "' --max-steps 5"), 2);
+  EXPECT_EQ(run("tighten builtin:trefoil:60 -o '" + out.string() + "' --max-steps 5 --force"), 0);
+}
+
+TEST_F(TightenCli, BadInputWritesNothing) {
+  const fs::path bad = dir_ / "bowtie.vect";
+  std::ofstream(bad) << "VECT\n1 4 0\n-4\n0\n-1 -1 0 1 1 0 1 -1 0 -1 1 0\n";
+  const fs::path out = dir_ / "run";
+  std::string err;
+  EXPECT_EQ(run("tighten '" + bad.string() + "' -o '" + out.string() + "'", &err), 2);
+  EXPECT_NE(err.find("intersects itself"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+  const fs::path nan = dir_ / "nan.tsv";
+  std::ofstream(nan) << "0 0 0\n1 nan 0\n0 1 0\n";
+  EXPECT_EQ(run("tighten '" + nan.string() + "' -o '" + out.string() + "'", &err), 2);
+  EXPECT_NE(err.find(":2: expected a coordinate"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
