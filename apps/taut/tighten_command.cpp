@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -20,6 +22,11 @@ namespace taut::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Ctrl-C or SIGTERM ends the run cleanly: the results so far are written, termination
+// "interrupted".
+std::atomic<bool> g_stop{false};
+extern "C" void request_stop(int) { g_stop = true; }
 
 // Files are written at tube radius 1/2, the convention of ridgerunner and the atlas.
 constexpr double kOutputRadius = 0.5;
@@ -124,8 +131,10 @@ int run(const TightenArgs& a) {
       std::cerr << fmt::format("\rstep {:>8}  Rop {:.6f}  residual {:.2e}  {:.0f} steps/s   ",
                                p.step, p.ropelength, p.residual,
                                p.step / std::max(p.wall_seconds, 1e-9));
-    return true;
+    return !g_stop.load();
   };
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   tighten::TightenSummary s;
   try {
     s = tighten::tighten(link, a.options, progress);

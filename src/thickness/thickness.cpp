@@ -44,6 +44,10 @@ std::vector<Kink> find_kinks(const std::vector<std::vector<VertexMinRad>>& minra
   return kinks;
 }
 
+void add_contact_sets(const geom::Link& link, const geom::EdgeTree& tree, const ArcData& arcs,
+                      const std::vector<std::vector<VertexMinRad>>& minrads,
+                      const ThicknessOptions& options, ThicknessReport& r);
+
 }  // namespace
 
 void ThicknessOptions::validate() const {
@@ -56,8 +60,8 @@ void ThicknessOptions::validate() const {
 }
 
 std::string ThicknessOptions::to_string() const {
-  return fmt::format("tau={} ell={} tolerance={} rho_g={} rho_g_per_vertex={}", tau, ell, tolerance,
-                     rho_g, rho_g_per_vertex);
+  return fmt::format("tau={} ell={} tolerance={} contact_sets={} rho_g={} rho_g_per_vertex={}", tau,
+                     ell, tolerance, contact_sets, rho_g, rho_g_per_vertex);
 }
 
 int vb_gap(double tau, double ell, double radius) {
@@ -117,6 +121,16 @@ ThicknessReport measure_thickness(const geom::Link& link, const ThicknessOptions
   r.thickness = r.self_intersection ? 0.0 : std::min(r.minrad_min, r.strut_min_half);
   r.ropelength = r.thickness > 0 ? r.length / r.thickness : kInf;
 
+  if (options.contact_sets) add_contact_sets(link, tree, arcs, minrads, options, r);
+  r.rho_g_min = options.rho_g ? min_global_radius_of_curvature(link) : kInf;
+  if (options.rho_g_per_vertex) r.rho_g = global_radius_of_curvature(link);
+  return r;
+}
+
+namespace {
+void add_contact_sets(const geom::Link& link, const geom::EdgeTree& tree, const ArcData& arcs,
+                      const std::vector<std::vector<VertexMinRad>>& minrads,
+                      const ThicknessOptions& options, ThicknessReport& r) {
   // CThi(tau, l) at the scale of the curve: the VB set is set by l relative to the tube radius.
   r.tau = options.tau;
   r.ell = options.ell;
@@ -133,10 +147,7 @@ ThicknessReport measure_thickness(const geom::Link& link, const ThicknessOptions
     r.struts = critical_pairs_within(link, tree, arcs, 2 * limit, r.vb_gap);
     r.kinks = find_kinks(minrads, options.tau, limit);
   }
-
-  r.rho_g_min = options.rho_g ? min_global_radius_of_curvature(link) : kInf;
-  if (options.rho_g_per_vertex) r.rho_g = global_radius_of_curvature(link);
-  return r;
 }
+}  // namespace
 
 }  // namespace taut::thickness

@@ -89,6 +89,8 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
   options.validate();
   geom::validate_link(link);
   const auto topts = measure_options(options);
+  auto trial_opts = topts;  // a trial step needs the ropelength only
+  trial_opts.contact_sets = false;
   auto report = thickness::measure_thickness(link, topts);
   if (report.self_intersection || !(report.thickness > 0))
     throw std::invalid_argument("the curve intersects itself (thickness 0): nothing to tighten");
@@ -141,7 +143,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     bool accepted = false;
     for (h = std::min(2 * h, options.max_step); h >= options.min_step; h /= 2) {
       const geom::Link trial = moved(link, cg.direction, h / move);
-      const auto tr = thickness::measure_thickness(trial, topts);
+      const auto tr = thickness::measure_thickness(trial, trial_opts);
       if (tr.self_intersection || !(stiff_ropelength(tr, options.tau) < s.ropelength)) {
         ++s.rejected_trials;
         continue;

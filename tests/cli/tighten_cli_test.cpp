@@ -85,6 +85,19 @@ TEST_F(TightenCli, RefusesNonEmptyRunDirectoriesAndForeignFiles) {
   EXPECT_EQ(run("tighten builtin:trefoil:60 -o '" + out.string() + "' --max-steps 5 --force"), 0);
 }
 
+TEST_F(TightenCli, SigtermWritesTheResultsSoFar) {
+  const fs::path out = dir_ / "run";
+  // timeout sends SIGTERM after one second; the run would otherwise go on for a minute.
+  const std::string cmd = "timeout -s TERM 1 '" TAUT_CLI "' tighten builtin:trefoil:200 -o '" +
+                          out.string() + "' --time-limit 60 > /dev/null 2>&1";
+  std::system(cmd.c_str());  // timeout reports 124 however the run ended
+  std::ifstream in(out / "summary.json");
+  ASSERT_TRUE(in.good());
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["termination"], "interrupted");
+  EXPECT_GT(j["steps"].get<int>(), 0);
+}
+
 TEST_F(TightenCli, BadInputWritesNothing) {
   const fs::path bad = dir_ / "bowtie.vect";
   std::ofstream(bad) << "VECT\n1 4 0\n-4\n0\n-1 -1 0 1 1 0 1 -1 0 -1 1 0\n";

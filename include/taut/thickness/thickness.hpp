@@ -22,6 +22,8 @@ struct ThicknessOptions {
   /// doubly-critical chord in VB is a strut when d/2 <= t (1 + tol), a vertex side a kink when
   /// MinRad^{+-}/tau <= t (1 + tol). (t = CThi whenever Cor. 2.8 holds, as for the atlas.)
   double tolerance = 1e-4;
+  /// Compute CThi and the strut and kink sets (off: only Thi_p, Rop_p and their ingredients).
+  bool contact_sets = true;
   /// Compute the minimum of the global radius of curvature (rho_g_min).
   bool rho_g = true;
   /// Also compute rho_G at every vertex (quadratic for finely sampled round curves).
