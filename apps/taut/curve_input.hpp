@@ -1,11 +1,15 @@
 #pragma once
 // Curve arguments of the CLI: a file (format from the extension or --format) or builtin:NAME.
 
+#include <iostream>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "taut/catalog/builtin.hpp"
 #include "taut/geom/link.hpp"
 #include "taut/io/curve_file.hpp"
+#include "taut/io/parse_error.hpp"
 
 namespace taut::cli {
 
@@ -23,6 +27,31 @@ inline geom::Link load_curve(const std::string& input, const std::string& format
   }
   geom::validate_link(link);
   return link;
+}
+
+/// load_curve, or the one-line error on stderr and nothing.
+inline std::optional<geom::Link> load_curve_or_report(const std::string& input,
+                                                      const std::string& format) {
+  try {
+    return load_curve(input, format);
+  } catch (const io::ParseError& e) {
+    std::cerr << e.what() << "\n";
+  } catch (const std::invalid_argument& e) {
+    std::cerr << input << ": " << e.what() << "\n";
+  }
+  return std::nullopt;
+}
+
+/// Validates options structs, or prints "taut COMMAND: what is wrong" and returns false.
+template <class... Options>
+bool options_valid_or_report(const char* command, const Options&... options) {
+  try {
+    (options.validate(), ...);
+    return true;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "taut " << command << ": " << e.what() << "\n";
+    return false;
+  }
 }
 
 }  // namespace taut::cli

@@ -89,23 +89,10 @@ void print_table(const std::string& name, const geom::Link& link,
 }
 
 int run(const MeasureArgs& a) {
-  geom::Link link;
-  try {
-    link = load_curve(a.input, a.format);
-  } catch (const io::ParseError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << a.input << ": " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  try {
-    a.thickness.validate();
-    a.smooth_options.validate();
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "taut measure: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  const auto loaded = load_curve_or_report(a.input, a.format);
+  if (!loaded) return kExitBadInput;
+  if (!options_valid_or_report("measure", a.thickness, a.smooth_options)) return kExitBadInput;
+  const geom::Link& link = *loaded;
   const auto report = thickness::measure_thickness(link, a.thickness);
   std::optional<thickness::SmoothBoundReport> smooth;
   if (a.smooth && !report.self_intersection)

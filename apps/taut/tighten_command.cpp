@@ -104,17 +104,10 @@ nlohmann::json summary_json(const TightenArgs& a, const tighten::TightenSummary&
 }
 
 int run(const TightenArgs& a) {
-  geom::Link link;
-  try {
-    link = load_curve(a.input, a.format);
-    a.options.validate();
-  } catch (const io::ParseError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << a.input << ": " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  auto loaded = load_curve_or_report(a.input, a.format);
+  if (!loaded) return kExitBadInput;
+  if (!options_valid_or_report("tighten", a.options)) return kExitBadInput;
+  geom::Link& link = *loaded;
   if (const std::string problem = check_rundir(a); !problem.empty()) {
     std::cerr << problem << "\n";
     return kExitBadInput;

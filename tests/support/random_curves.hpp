@@ -35,4 +35,14 @@ inline geom::Link random_link(std::mt19937& rng, int components, bool lattice) {
   return link;
 }
 
+/// A planar bow tie whose edges 0 and 2 cross at the origin.
+inline geom::Link bowtie() {
+  geom::Component c;
+  c.vertices.resize(4, 3);
+  c.vertices << -1, -1, 0, 1, 1, 0, 1, -1, 0, -1, 1, 0;
+  geom::Link link;
+  link.components.push_back(c);
+  return link;
+}
+
 }  // namespace taut::test

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "support/random_curves.hpp"
 #include "support/shared_data.hpp"
 #include "taut/catalog/builtin.hpp"
 #include "taut/io/curve_file.hpp"
@@ -72,13 +73,7 @@ TEST(Thickness, FinelySampledCircleTendsToTwoPi) {
 }
 
 TEST(Thickness, SelfIntersectionIsThicknessZeroAndNamed) {
-  geom::Link link;
-  geom::Component c;
-  // A bow tie: edges 0 and 2 cross at the origin.
-  c.vertices.resize(4, 3);
-  c.vertices << -1, -1, 0, 1, 1, 0, 1, -1, 0, -1, 1, 0;
-  link.components.push_back(c);
-  const auto r = measure_thickness(link);
+  const auto r = measure_thickness(test::bowtie());
   ASSERT_TRUE(r.self_intersection.has_value());
   EXPECT_EQ(r.thickness, 0.0);
   EXPECT_TRUE(std::isinf(r.ropelength));

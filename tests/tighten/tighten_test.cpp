@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/random_curves.hpp"
 #include "taut/catalog/builtin.hpp"
 #include "taut/thickness/thickness.hpp"
 
@@ -51,11 +52,7 @@ TEST(Tighten, CallbackCanInterrupt) {
 }
 
 TEST(Tighten, RejectsSelfIntersectingCurvesAndBadOptions) {
-  geom::Link bowtie;
-  geom::Component c;
-  c.vertices.resize(4, 3);
-  c.vertices << -1, -1, 0, 1, 1, 0, 1, -1, 0, -1, 1, 0;
-  bowtie.components.push_back(c);
+  geom::Link bowtie = test::bowtie();
   EXPECT_THROW(tighten(bowtie, TightenOptions{}), std::invalid_argument);
   TightenOptions bad;
   bad.tau = 0.5;
