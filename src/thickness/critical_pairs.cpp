@@ -1,7 +1,6 @@
 #include "taut/thickness/critical_pairs.hpp"
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
 #include <numbers>
 #include <set>

@@ -14,17 +14,6 @@ namespace {
 
 using SpMat = Eigen::SparseMatrix<double>;
 
-// The columns of A listed in `cols`, as a sparse matrix.
-SpMat columns(const SpMat& A, const std::vector<int>& cols) {
-  SpMat out(A.rows(), static_cast<long>(cols.size()));
-  std::vector<Eigen::Triplet<double>> t;
-  for (size_t k = 0; k < cols.size(); ++k)
-    for (SpMat::InnerIterator it(A, cols[k]); it; ++it)
-      t.emplace_back(static_cast<int>(it.row()), static_cast<int>(k), it.value());
-  out.setFromTriplets(t.begin(), t.end());
-  return out;
-}
-
 // Solves the regularised normal equations of the columns F,
 //   (A_F^T A_F + mu I) z = A_F^T b + mu center_F,
 // the optimality condition of min |A_F z - b|^2 + mu |z - center_F|^2. For mu > 0 the matrix is
@@ -32,7 +21,12 @@ SpMat columns(const SpMat& A, const std::vector<int>& cols) {
 // (successive proximal steps usually keep it).
 class FreeSolver {
  public:
-  FreeSolver(const SpMat& A, const Eigen::VectorXd& b, double mu) : A_(A), b_(b), mu_(mu) {}
+  // A^T A and A^T b are formed once; each free set takes its principal submatrix.
+  FreeSolver(const SpMat& A, const Eigen::VectorXd& b, double mu)
+      : normal_((A.transpose() * A).pruned()), Atb_(A.transpose() * b), mu_(mu) {
+    // Simplicial factorisation: the systems are small and sparse, and it needs no BLAS threads.
+    chol_.setMode(Eigen::CholmodSimplicialLLt);
+  }
 
   // False when CHOLMOD fails or the result is not finite.
   bool solve(const std::vector<int>& F, const Eigen::VectorXd& center, Eigen::VectorXd& z) {
@@ -41,33 +35,41 @@ class FreeSolver {
       return true;
     }
     if (F != factored_ || !ready_) {
-      AF_ = columns(A_, F);
-      SpMat M = AF_.transpose() * AF_;
-      if (mu_ > 0) {
-        SpMat shift(M.rows(), M.cols());
-        shift.setIdentity();
-        M += mu_ * shift;
-      }
-      chol_.compute(M);
+      chol_.compute(principal_submatrix(F));
       ready_ = chol_.info() == Eigen::Success;
       factored_ = F;
       if (!ready_) return false;
-      Atb_ = AF_.transpose() * b_;
     }
-    Eigen::VectorXd rhs = Atb_;
-    for (size_t k = 0; k < F.size(); ++k) rhs[static_cast<long>(k)] += mu_ * center[F[k]];
+    Eigen::VectorXd rhs(static_cast<long>(F.size()));
+    for (size_t k = 0; k < F.size(); ++k) rhs[static_cast<long>(k)] = Atb_[F[k]] + mu_ * center[F[k]];
     z = chol_.solve(rhs);
     return chol_.info() == Eigen::Success && z.allFinite();
   }
 
  private:
-  const SpMat& A_;
-  const Eigen::VectorXd& b_;
+  // (A^T A)[F, F] + mu I.
+  SpMat principal_submatrix(const std::vector<int>& F) {
+    position_.assign(normal_.cols(), -1);
+    for (size_t k = 0; k < F.size(); ++k) position_[F[k]] = static_cast<int>(k);
+    std::vector<Eigen::Triplet<double>> t;
+    for (size_t k = 0; k < F.size(); ++k) {
+      for (SpMat::InnerIterator it(normal_, F[k]); it; ++it) {
+        const int row = position_[it.row()];
+        if (row >= 0) t.emplace_back(row, static_cast<int>(k), it.value());
+      }
+      if (mu_ > 0) t.emplace_back(static_cast<int>(k), static_cast<int>(k), mu_);
+    }
+    SpMat M(static_cast<long>(F.size()), static_cast<long>(F.size()));
+    M.setFromTriplets(t.begin(), t.end());
+    return M;
+  }
+
+  SpMat normal_;
+  Eigen::VectorXd Atb_;
   double mu_;
+  std::vector<int> position_;
   std::vector<int> factored_;
   bool ready_ = false;
-  SpMat AF_;
-  Eigen::VectorXd Atb_;
   Eigen::CholmodDecomposition<SpMat, Eigen::Lower> chol_;
 };
 
