@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "commands.hpp"
 #include "curve_input.hpp"
@@ -33,11 +34,15 @@ constexpr double kOutputRadius = 0.5;
 
 struct TightenArgs {
   std::string input, format, rundir;
-  bool force = false;
+  bool force = false, resume = false;
+  long checkpoint_every = 1000;
   tighten::TightenOptions options;
 };
 
-const char* const kOutputs[] = {"final.vect", "final.struts", "log.csv", "summary.json"};
+const char* const kOutputs[] = {"final.vect",   "final.struts",    "log.csv",
+                                "summary.json", "checkpoint.vect", "checkpoint.json"};
+const char* const kLogHeader =
+    "step,wall_s,cpu_s,length,thickness,ropelength,residual,struts,kinks,step_size,failed_solves\n";
 
 // A run directory must be new or empty, or every file in it one of ours (with --force).
 std::string check_rundir(const TightenArgs& a) {
@@ -48,7 +53,8 @@ std::string check_rundir(const TightenArgs& a) {
     const std::string name = entry.path().filename().string();
     const bool ours =
         std::find(std::begin(kOutputs), std::end(kOutputs), name) != std::end(kOutputs);
-    if (!a.force) return a.rundir + ": not empty (use --force to replace a previous run's files)";
+    if (!a.force && !a.resume)
+      return a.rundir + ": not empty (use --resume to continue the run, --force to replace it)";
     if (!ours)
       return a.rundir + ": holds " + name + ", which taut did not write; refusing to use it";
   }
@@ -82,6 +88,58 @@ std::string struts_text(const tighten::TightenSummary& s) {
   return out;
 }
 
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A checkpoint: the curve exactly as it is (17 digits round-trip doubles), the counters and
+// step size, and the log so far, so that a resumed run repeats the uninterrupted one.
+void write_checkpoint(const fs::path& dir, const tighten::TightenProgress& p,
+                      const std::string& log) {
+  fs::create_directories(dir);
+  write_text(dir / "checkpoint.vect", io::write_vect(*p.link));
+  nlohmann::json j;
+  j["steps"] = p.step;
+  j["certified_steps"] = p.certified_steps;
+  j["rejected_trials"] = p.rejected_trials;
+  j["failed_solves"] = p.failed_solves;
+  j["step_size"] = p.step_size;
+  j["cpu_seconds"] = p.cpu_seconds;
+  j["wall_seconds"] = p.wall_seconds;
+  j["ropelength_initial"] = p.ropelength_initial;
+  write_text(dir / "log.csv", log);
+  write_text(dir / "checkpoint.json", j.dump(2) + "\n");
+}
+
+// Loads the checkpoint of a run directory into link, start and log; "" or what is wrong.
+std::string read_checkpoint(const fs::path& dir, geom::Link& link, tighten::TightenStart& start,
+                            std::string& log) {
+  const fs::path cp = dir / "checkpoint.json";
+  if (!fs::exists(cp)) return dir.string() + ": no checkpoint to resume from (checkpoint.json)";
+  try {
+    link = io::read_curve_file((dir / "checkpoint.vect").string());
+    const auto j = nlohmann::json::parse(read_text(cp));
+    start.steps = j.at("steps").get<long>();
+    start.certified_steps = j.at("certified_steps").get<long>();
+    start.rejected_trials = j.at("rejected_trials").get<long>();
+    start.failed_solves = j.at("failed_solves").get<long>();
+    start.step_size = j.at("step_size").get<double>();
+    start.cpu_seconds = j.at("cpu_seconds").get<double>();
+    start.wall_seconds = j.at("wall_seconds").get<double>();
+    start.ropelength_initial = j.at("ropelength_initial").get<double>();
+  } catch (const io::ParseError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return cp.string() + ": expected a taut checkpoint (" + e.what() + ")";
+  }
+  log = read_text(dir / "log.csv");
+  if (log.rfind(kLogHeader, 0) != 0) log = kLogHeader;
+  return "";
+}
+
 nlohmann::json summary_json(const TightenArgs& a, const tighten::TightenSummary& s) {
   nlohmann::json j;
   j["input"] = a.input;
@@ -112,9 +170,14 @@ int run(const TightenArgs& a) {
     std::cerr << problem << "\n";
     return kExitBadInput;
   }
-  std::string log =
-      "step,wall_s,cpu_s,length,thickness,ropelength,residual,struts,kinks,step_size,failed_"
-      "solves\n";
+  std::string log = kLogHeader;
+  tighten::TightenStart start;
+  if (a.resume) {
+    if (const std::string problem = read_checkpoint(a.rundir, link, start, log); !problem.empty()) {
+      std::cerr << problem << "\n";
+      return kExitBadInput;
+    }
+  }
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   auto progress = [&](const tighten::TightenProgress& p) {
     log += fmt::format("{},{:.6f},{:.6f},{:.12g},{:.12g},{:.12g},{:.6g},{},{},{:.6g},{}\n", p.step,
@@ -124,13 +187,15 @@ int run(const TightenArgs& a) {
       std::cerr << fmt::format("\rstep {:>8}  Rop {:.6f}  residual {:.2e}  {:.0f} steps/s   ",
                                p.step, p.ropelength, p.residual,
                                p.step / std::max(p.wall_seconds, 1e-9));
+    if (a.checkpoint_every > 0 && p.step % a.checkpoint_every == 0)
+      write_checkpoint(a.rundir, p, log);
     return !g_stop.load();
   };
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   tighten::TightenSummary s;
   try {
-    s = tighten::tighten(link, a.options, progress);
+    s = tighten::tighten(link, a.options, progress, start);
   } catch (const std::invalid_argument& e) {
     std::cerr << a.input << ": " << e.what() << "\n";
     return kExitBadInput;
@@ -172,6 +237,10 @@ std::function<int()> add_tighten_command(CLI::App& app) {
                   "Stop after this many CPU seconds (0: none)")
       ->capture_default_str();
   cmd->add_flag("--force", args->force, "Replace the files of a previous run in the run directory");
+  cmd->add_flag("--resume", args->resume, "Continue the run in RUNDIR from its last checkpoint");
+  cmd->add_option("--checkpoint-every", args->checkpoint_every,
+                  "Write checkpoint.vect/.json and log.csv every this many steps (0: never)")
+      ->capture_default_str();
   return [args] { return run(*args); };
 }
 

@@ -41,7 +41,8 @@ class FreeSolver {
       if (!ready_) return false;
     }
     Eigen::VectorXd rhs(static_cast<long>(F.size()));
-    for (size_t k = 0; k < F.size(); ++k) rhs[static_cast<long>(k)] = Atb_[F[k]] + mu_ * center[F[k]];
+    for (size_t k = 0; k < F.size(); ++k)
+      rhs[static_cast<long>(k)] = Atb_[F[k]] + mu_ * center[F[k]];
     z = chol_.solve(rhs);
     return chol_.info() == Eigen::Success && z.allFinite();
   }

@@ -85,7 +85,7 @@ const char* termination_name(Termination t) {
 }
 
 TightenSummary tighten(geom::Link& link, const TightenOptions& options,
-                       const TightenCallback& callback) {
+                       const TightenCallback& callback, const TightenStart& start) {
   options.validate();
   geom::validate_link(link);
   const auto topts = measure_options(options);
@@ -99,8 +99,14 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
   const auto wall0 = std::chrono::steady_clock::now();
   TightenSummary s;
   s.vertices = link.vertex_count();
-  s.ropelength_initial = stiff_ropelength(report, options.tau);
-  double h = options.max_step;  // step size: largest vertex move relative to thickness
+  s.ropelength_initial = start.ropelength_initial > 0 ? start.ropelength_initial
+                                                      : stiff_ropelength(report, options.tau);
+  s.steps = start.steps;
+  s.certified_steps = start.certified_steps;
+  s.rejected_trials = start.rejected_trials;
+  s.failed_solves = start.failed_solves;
+  // Step size: largest vertex move relative to thickness.
+  double h = start.step_size > 0 ? start.step_size : options.max_step;
   TightenProgress p;
   while (true) {
     // Thickness back to 1 by rescaling (ropelength is unchanged), then the active constraints.
@@ -164,6 +170,10 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     ++s.steps;
     ++s.certified_steps;
     if (callback) {
+      p.link = &link;
+      p.certified_steps = s.certified_steps;
+      p.rejected_trials = s.rejected_trials;
+      p.ropelength_initial = s.ropelength_initial;
       p.step = s.steps;
       p.cpu_seconds = s.cpu_seconds;
       p.wall_seconds = s.wall_seconds;

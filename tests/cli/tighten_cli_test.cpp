@@ -98,6 +98,43 @@ TEST_F(TightenCli, SigtermWritesTheResultsSoFar) {
   EXPECT_GT(j["steps"].get<int>(), 0);
 }
 
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST_F(TightenCli, KilledRunResumedFromItsCheckpointEndsLikeAnUninterruptedOne) {
+  const std::string args = " --max-steps 1500 --checkpoint-every 100";
+  const fs::path whole = dir_ / "whole", killed = dir_ / "killed";
+  ASSERT_EQ(run("tighten builtin:trefoil:80 -o '" + whole.string() + "'" + args), 0);
+  // Start the same run, SIGKILL it once a checkpoint exists (at a moment that varies), resume.
+  const std::string script =
+      "'" TAUT_CLI "' tighten builtin:trefoil:80 -o '" + killed.string() + "'" + args +
+      " > /dev/null 2>&1 & pid=$!; for i in $(seq 1 400); do [ -e '" + killed.string() +
+      "/checkpoint.json' ] && break; sleep 0.01; done; sleep 0.$((RANDOM % 5)); kill -9 $pid; "
+      "wait $pid 2> /dev/null; true";
+  const fs::path script_file = dir_ / "kill.sh";
+  std::ofstream(script_file) << script << "\n";
+  std::system(("bash '" + script_file.string() + "'").c_str());
+  ASSERT_TRUE(fs::exists(killed / "checkpoint.json"));
+  ASSERT_EQ(run("tighten builtin:trefoil:80 -o '" + killed.string() + "'" + args + " --resume"), 0);
+  EXPECT_EQ(slurp(whole / "final.vect"), slurp(killed / "final.vect"));
+  EXPECT_EQ(slurp(whole / "final.struts"), slurp(killed / "final.struts"));
+  const auto a = nlohmann::json::parse(slurp(whole / "summary.json"));
+  const auto b = nlohmann::json::parse(slurp(killed / "summary.json"));
+  for (const char* key : {"ropelength", "residual", "steps", "certified_steps", "struts", "kinks"})
+    EXPECT_EQ(a[key], b[key]) << key;
+}
+
+TEST_F(TightenCli, ResumeNeedsACheckpoint) {
+  std::string err;
+  EXPECT_EQ(run("tighten builtin:trefoil:60 -o '" + (dir_ / "none").string() + "' --resume", &err),
+            2);
+  EXPECT_NE(err.find("no checkpoint"), std::string::npos) << err;
+}
+
 TEST_F(TightenCli, BadInputWritesNothing) {
   const fs::path bad = dir_ / "bowtie.vect";
   std::ofstream(bad) << "VECT\n1 4 0\n-4\n0\n-1 -1 0 1 1 0 1 -1 0 -1 1 0\n";

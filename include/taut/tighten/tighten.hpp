@@ -42,7 +42,11 @@ enum class Termination { converged, max_steps, time_limit, stalled, interrupted 
 const char* termination_name(Termination t);
 
 struct TightenProgress {
+  /// The curve after this step (not rescaled): what a checkpoint must save.
+  const geom::Link* link = nullptr;
   long step = 0;
+  long certified_steps = 0, rejected_trials = 0;
+  double ropelength_initial = 0;
   double cpu_seconds = 0, wall_seconds = 0;
   double length = 0, thickness = 0, ropelength = 0, residual = 1;
   int struts = 0, kinks = 0;
@@ -63,12 +67,22 @@ struct TightenSummary {
   Eigen::VectorXd multipliers;
 };
 
+/// Where a resumed run starts: the counters and the step size saved with a checkpoint. The curve
+/// itself is the `link` passed to tighten(). Continuing from a checkpoint repeats exactly what the
+/// uninterrupted run would have done (single-threaded runs are deterministic).
+struct TightenStart {
+  long steps = 0, certified_steps = 0, rejected_trials = 0, failed_solves = 0;
+  double step_size = 0;  ///< 0: options.max_step
+  double cpu_seconds = 0, wall_seconds = 0;
+  double ropelength_initial = 0;  ///< 0: the ropelength of `link`
+};
+
 /// Called after every accepted step; return false to stop (termination "interrupted").
 using TightenCallback = std::function<bool(const TightenProgress&)>;
 
 /// Tightens `link` in place. Throws std::invalid_argument for an invalid or self-intersecting
 /// link or bad options; numerical trouble is reported in the summary, never thrown.
 TightenSummary tighten(geom::Link& link, const TightenOptions& options,
-                       const TightenCallback& callback = {});
+                       const TightenCallback& callback = {}, const TightenStart& start = {});
 
 }  // namespace taut::tighten
