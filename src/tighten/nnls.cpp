@@ -23,7 +23,8 @@ class FreeSolver {
  public:
   // A^T A and A^T b are formed once; each free set takes its principal submatrix.
   FreeSolver(const SpMat& A, const Eigen::VectorXd& b, double mu)
-      : normal_((A.transpose() * A).pruned()), Atb_(A.transpose() * b), mu_(mu) {
+      : normal_(SpMat(A.transpose()) * A), Atb_(A.transpose() * b), mu_(mu) {
+    normal_.prune(0.0);  // exact zeros only
     // Simplicial factorisation: the systems are small and sparse, and it needs no BLAS threads.
     chol_.setMode(Eigen::CholmodSimplicialLLt);
   }
