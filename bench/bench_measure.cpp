@@ -12,6 +12,7 @@
 #include "taut/thickness/critical_pairs.hpp"
 #include "taut/thickness/smooth_bound.hpp"
 #include "taut/thickness/thickness.hpp"
+#include "taut/tighten/tighten.hpp"
 
 namespace {
 
@@ -76,6 +77,22 @@ void BM_StrutSet(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_StrutSet)->ArgsProduct({{1000, 4000}, {0, 1}})->Unit(benchmark::kMillisecond);
+
+// Cost per tightening step: 1500 steps (contacts from step ~150 on) from the parametric trefoil at
+// 150 vertices (the trefoil150 start of the baseline), deterministic, so the figure compares across
+// commits.
+void BM_TightenSteps(benchmark::State& state) {
+  const auto start = catalog::parametric_trefoil(static_cast<int>(state.range(0)));
+  tighten::TightenOptions options;
+  options.max_steps = 1500;
+  for (auto _ : state) {
+    geom::Link link = start;
+    benchmark::DoNotOptimize(tighten::tighten(link, options));
+  }
+  state.counters["time_per_step"] = benchmark::Counter(
+      1500, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_TightenSteps)->Arg(150)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
