@@ -62,13 +62,7 @@ std::string check_rundir(const TightenArgs& a) {
 }
 
 void write_text(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp-taut";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.flush()) throw std::runtime_error(tmp.string() + ": write failed");
-  }
-  fs::rename(tmp, path);
+  io::write_file_atomically(path.string(), text, true);
 }
 
 std::string struts_text(const tighten::TightenSummary& s) {

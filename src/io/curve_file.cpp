@@ -94,10 +94,13 @@ geom::Link read_curve_file(const std::string& path, CurveFormat format) {
 
 void write_curve_file(const std::string& path, const geom::Link& link, CurveFormat format,
                       bool overwrite) {
+  write_file_atomically(path, format_curve(link, format), overwrite);
+}
+
+void write_file_atomically(const std::string& path, const std::string& text, bool overwrite) {
   std::error_code ec;
   if (!overwrite && fs::exists(path, ec))
     throw std::runtime_error(path + ": exists; refusing to overwrite it");
-  const std::string text = format_curve(link, format);
   const std::string tmp = path + ".tmp-taut";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

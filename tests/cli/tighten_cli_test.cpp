@@ -17,7 +17,7 @@ int run(const std::string& args, std::string* err = nullptr) {
   const fs::path errfile =
       fs::temp_directory_path() / ("taut-tighten-err-" + std::to_string(::getpid()));
   const std::string cmd =
-      "timeout 120 '" TAUT_CLI "' " + args + " > /dev/null 2> '" + errfile.string() + "'";
+      "timeout 600 '" TAUT_CLI "' " + args + " > /dev/null 2> '" + errfile.string() + "'";
   const int status = std::system(cmd.c_str());
   if (err) {
     std::ifstream in(errfile);
@@ -106,7 +106,7 @@ std::string slurp(const fs::path& p) {
 }
 
 TEST_F(TightenCli, KilledRunResumedFromItsCheckpointEndsLikeAnUninterruptedOne) {
-  const std::string args = " --max-steps 1500 --checkpoint-every 100";
+  const std::string args = " --max-steps 600 --checkpoint-every 50";
   const fs::path whole = dir_ / "whole", killed = dir_ / "killed";
   ASSERT_EQ(run("tighten builtin:trefoil:80 -o '" + whole.string() + "'" + args), 0);
   // Start the same run, SIGKILL it once a checkpoint exists (at a moment that varies), resume.

@@ -33,6 +33,11 @@ std::string format_curve(const geom::Link& link, CurveFormat format);
 geom::Link read_curve_file(const std::string& path);
 geom::Link read_curve_file(const std::string& path, CurveFormat format);
 
+/// Writes text to a file atomically (temporary file beside it, then rename), so a failed write
+/// leaves no partial file. Refuses to replace an existing file unless overwrite is true. Throws
+/// std::runtime_error.
+void write_file_atomically(const std::string& path, const std::string& text, bool overwrite);
+
 /// Writes atomically (temporary file, then rename). Refuses to replace an existing file unless
 /// overwrite is true. Throws std::runtime_error.
 void write_curve_file(const std::string& path, const geom::Link& link, CurveFormat format,
