@@ -89,21 +89,35 @@ std::string read_text(const fs::path& path) {
   return s.str();
 }
 
+}  // namespace
+}  // namespace taut::cli
+
+// The checkpoint's counters, field by field (nlohmann-json finds these by argument lookup).
+namespace taut::tighten {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TightenStart, steps, certified_steps, rejected_trials,
+                                   failed_solves, step_size, cpu_seconds, wall_seconds,
+                                   ropelength_initial)
+}  // namespace taut::tighten
+
+namespace taut::cli {
+namespace {
+
 // A checkpoint: the curve exactly as it is (17 digits round-trip doubles), the counters and
 // step size, and the log so far, so that a resumed run repeats the uninterrupted one.
 void write_checkpoint(const fs::path& dir, const tighten::TightenProgress& p,
                       const std::string& log) {
   fs::create_directories(dir);
   write_text(dir / "checkpoint.vect", io::write_vect(*p.link));
-  nlohmann::json j;
-  j["steps"] = p.step;
-  j["certified_steps"] = p.certified_steps;
-  j["rejected_trials"] = p.rejected_trials;
-  j["failed_solves"] = p.failed_solves;
-  j["step_size"] = p.step_size;
-  j["cpu_seconds"] = p.cpu_seconds;
-  j["wall_seconds"] = p.wall_seconds;
-  j["ropelength_initial"] = p.ropelength_initial;
+  tighten::TightenStart state;
+  state.steps = p.step;
+  state.certified_steps = p.certified_steps;
+  state.rejected_trials = p.rejected_trials;
+  state.failed_solves = p.failed_solves;
+  state.step_size = p.step_size;
+  state.cpu_seconds = p.cpu_seconds;
+  state.wall_seconds = p.wall_seconds;
+  state.ropelength_initial = p.ropelength_initial;
+  const nlohmann::json j = state;
   write_text(dir / "log.csv", log);
   write_text(dir / "checkpoint.json", j.dump(2) + "\n");
 }
@@ -115,15 +129,7 @@ std::string read_checkpoint(const fs::path& dir, geom::Link& link, tighten::Tigh
   if (!fs::exists(cp)) return dir.string() + ": no checkpoint to resume from (checkpoint.json)";
   try {
     link = io::read_curve_file((dir / "checkpoint.vect").string());
-    const auto j = nlohmann::json::parse(read_text(cp));
-    start.steps = j.at("steps").get<long>();
-    start.certified_steps = j.at("certified_steps").get<long>();
-    start.rejected_trials = j.at("rejected_trials").get<long>();
-    start.failed_solves = j.at("failed_solves").get<long>();
-    start.step_size = j.at("step_size").get<double>();
-    start.cpu_seconds = j.at("cpu_seconds").get<double>();
-    start.wall_seconds = j.at("wall_seconds").get<double>();
-    start.ropelength_initial = j.at("ropelength_initial").get<double>();
+    start = nlohmann::json::parse(read_text(cp)).get<tighten::TightenStart>();
   } catch (const io::ParseError& e) {
     return e.what();
   } catch (const std::exception& e) {
