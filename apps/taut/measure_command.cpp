@@ -24,12 +24,32 @@ struct MeasureArgs {
   std::string format;
   bool json = false;
   bool smooth = false;
+  bool list = false;
   thickness::ThicknessOptions thickness;
   thickness::SmoothBoundOptions smooth_options;
 };
 
 // JSON has no infinity: unbounded values are null.
 nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+// The strut and kink sets and rho_G per vertex, for contact maps and curvature plots.
+void add_lists(const thickness::ThicknessReport& r, nlohmann::json& j) {
+  nlohmann::json struts = nlohmann::json::array();
+  for (const auto& c : r.struts) {
+    struts.push_back({{"components", {c.comp_a, c.comp_b}},
+                      {"edges", {c.edge_a, c.edge_b}},
+                      {"positions", {c.s, c.t}},
+                      {"length", c.distance}});
+  }
+  nlohmann::json kinks = nlohmann::json::array();
+  for (const auto& k : r.kinks) {
+    kinks.push_back(
+        {{"component", k.component}, {"vertex", k.vertex}, {"side", k.side}, {"minrad", k.minrad}});
+  }
+  j["strut_list"] = std::move(struts);
+  j["kink_list"] = std::move(kinks);
+  j["rho_g"] = r.rho_g;
+}
 
 nlohmann::json to_json(const geom::Link& link, const thickness::ThicknessReport& r,
                        const std::optional<thickness::SmoothBoundReport>& s) {
@@ -93,12 +113,16 @@ int run(const MeasureArgs& a) {
   if (!loaded) return kExitBadInput;
   if (!options_valid_or_report("measure", a.thickness, a.smooth_options)) return kExitBadInput;
   const geom::Link& link = *loaded;
-  const auto report = thickness::measure_thickness(link, a.thickness);
+  thickness::ThicknessOptions options = a.thickness;
+  options.rho_g_per_vertex = a.list;
+  const auto report = thickness::measure_thickness(link, options);
   std::optional<thickness::SmoothBoundReport> smooth;
   if (a.smooth && !report.self_intersection)
     smooth = thickness::smooth_ropelength_bound(link, a.smooth_options);
   if (a.json) {
-    std::cout << to_json(link, report, smooth).dump(2) << "\n";
+    nlohmann::json j = to_json(link, report, smooth);
+    if (a.list) add_lists(report, j);
+    std::cout << j.dump(2) << "\n";
   } else {
     print_table(a.input, link, report, smooth);
   }
@@ -127,6 +151,9 @@ std::function<int()> add_measure_command(CLI::App& app) {
   cmd->add_option("--format", args->format, "Input format when the extension does not tell")
       ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "json"}));
   cmd->add_flag("--json", args->json, "Print a JSON object instead of a table");
+  cmd->add_flag("--list", args->list,
+                "With --json: also the strut and kink sets (strut_list, kink_list) and rho_G at "
+                "every vertex (rho_g)");
   cmd->add_flag("--smooth", args->smooth,
                 "Also bound the smooth ropelength from above (MinRad arcs spliced into corners)");
   cmd->add_option("--tau", args->thickness.tau, "Stiffness tau >= 1 of CThi(tau, l)")

@@ -79,6 +79,18 @@ TEST_F(MeasureCli, JsonHasTheContractFields) {
   EXPECT_TRUE(r.err.empty());
 }
 
+TEST_F(MeasureCli, ListGivesTheStrutAndKinkSetsAndRhoG) {
+  const Result r = run("measure builtin:circle:40 --json --list");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["kink_list"].size(), j["kinks"].get<size_t>());
+  EXPECT_EQ(j["strut_list"].size(), j["struts"].get<size_t>());
+  EXPECT_EQ(j["kink_list"].size(), 80u);  // every vertex, both sides
+  ASSERT_EQ(j["rho_g"].size(), 1u);
+  EXPECT_EQ(j["rho_g"][0].size(), 40u);
+  EXPECT_NEAR(j["rho_g"][0][3].get<double>(), j["minrad_min"].get<double>(), 1e-12);
+}
+
 TEST_F(MeasureCli, TableForAnAtlasFile) {
   TAUT_REQUIRE_SHARED(path, "tight_cc0/4_1.tsv");
   const Result r = run("measure '" + path + "'");
