@@ -108,16 +108,7 @@ void write_checkpoint(const fs::path& dir, const tighten::TightenProgress& p,
                       const std::string& log) {
   fs::create_directories(dir);
   write_text(dir / "checkpoint.vect", io::write_vect(*p.link));
-  tighten::TightenStart state;
-  state.steps = p.step;
-  state.certified_steps = p.certified_steps;
-  state.rejected_trials = p.rejected_trials;
-  state.failed_solves = p.failed_solves;
-  state.step_size = p.step_size;
-  state.cpu_seconds = p.cpu_seconds;
-  state.wall_seconds = p.wall_seconds;
-  state.ropelength_initial = p.ropelength_initial;
-  const nlohmann::json j = state;
+  const nlohmann::json j = p.checkpoint();
   write_text(dir / "log.csv", log);
   write_text(dir / "checkpoint.json", j.dump(2) + "\n");
 }

@@ -114,10 +114,8 @@ SmoothCurve smooth_curve(const geom::Link& link) {
 }
 
 struct Box {
-  int i, j;  // pieces, i <= j
-  double u0, u1, w0, w1;
-  double lower;
-  bool operator>(const Box& o) const { return lower > o.lower; }
+  int i, j;               // pieces, i <= j
+  double u0, u1, w0, w1;  // arc-length ranges on the two pieces
 };
 
 class BoxBounds {
@@ -266,10 +264,9 @@ class ChordSearch {
   void offer_box(Box b) {
     ++boxes_;
     if (!bounds_.may_be_critical(b)) return;
-    b.lower = bounds_.lower_bound(b, sampled_);
-    if (b.lower >= cap_) return;
     Entry e;
-    e.lower = b.lower;
+    e.lower = bounds_.lower_bound(b, sampled_);
+    if (e.lower >= cap_) return;
     e.box = b;
     queue_.push(e);
   }
@@ -285,7 +282,7 @@ class ChordSearch {
       for (int i = na.first; i < na.last; ++i)
         for (int j = (a == b ? i + 1 : nb.first); j < nb.last; ++j) {
           const int lo = std::min(i, j), hi = std::max(i, j);
-          offer_box(Box{lo, hi, 0, sc_.pieces[lo].length, 0, sc_.pieces[hi].length, 0});
+          offer_box(Box{lo, hi, 0, sc_.pieces[lo].length, 0, sc_.pieces[hi].length});
         }
     } else if (a == b) {
       child(na.left, na.left);

@@ -68,6 +68,19 @@ std::string TightenOptions::to_string() const {
       nnls.to_string(), isotopy.to_string());
 }
 
+TightenStart TightenProgress::checkpoint() const {
+  TightenStart state;
+  state.steps = step;
+  state.certified_steps = certified_steps;
+  state.rejected_trials = rejected_trials;
+  state.failed_solves = failed_solves;
+  state.step_size = step_size;
+  state.cpu_seconds = cpu_seconds;
+  state.wall_seconds = wall_seconds;
+  state.ropelength_initial = ropelength_initial;
+  return state;
+}
+
 const char* termination_name(Termination t) {
   switch (t) {
     case Termination::converged:

@@ -41,6 +41,16 @@ struct TightenOptions {
 enum class Termination { converged, max_steps, time_limit, stalled, interrupted };
 const char* termination_name(Termination t);
 
+/// Where a resumed run starts: the counters and the step size saved with a checkpoint. The curve
+/// itself is the `link` passed to tighten(). Continuing from a checkpoint repeats exactly what the
+/// uninterrupted run would have done (single-threaded runs are deterministic).
+struct TightenStart {
+  long steps = 0, certified_steps = 0, rejected_trials = 0, failed_solves = 0;
+  double step_size = 0;  ///< 0: options.max_step
+  double cpu_seconds = 0, wall_seconds = 0;
+  double ropelength_initial = 0;  ///< 0: the ropelength of `link`
+};
+
 struct TightenProgress {
   /// The curve after this step (not rescaled): what a checkpoint must save.
   const geom::Link* link = nullptr;
@@ -52,6 +62,9 @@ struct TightenProgress {
   int struts = 0, kinks = 0;
   double step_size = 0;  ///< largest vertex displacement of the step, relative to thickness
   long failed_solves = 0;
+
+  /// What a checkpoint must save, besides *link, to resume the run from here.
+  TightenStart checkpoint() const;
 };
 
 struct TightenSummary {
@@ -65,16 +78,6 @@ struct TightenSummary {
   std::vector<thickness::CriticalPair> final_struts;
   std::vector<thickness::Kink> final_kinks;
   Eigen::VectorXd multipliers;
-};
-
-/// Where a resumed run starts: the counters and the step size saved with a checkpoint. The curve
-/// itself is the `link` passed to tighten(). Continuing from a checkpoint repeats exactly what the
-/// uninterrupted run would have done (single-threaded runs are deterministic).
-struct TightenStart {
-  long steps = 0, certified_steps = 0, rejected_trials = 0, failed_solves = 0;
-  double step_size = 0;  ///< 0: options.max_step
-  double cpu_seconds = 0, wall_seconds = 0;
-  double ropelength_initial = 0;  ///< 0: the ropelength of `link`
 };
 
 /// Called after every accepted step; return false to stop (termination "interrupted").
