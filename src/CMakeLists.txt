@@ -15,6 +15,8 @@ add_library(taut
   catalog/builtin.cpp
   tighten/nnls.cpp
   tighten/rigidity.cpp
+  tighten/correction.cpp
+  tighten/equilateral.cpp
   topology/isotopy.cpp
   tighten/tighten.cpp
 )

@@ -17,6 +17,8 @@ add_executable(taut_tests
   cli/measure_cli_test.cpp
   tighten/nnls_test.cpp
   tighten/rigidity_test.cpp
+  tighten/correction_test.cpp
+  tighten/equilateral_test.cpp
   topology/isotopy_test.cpp
   tighten/tighten_test.cpp
   cli/tighten_cli_test.cpp

@@ -9,12 +9,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "commands.hpp"
 #include "curve_input.hpp"
+#include "eta.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
 #include "taut/tighten/tighten.hpp"
@@ -42,7 +44,8 @@ struct TightenArgs {
 const char* const kOutputs[] = {"final.vect",   "final.struts",    "log.csv",
                                 "summary.json", "checkpoint.vect", "checkpoint.json"};
 const char* const kLogHeader =
-    "step,wall_s,cpu_s,length,thickness,ropelength,residual,struts,kinks,step_size,failed_solves\n";
+    "step,wall_s,cpu_s,length,thickness,ropelength,residual,struts,kinks,step_size,corrections,"
+    "failed_solves\n";
 
 // A run directory must be new or empty, or every file in it one of ours (with --force).
 std::string check_rundir(const TightenArgs& a) {
@@ -92,11 +95,15 @@ std::string read_text(const fs::path& path) {
 }  // namespace
 }  // namespace taut::cli
 
-// The checkpoint's counters, field by field (nlohmann-json finds these by argument lookup).
+// The checkpoint's counters and the method's memory, field by field (nlohmann-json finds these by
+// argument lookup; doubles are written so that they read back exactly).
 namespace taut::tighten {
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TightenStart, steps, certified_steps, rejected_trials,
-                                   failed_solves, step_size, cpu_seconds, wall_seconds,
-                                   ropelength_initial)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(TightenStart, steps, certified_steps,
+                                                rejected_trials, failed_solves,
+                                                failed_corrections, step_size, cpu_seconds,
+                                                wall_seconds, ropelength_initial,
+                                                previous_positions, previous_direction,
+                                                recent_merits, loaded_constraints)
 }  // namespace taut::tighten
 
 namespace taut::cli {
@@ -143,6 +150,7 @@ nlohmann::json summary_json(const TightenArgs& a, const tighten::TightenSummary&
   j["certified_steps"] = s.certified_steps;
   j["rejected_trials"] = s.rejected_trials;
   j["failed_solves"] = s.failed_solves;
+  j["failed_corrections"] = s.failed_corrections;
   j["cpu_seconds"] = s.cpu_seconds;
   j["wall_seconds"] = s.wall_seconds;
   j["vertices"] = s.vertices;
@@ -170,14 +178,19 @@ int run(const TightenArgs& a) {
     }
   }
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  StopRuleEta eta(a.options.stop_residual, a.options.max_steps, a.options.time_limit);
   auto progress = [&](const tighten::TightenProgress& p) {
-    log += fmt::format("{},{:.6f},{:.6f},{:.12g},{:.12g},{:.12g},{:.6g},{},{},{:.6g},{}\n", p.step,
-                       p.wall_seconds, p.cpu_seconds, p.length, p.thickness, p.ropelength,
-                       p.residual, p.struts, p.kinks, p.step_size, p.failed_solves);
-    if (terminal && p.step % 100 == 0)
-      std::cerr << fmt::format("\rstep {:>8}  Rop {:.6f}  residual {:.2e}  {:.0f} steps/s   ",
-                               p.step, p.ropelength, p.residual,
-                               p.step / std::max(p.wall_seconds, 1e-9));
+    log += fmt::format("{},{:.6f},{:.6f},{:.12g},{:.12g},{:.12g},{:.6g},{},{},{:.6g},{},{}\n",
+                       p.step, p.wall_seconds, p.cpu_seconds, p.length, p.thickness, p.ropelength,
+                       p.residual, p.struts, p.kinks, p.step_size, p.corrections,
+                       p.failed_solves);
+    if (terminal && p.step % 100 == 0) {
+      const double left = eta.update(p.step, p.wall_seconds, p.cpu_seconds, p.residual);
+      std::cerr << fmt::format(
+          "\rstep {:>8}  Rop {:.6f}  residual {:.2e}  {:.0f} steps/s  ETA {}   ", p.step,
+          p.ropelength, p.residual, p.step / std::max(p.wall_seconds, 1e-9),
+          StopRuleEta::format(left));
+    }
     if (a.checkpoint_every > 0 && p.step % a.checkpoint_every == 0)
       write_checkpoint(a.rundir, p, log);
     return !g_stop.load();
@@ -227,6 +240,28 @@ std::function<int()> add_tighten_command(CLI::App& app) {
   cmd->add_option("--time-limit", args->options.time_limit,
                   "Stop after this many CPU seconds (0: none)")
       ->capture_default_str();
+  cmd->add_option("--active-tolerance", args->options.active_tolerance,
+                  "Struts and kinks within this relative distance of the thickness are active")
+      ->capture_default_str();
+  cmd->add_option("--max-step", args->options.max_step,
+                  "Largest vertex move of a step, relative to the thickness")
+      ->capture_default_str();
+  cmd->add_option("--equilateral", args->options.equilateral,
+                  "Weight of the equilateral penalty added to length (0: off)")
+      ->capture_default_str();
+  cmd->add_option("--correction", args->options.correction,
+                  "Undo the drift below the thickness by a Newton step on the contacts, or by "
+                  "rescaling the curve")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, tighten::Correction>{{"newton", tighten::Correction::newton},
+                                                     {"rescale", tighten::Correction::rescale}}))
+      ->default_str("newton");
+  cmd->add_option("--nonmonotone", args->options.nonmonotone_memory,
+                  "Accept a step whose ropelength is below the largest of the last M (1: every "
+                  "step lowers it)")
+      ->capture_default_str();
+  cmd->add_flag("!--no-spectral", args->options.spectral_steps,
+                "First trial of each line search twice the last step, not the spectral step");
   cmd->add_flag("--force", args->force, "Replace the files of a previous run in the run directory");
   cmd->add_flag("--resume", args->resume, "Continue the run in RUNDIR from its last checkpoint");
   cmd->add_option("--checkpoint-every", args->checkpoint_every,

@@ -41,7 +41,29 @@ geom::Link circle(int vertices) {
   return link;
 }
 
-std::vector<std::string> builtin_names() { return {"trefoil", "figure-eight", "circle"}; }
+geom::Link hopf_link(int vertices, double looseness) {
+  if (vertices < 3) throw std::invalid_argument("a closed curve needs at least 3 vertices");
+  if (!(looseness >= 0)) throw std::invalid_argument("hopf_link: looseness must be >= 0");
+  const double r = 1 + looseness;
+  geom::Link link;
+  for (int k = 0; k < 2; ++k) {
+    geom::Component c;
+    c.closed = true;
+    c.vertices.resize(vertices, 3);
+    for (int i = 0; i < vertices; ++i) {
+      const double t = 2 * std::numbers::pi * i / vertices;
+      const geom::Vec3 p = k == 0 ? geom::Vec3(r * std::cos(t), r * std::sin(t), 0)
+                                  : geom::Vec3(1 + r * std::cos(t), 0, r * std::sin(t));
+      c.vertices.row(i) = p.transpose();
+    }
+    link.components.push_back(std::move(c));
+  }
+  return link;
+}
+
+std::vector<std::string> builtin_names() {
+  return {"trefoil", "figure-eight", "circle", "hopf", "hopf-loose"};
+}
 
 geom::Link builtin_curve(const std::string& spec) {
   const size_t colon = spec.find(':');
@@ -61,8 +83,11 @@ geom::Link builtin_curve(const std::string& spec) {
   if (name == "trefoil") return parametric_trefoil(n ? n : 300);
   if (name == "figure-eight") return parametric_figure_eight(n ? n : 360);
   if (name == "circle") return circle(n ? n : 100);
-  throw std::invalid_argument("builtin:" + spec +
-                              ": unknown curve (expected trefoil, figure-eight or circle)");
+  if (name == "hopf") return hopf_link(n ? n : 100, 0.0);
+  if (name == "hopf-loose") return hopf_link(n ? n : 100, 0.1);
+  throw std::invalid_argument(
+      "builtin:" + spec +
+      ": unknown curve (expected trefoil, figure-eight, circle, hopf or hopf-loose)");
 }
 
 }  // namespace taut::catalog

@@ -57,11 +57,14 @@ void ThicknessOptions::validate() const {
     throw std::invalid_argument("ThicknessOptions.ell must be a finite number >= 0");
   if (!(tolerance >= 0.0) || !(tolerance < 1.0))
     throw std::invalid_argument("ThicknessOptions.tolerance must be in [0, 1)");
+  if (!(contact_radius >= 0.0) || !std::isfinite(contact_radius))
+    throw std::invalid_argument("ThicknessOptions.contact_radius must be a finite number >= 0");
 }
 
 std::string ThicknessOptions::to_string() const {
-  return fmt::format("tau={} ell={} tolerance={} contact_sets={} rho_g={} rho_g_per_vertex={}", tau,
-                     ell, tolerance, contact_sets, rho_g, rho_g_per_vertex);
+  return fmt::format("tau={} ell={} tolerance={} contact_radius={} contact_sets={} rho_g={} "
+                     "rho_g_per_vertex={}",
+                     tau, ell, tolerance, contact_radius, contact_sets, rho_g, rho_g_per_vertex);
 }
 
 int vb_gap(double tau, double ell, double radius) {
@@ -142,7 +145,9 @@ void add_contact_sets(const geom::Link& link, const geom::EdgeTree& tree, const 
 
   // Struts and kinks are taken against the thickness that sets the (stiff) ropelength,
   // min(Thi_p, min MinRad / tau); it equals CThi whenever Cor. 2.8 holds.
-  const double limit = std::min(r.thickness, r.minrad_min / options.tau) * (1 + options.tolerance);
+  const double t = options.contact_radius > 0 ? options.contact_radius
+                                              : std::min(r.thickness, r.minrad_min / options.tau);
+  const double limit = t * (1 + options.tolerance);
   if (std::isfinite(limit) && limit > 0) {
     r.struts = critical_pairs_within(link, tree, arcs, 2 * limit, r.vb_gap);
     r.kinks = find_kinks(minrads, options.tau, limit);

@@ -19,7 +19,7 @@ using SpMat = Eigen::SparseMatrix<double>;
 // the optimality condition of min |A_F z - b|^2 + mu |z - center_F|^2. For mu > 0 the matrix is
 // positive definite whatever the rank of A_F. The factorisation is kept while F stays the same
 // (successive proximal steps usually keep it).
-class FreeSolver {
+class FreeSolver : public NormalFactor {
  public:
   // A^T A and A^T b are formed once; each free set takes its principal submatrix.
   FreeSolver(const SpMat& A, const Eigen::VectorXd& b, double mu)
@@ -32,6 +32,8 @@ class FreeSolver {
   // False when CHOLMOD fails or the result is not finite.
   bool solve(const std::vector<int>& F, const Eigen::VectorXd& center, Eigen::VectorXd& z) {
     if (F.empty()) {
+      factored_.clear();
+      ready_ = true;
       z.resize(0);
       return true;
     }
@@ -47,6 +49,17 @@ class FreeSolver {
     z = chol_.solve(rhs);
     return chol_.info() == Eigen::Success && z.allFinite();
   }
+
+  bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& z) const override {
+    if (!ready_ || rhs.size() != static_cast<long>(factored_.size())) return false;
+    if (factored_.empty()) {
+      z.resize(0);
+      return true;
+    }
+    z = chol_.solve(rhs);
+    return chol_.info() == Eigen::Success && z.allFinite();
+  }
+  const std::vector<int>& free() const override { return factored_; }
 
  private:
   // (A^T A)[F, F] + mu I.
@@ -156,12 +169,16 @@ std::string NnlsOptions::to_string() const {
 }
 
 namespace {
-NnlsResult solve_scaled(const SpMat& A, const Eigen::VectorXd& b, const NnlsOptions& options);
+NnlsResult solve_scaled(const SpMat& A, const Eigen::VectorXd& b, const NnlsOptions& options,
+                        const std::vector<char>& initial_free);
 }  // namespace
 
-NnlsResult solve_nnls(const SpMat& A, const Eigen::VectorXd& b, const NnlsOptions& options) {
+NnlsResult solve_nnls(const SpMat& A, const Eigen::VectorXd& b, const NnlsOptions& options,
+                      const std::vector<char>& initial_free) {
   options.validate();
   if (b.size() != A.rows()) throw std::invalid_argument("solve_nnls: b must have A.rows() entries");
+  if (!initial_free.empty() && static_cast<long>(initial_free.size()) != A.cols())
+    throw std::invalid_argument("solve_nnls: initial_free must have A.cols() entries");
   // NNLS is invariant under positive column scaling; unit columns make one mu fit all of them
   // (kink columns are ~1/l^2 longer than strut columns, Cor. 3.5).
   Eigen::VectorXd scale = Eigen::VectorXd::Ones(A.cols());
@@ -170,14 +187,16 @@ NnlsResult solve_nnls(const SpMat& A, const Eigen::VectorXd& b, const NnlsOption
     if (norm > 0) scale[c] = 1 / norm;
   }
   const SpMat unit = A * scale.asDiagonal();
-  NnlsResult r = solve_scaled(unit, b, options);
+  NnlsResult r = solve_scaled(unit, b, options, initial_free);
   r.x = r.x.cwiseProduct(scale);
+  r.column_scale = std::move(scale);
   r.residual_norm = (A * r.x - b).norm();
   return r;
 }
 
 namespace {
-NnlsResult solve_scaled(const SpMat& A, const Eigen::VectorXd& b, const NnlsOptions& options) {
+NnlsResult solve_scaled(const SpMat& A, const Eigen::VectorXd& b, const NnlsOptions& options,
+                        const std::vector<char>& initial_free) {
   const int n = static_cast<int>(A.cols());
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
   if (n == 0) return finish(A, b, x, 0, NnlsMethod::block_pivoting, "");
@@ -188,20 +207,24 @@ NnlsResult solve_scaled(const SpMat& A, const Eigen::VectorXd& b, const NnlsOpti
   const double mu = options.regularization;  // columns have unit length here
   // Start with every column free: at a nearly critical configuration most struts and kinks
   // carry load, so this is close to the final partition.
-  std::vector<char> in_free(n, options.start_all_free ? 1 : 0);
+  std::vector<char> in_free =
+      initial_free.empty() ? std::vector<char>(n, options.start_all_free ? 1 : 0) : initial_free;
   Eigen::VectorXd center = x;
   int iterations = 0;
   std::string reason;
-  FreeSolver solver(A, b, mu);
+  auto solver = std::make_shared<FreeSolver>(A, b, mu);
   for (int outer = 0; outer < options.max_proximal_steps; ++outer) {
-    if (!block_pivoting(A, b, mu, solver, center, tol, options.max_iterations, in_free, x,
+    if (!block_pivoting(A, b, mu, *solver, center, tol, options.max_iterations, in_free, x,
                         iterations, reason))
       break;
     // A x (the resolved part of b) is what is unique; stop when it no longer moves.
     const double change = (A * (x - center)).norm();
     center = x;
-    if (mu == 0 || change <= 1e-13 * (1 + b.norm()) || outer + 1 == options.max_proximal_steps)
-      return finish(A, b, x, iterations, NnlsMethod::block_pivoting, "");
+    if (mu == 0 || change <= 1e-13 * (1 + b.norm()) || outer + 1 == options.max_proximal_steps) {
+      NnlsResult r = finish(A, b, x, iterations, NnlsMethod::block_pivoting, "");
+      r.factor = std::move(solver);
+      return r;
+    }
   }
   if (reason.empty()) return finish(A, b, x, iterations, NnlsMethod::block_pivoting, "");
   if (static_cast<long>(A.rows()) * n > options.max_dense_entries) {

@@ -77,9 +77,10 @@ Eigen::SparseMatrix<double> rigidity_matrix(const geom::Link& link,
 
 ConstrainedGradient constrained_gradient(const Eigen::SparseMatrix<double>& A,
                                          const Eigen::VectorXd& grad_f,
-                                         const NnlsOptions& options) {
+                                         const NnlsOptions& options,
+                                         const std::vector<char>& initial_free) {
   ConstrainedGradient out;
-  out.nnls = solve_nnls(A, -grad_f, options);
+  out.nnls = solve_nnls(A, -grad_f, options, initial_free);
   out.multipliers = out.nnls.x;
   out.direction = -grad_f - A * out.multipliers;
   const double g = grad_f.norm();

@@ -2,12 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <stdexcept>
 
 #include "taut/thickness/thickness.hpp"
+#include "taut/tighten/correction.hpp"
+#include "taut/tighten/equilateral.hpp"
 #include "taut/tighten/rigidity.hpp"
 
 namespace taut::tighten {
@@ -15,18 +19,40 @@ namespace {
 
 double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-thickness::ThicknessOptions measure_options(const TightenOptions& o) {
+// The contact sets the engine works with: struts and kinks near thickness 1 (the curve is kept at
+// unit thickness). newton_correction measures with the same options, so its report can be reused.
+thickness::ThicknessOptions contact_options(const TightenOptions& o) {
   thickness::ThicknessOptions t;
   t.tau = o.tau;
   t.tolerance = o.active_tolerance;
+  t.contact_radius = 1.0;
   t.rho_g = false;
   return t;
 }
 
-// Ropelength of a trial polygon with the stiffness included: L / min(Thi_p, MinRad / tau).
+// The thickness that sets the stiff ropelength: min(Thi_p, MinRad / tau).
+double stiff_thickness(const thickness::ThicknessReport& r, double tau) {
+  return r.self_intersection ? 0.0 : std::min(r.thickness, r.minrad_min / tau);
+}
+
 double stiff_ropelength(const thickness::ThicknessReport& r, double tau) {
-  const double t = std::min(r.thickness, r.minrad_min / tau);
+  const double t = stiff_thickness(r, tau);
   return t > 0 ? r.length / t : std::numeric_limits<double>::infinity();
+}
+
+// What the line search lowers: (Len + Eq) / thickness, the ropelength when Eq is off.
+double merit(const geom::Link& link, const thickness::ThicknessReport& r,
+             const TightenOptions& o) {
+  const double t = stiff_thickness(r, o.tau);
+  if (!(t > 0)) return std::numeric_limits<double>::infinity();
+  const double eq = o.equilateral > 0 ? equilateral_energy(link, o.equilateral) : 0.0;
+  return (r.length + eq) / t;
+}
+
+Eigen::VectorXd objective_gradient(const geom::Link& link, const TightenOptions& o) {
+  Eigen::VectorXd g = length_gradient(link);
+  if (o.equilateral > 0) g += equilateral_gradient(link, o.equilateral);
+  return g;
 }
 
 void scale(geom::Link& link, double factor) {
@@ -43,6 +69,89 @@ double largest_vertex_move(const Eigen::VectorXd& d) {
   return d.size() == 0 ? 0.0 : d.reshaped(3, d.size() / 3).colwise().norm().maxCoeff();
 }
 
+// A constraint by what it is attached to, so that one step's loaded set can warm-start the next.
+using ConstraintKey = std::array<int, 5>;
+
+std::vector<ConstraintKey> constraint_keys(const thickness::ThicknessReport& r) {
+  std::vector<ConstraintKey> keys;
+  keys.reserve(r.struts.size() + r.kinks.size());
+  for (const auto& s : r.struts) keys.push_back({0, s.comp_a, s.edge_a, s.comp_b, s.edge_b});
+  for (const auto& k : r.kinks) keys.push_back({1, k.component, k.vertex, k.side, 0});
+  return keys;
+}
+
+// Free set to start the NNLS from: the constraints that were loaded last step, and new ones.
+std::vector<char> warm_start(const std::vector<ConstraintKey>& keys,
+                             const std::vector<ConstraintKey>& loaded,
+                             const std::vector<ConstraintKey>& previous_keys) {
+  if (previous_keys.empty()) return {};
+  std::vector<char> free(keys.size());
+  for (size_t i = 0; i < keys.size(); ++i) {
+    const bool was_loaded = std::binary_search(loaded.begin(), loaded.end(), keys[i]);
+    const bool is_new = !std::binary_search(previous_keys.begin(), previous_keys.end(), keys[i]);
+    free[i] = was_loaded || is_new;
+  }
+  return free;
+}
+
+std::vector<ConstraintKey> loaded_keys(const std::vector<ConstraintKey>& keys,
+                                       const Eigen::VectorXd& multipliers) {
+  std::vector<ConstraintKey> out;
+  for (size_t i = 0; i < keys.size(); ++i)
+    if (multipliers[static_cast<long>(i)] > 0) out.push_back(keys[i]);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Barzilai-Borwein step s.s / s.y along the constrained gradient, as a largest vertex move.
+double spectral_step(const Eigen::VectorXd& x, const Eigen::VectorXd& d, const TightenStart& m,
+                     double move, double fallback) {
+  if (m.previous_positions.size() != static_cast<size_t>(x.size())) return fallback;
+  const Eigen::Map<const Eigen::VectorXd> px(m.previous_positions.data(), x.size());
+  const Eigen::Map<const Eigen::VectorXd> pd(m.previous_direction.data(), x.size());
+  const Eigen::VectorXd sv = x - px;
+  const double sy = sv.dot(pd - d);  // y = grad_{k+1} - grad_k with grad = -direction
+  return sy > 0 ? sv.squaredNorm() / sy * move : fallback;
+}
+
+struct Trial {
+  geom::Link link;
+  thickness::ThicknessReport report;
+  int corrections = 0;  ///< Newton iterations (chord and full) spent on it
+};
+
+// The polygon a step of largest vertex move h reaches, with its drift corrected: chord Newton steps
+// on the loaded constraints, then full Newton steps if new contacts appeared (or rescaling only).
+Trial make_trial(const geom::Link& link, const Eigen::VectorXd& direction, double alpha,
+                 const StepSystem& system, const TightenOptions& options, TightenSummary& s) {
+  Trial t{moved(link, direction, alpha), {}};
+  const auto copts = contact_options(options);
+  if (options.correction == Correction::rescale) {
+    t.report = thickness::measure_thickness(t.link, copts);
+    return t;
+  }
+  t.corrections = chord_correction(t.link, system, options.tau, 1.0);
+  t.report = thickness::measure_thickness(t.link, copts);
+  if (t.report.self_intersection) return t;
+  const double shortfall = 1 - stiff_thickness(t.report, options.tau);
+  // A trial that fell this far below the thickness is too long a step: no correction can save it.
+  constexpr double kHopeless = 1e-3;
+  if (shortfall > options.correction_tolerance && shortfall < kHopeless) {
+    CorrectionOptions co;
+    co.contact_tolerance = options.active_tolerance;
+    co.tolerance = options.correction_tolerance;
+    auto c = newton_correction(t.link, options.tau, co, &t.report);
+    if (!c.ok) ++s.failed_corrections;
+    t.corrections += c.iterations;
+    t.report = std::move(c.report);
+  }
+  return t;
+}
+
+// Unit thickness is kept by the correction; rescaling is needed after a rescale-mode step, when
+// the correction fell short, or when the curve became thicker than 1 (no contacts near 1).
+constexpr double kRescaleThreshold = 1e-9;
+
 }  // namespace
 
 void TightenOptions::validate() const {
@@ -56,24 +165,36 @@ void TightenOptions::validate() const {
     throw std::invalid_argument("TightenOptions.active_tolerance must be in [0, 0.1)");
   if (!(min_step > 0) || !(max_step >= min_step))
     throw std::invalid_argument("TightenOptions.min_step/max_step must satisfy 0 < min <= max");
+  if (!(correction_tolerance > 0) || !(correction_tolerance < 1e-3))
+    throw std::invalid_argument("TightenOptions.correction_tolerance must be in (0, 1e-3)");
+  if (!(equilateral >= 0) || !std::isfinite(equilateral))
+    throw std::invalid_argument("TightenOptions.equilateral must be a finite number >= 0");
+  if (nonmonotone_memory < 1)
+    throw std::invalid_argument("TightenOptions.nonmonotone_memory must be >= 1");
   nnls.validate();
   isotopy.validate();
 }
 
+const char* correction_name(Correction c) { return c == Correction::newton ? "newton" : "rescale"; }
+
 std::string TightenOptions::to_string() const {
   return fmt::format(
       "tau={} stop_residual={} max_steps={} time_limit={} active_tolerance={} max_step={} "
-      "min_step={} nnls=({}) isotopy=({})",
-      tau, stop_residual, max_steps, time_limit, active_tolerance, max_step, min_step,
+      "min_step={} equilateral={} correction={} correction_tolerance={} spectral_steps={} "
+      "nonmonotone_memory={} nnls=({}) isotopy=({})",
+      tau, stop_residual, max_steps, time_limit, active_tolerance, max_step, min_step, equilateral,
+      correction_name(correction), correction_tolerance, spectral_steps, nonmonotone_memory,
       nnls.to_string(), isotopy.to_string());
 }
 
 TightenStart TightenProgress::checkpoint() const {
+  if (memory) return *memory;
   TightenStart state;
   state.steps = step;
   state.certified_steps = certified_steps;
   state.rejected_trials = rejected_trials;
   state.failed_solves = failed_solves;
+  state.failed_corrections = failed_corrections;
   state.step_size = step_size;
   state.cpu_seconds = cpu_seconds;
   state.wall_seconds = wall_seconds;
@@ -101,15 +222,15 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
                        const TightenCallback& callback, const TightenStart& start) {
   options.validate();
   geom::validate_link(link);
-  const auto topts = measure_options(options);
-  auto trial_opts = topts;  // a trial step needs the ropelength only
-  trial_opts.contact_sets = false;
-  auto report = thickness::measure_thickness(link, topts);
+  const auto copts = contact_options(options);
+  auto report = thickness::measure_thickness(link, copts);
   if (report.self_intersection || !(report.thickness > 0))
     throw std::invalid_argument("the curve intersects itself (thickness 0): nothing to tighten");
 
-  const double cpu0 = cpu_now();
-  const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = cpu_now() - start.cpu_seconds;
+  const auto wall0 = std::chrono::steady_clock::now() -
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(start.wall_seconds));
   TightenSummary s;
   s.vertices = link.vertex_count();
   s.ropelength_initial = start.ropelength_initial > 0 ? start.ropelength_initial
@@ -118,17 +239,27 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
   s.certified_steps = start.certified_steps;
   s.rejected_trials = start.rejected_trials;
   s.failed_solves = start.failed_solves;
+  s.failed_corrections = start.failed_corrections;
+  TightenStart memory = start;
+  std::vector<ConstraintKey> previous_keys;  // all constraints of the last step, sorted
   // Step size: largest vertex move relative to thickness.
   double h = start.step_size > 0 ? start.step_size : options.max_step;
   TightenProgress p;
   while (true) {
-    // Thickness back to 1 by rescaling (ropelength is unchanged), then the active constraints.
-    const double t = std::min(report.thickness, report.minrad_min / options.tau);
-    scale(link, 1 / t);
-    report = thickness::measure_thickness(link, topts);
+    const double t = stiff_thickness(report, options.tau);
+    if (options.correction == Correction::rescale || std::abs(t - 1) > kRescaleThreshold) {
+      scale(link, 1 / t);  // ropelength is scale-free
+      report = thickness::measure_thickness(link, copts);
+    }
+    const auto keys = constraint_keys(report);
     const auto A = rigidity_matrix(link, report.struts, report.kinks);
-    const auto cg = constrained_gradient(A, length_gradient(link), options.nnls);
+    const auto cg = constrained_gradient(
+        A, objective_gradient(link, options), options.nnls,
+        warm_start(keys, memory.loaded_constraints, previous_keys));
     if (cg.nnls.method == NnlsMethod::active_set) ++s.failed_solves;
+    memory.loaded_constraints = loaded_keys(keys, cg.multipliers);
+    previous_keys = keys;
+    std::sort(previous_keys.begin(), previous_keys.end());
     const bool contacts = A.cols() > 0;
     s.residual = contacts ? cg.residual : 1.0;
     s.struts = static_cast<int>(report.struts.size());
@@ -153,26 +284,37 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
       s.termination = Termination::time_limit;
       break;
     }
-    // Backtracking on ropelength, from twice the last accepted step.
     const double move = largest_vertex_move(cg.direction);
     if (!(move > 0)) {
       s.termination = Termination::stalled;
       break;
     }
+    // Line search: from the spectral step (or twice the last one), halving until accepted.
+    const Eigen::VectorXd x = flatten(link);
+    const double first = options.spectral_steps
+                             ? spectral_step(x, cg.direction, memory, move, options.max_step)
+                             : 2 * h;
+    memory.previous_positions.assign(x.data(), x.data() + x.size());
+    memory.previous_direction.assign(cg.direction.data(), cg.direction.data() + x.size());
+    memory.recent_merits.push_back(merit(link, report, options));
+    while (static_cast<int>(memory.recent_merits.size()) > options.nonmonotone_memory)
+      memory.recent_merits.erase(memory.recent_merits.begin());
+    const double reference =
+        *std::max_element(memory.recent_merits.begin(), memory.recent_merits.end());
+    const StepSystem system{&A, &report.struts, &report.kinks, &cg.nnls};
     bool accepted = false;
-    for (h = std::min(2 * h, options.max_step); h >= options.min_step; h /= 2) {
-      const geom::Link trial = moved(link, cg.direction, h / move);
-      const auto tr = thickness::measure_thickness(trial, trial_opts);
-      if (tr.self_intersection || !(stiff_ropelength(tr, options.tau) < s.ropelength)) {
+    int corrections = 0;
+    for (h = std::min(first, options.max_step); h >= options.min_step; h /= 2) {
+      Trial trial = make_trial(link, cg.direction, h / move, system, options, s);
+      if (trial.report.self_intersection ||
+          !(merit(trial.link, trial.report, options) < reference) ||
+          !topology::certify_isotopy(link, trial.link, options.isotopy).certified) {
         ++s.rejected_trials;
         continue;
       }
-      if (!topology::certify_isotopy(link, trial, options.isotopy).certified) {
-        ++s.rejected_trials;
-        continue;
-      }
-      link = trial;
-      report = tr;
+      link = std::move(trial.link);
+      report = std::move(trial.report);
+      corrections = trial.corrections;
       accepted = true;
       break;
     }
@@ -183,7 +325,17 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     ++s.steps;
     ++s.certified_steps;
     if (callback) {
+      memory.steps = s.steps;
+      memory.certified_steps = s.certified_steps;
+      memory.rejected_trials = s.rejected_trials;
+      memory.failed_solves = s.failed_solves;
+      memory.failed_corrections = s.failed_corrections;
+      memory.step_size = h;
+      memory.cpu_seconds = s.cpu_seconds;
+      memory.wall_seconds = s.wall_seconds;
+      memory.ropelength_initial = s.ropelength_initial;
       p.link = &link;
+      p.memory = &memory;
       p.certified_steps = s.certified_steps;
       p.rejected_trials = s.rejected_trials;
       p.ropelength_initial = s.ropelength_initial;
@@ -197,15 +349,16 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
       p.struts = s.struts;
       p.kinks = s.kinks;
       p.step_size = h;
+      p.corrections = corrections;
       p.failed_solves = s.failed_solves;
+      p.failed_corrections = s.failed_corrections;
       if (!callback(p)) {
         s.termination = Termination::interrupted;
         break;
       }
     }
   }
-  // The curve is left at unit thickness, where the final struts and kinks were found (the
-  // loop rescales before it measures, and the last iteration accepted no step).
+  // The curve is left at (nearly) unit thickness, where the final struts and kinks were found.
   return s;
 }
 

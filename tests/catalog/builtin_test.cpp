@@ -14,6 +14,19 @@ TEST(Builtin, NamesAndCounts) {
   EXPECT_THROW(builtin_curve("square"), std::invalid_argument);
 }
 
+TEST(Builtin, HopfLinkIsTwoCirclesThroughEachOthersCentres) {
+  const auto tight = builtin_curve("hopf:64");
+  ASSERT_EQ(tight.component_count(), 2);
+  EXPECT_EQ(tight.components[1].vertex_count(), 64);
+  // Component 1 passes through the centre of component 0 and vice versa.
+  EXPECT_NEAR(tight.components[1].vertices.rowwise().norm().minCoeff(), 0.0, 1e-12);
+  EXPECT_NEAR(tight.components[0].vertices(0, 0), 1.0, 1e-15);
+  const auto loose = builtin_curve("hopf-loose");
+  EXPECT_EQ(loose.vertex_count(), 200);
+  EXPECT_NEAR(loose.components[0].vertices.row(0).norm(), 1.1, 1e-15);
+  EXPECT_THROW(hopf_link(10, -1), std::invalid_argument);
+}
+
 TEST(Builtin, TrefoilMatchesTheStartFileFormula) {
   const auto t = parametric_trefoil(150);
   EXPECT_NEAR(t.components[0].vertices(0, 1), -1.0, 1e-15);

@@ -62,6 +62,33 @@ TEST(Nnls, MatchesDenseReferenceOnRandomSparseProblems) {
   EXPECT_GT(pivoting, 150);  // the fast path is the usual one
 }
 
+TEST(Nnls, WarmStartFromTheFinalFreeSetGivesTheSameSolutionInFewerPivots) {
+  std::mt19937 rng(7);
+  int compared = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int rows = 60, cols = 30 + trial;
+    const SpMat A = random_sparse(rng, rows, cols, 6);
+    const Eigen::VectorXd b = random_vector(rng, rows);
+    const auto cold = solve_nnls(A, b);
+    ASSERT_TRUE(cold.factor);
+    std::vector<char> free(cols, 0);
+    for (const int j : cold.factor->free()) free[j] = 1;
+    const auto warm = solve_nnls(A, b, NnlsOptions{}, free);
+    EXPECT_LT((A * warm.x - A * cold.x).norm(), 1e-9 * (1 + b.norm())) << trial;
+    EXPECT_EQ(warm.iterations, 1) << trial;  // the right free set is confirmed by one solve
+    EXPECT_LE(warm.iterations, cold.iterations);
+    // The factor it returns solves the normal equations of its free set.
+    const auto& F = warm.factor->free();
+    Eigen::VectorXd rhs = Eigen::VectorXd::Ones(static_cast<long>(F.size())), z;
+    EXPECT_TRUE(warm.factor->solve(rhs, z));
+    EXPECT_EQ(z.size(), rhs.size());
+    ++compared;
+  }
+  EXPECT_EQ(compared, 40);
+  EXPECT_THROW(solve_nnls(SpMat(3, 2), Eigen::VectorXd::Ones(3), NnlsOptions{}, {1}),
+               std::invalid_argument);
+}
+
 // Problems with dependent columns, like repeated struts: b inside the cone, so that dependent
 // columns are active at the optimum.
 struct RankDeficient {

@@ -43,6 +43,63 @@ TEST(Tighten, SingleThreadedRunsAreDeterministic) {
   EXPECT_EQ(a.components[0].vertices, b.components[0].vertices);
 }
 
+TEST(Tighten, RescalingAndNewtonCorrectionBothTightenAndNewtonGetsFurther) {
+  TightenOptions o;
+  o.max_steps = 300;
+  geom::Link a = catalog::parametric_trefoil(90), b = a;
+  const auto newton = tighten(a, o);
+  o.correction = Correction::rescale;
+  o.spectral_steps = false;
+  const auto rescale = tighten(b, o);
+  EXPECT_EQ(newton.steps, 300);
+  EXPECT_EQ(rescale.steps, 300);
+  EXPECT_LT(rescale.ropelength, 34.0);
+  EXPECT_LT(newton.ropelength, rescale.ropelength);
+  EXPECT_EQ(newton.failed_corrections, 0);
+}
+
+TEST(Tighten, ResumingFromACheckpointRepeatsTheUninterruptedRun) {
+  TightenOptions o;
+  o.max_steps = 120;
+  geom::Link whole = catalog::parametric_trefoil(70);
+  geom::Link half = whole;
+  const auto full = tighten(whole, o);
+  // Stop at step 50, keep what a checkpoint keeps, and continue from it.
+  TightenStart saved;
+  geom::Link at_checkpoint;
+  tighten(half, o, [&](const TightenProgress& p) {
+    if (p.step < 50) return true;
+    saved = p.checkpoint();
+    at_checkpoint = *p.link;
+    return false;
+  });
+  EXPECT_EQ(saved.steps, 50);
+  EXPECT_FALSE(saved.previous_positions.empty());
+  EXPECT_FALSE(saved.loaded_constraints.empty());
+  const auto resumed = tighten(at_checkpoint, o, {}, saved);
+  EXPECT_EQ(resumed.steps, full.steps);
+  EXPECT_EQ(resumed.ropelength, full.ropelength);
+  EXPECT_EQ(at_checkpoint.components[0].vertices, whole.components[0].vertices);
+}
+
+TEST(Tighten, EquilateralTermEvensOutTheEdges) {
+  // The parametric trefoil sampled uniformly in t has edges that differ by a factor ~1.5.
+  auto edge_ratio = [](const geom::Link& l) {
+    const auto r = thickness::measure_thickness(l);
+    return r.longest_edge / r.shortest_edge;
+  };
+  geom::Link plain = catalog::parametric_trefoil(80), even = plain;
+  ASSERT_GT(edge_ratio(plain), 1.4);
+  TightenOptions o;
+  o.max_steps = 400;
+  tighten(plain, o);
+  o.equilateral = 1.0;
+  const auto s = tighten(even, o);
+  EXPECT_LT(edge_ratio(even), 1.15);
+  EXPECT_LT(edge_ratio(even), edge_ratio(plain));
+  EXPECT_LT(s.ropelength, 36.0);
+}
+
 TEST(Tighten, CallbackCanInterrupt) {
   geom::Link link = catalog::parametric_trefoil(80);
   const auto s =

@@ -15,9 +15,14 @@ geom::Link parametric_figure_eight(int vertices);
 /// A regular polygon of unit circumradius.
 geom::Link circle(int vertices);
 
+/// The Hopf link of two regular N-gons inscribed in unit circles, each circle through the other's
+/// centre (the tight configuration, Rop -> 8 pi); looseness > 0 enlarges both circles by that
+/// fraction about their centres, which stay 1 apart ("hopf-loose" is 10%).
+geom::Link hopf_link(int vertices_per_component, double looseness);
+
 /// Names accepted by builtin_curve().
 std::vector<std::string> builtin_names();
-/// "trefoil", "trefoil:300", "figure-eight", "circle:64", ... Throws std::invalid_argument.
+/// "trefoil", "trefoil:300", "figure-eight", "circle:64", "hopf:100" (N per component), ... Throws std::invalid_argument.
 geom::Link builtin_curve(const std::string& spec);
 
 }  // namespace taut::catalog

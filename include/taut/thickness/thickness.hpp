@@ -22,6 +22,9 @@ struct ThicknessOptions {
   /// doubly-critical chord in VB is a strut when d/2 <= t (1 + tol), a vertex side a kink when
   /// MinRad^{+-}/tau <= t (1 + tol). (t = CThi whenever Cor. 2.8 holds, as for the atlas.)
   double tolerance = 1e-4;
+  /// If > 0, t in the rule above is this fixed radius instead of the thickness: the struts and
+  /// kinks that are near a wanted thickness rather than the current one (error correction).
+  double contact_radius = 0.0;
   /// Compute CThi and the strut and kink sets (off: only Thi_p, Rop_p and their ingredients).
   bool contact_sets = true;
   /// Compute the minimum of the global radius of curvature (rho_g_min).

@@ -7,7 +7,9 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace taut::tighten {
 
@@ -38,6 +40,18 @@ struct NnlsOptions {
 
 enum class NnlsMethod { block_pivoting, active_set };
 
+/// The factorisation the block pivoting ended with: (A_F^T A_F + mu I) for the final free set F of
+/// the column-scaled matrix A D (D = column_scale), kept so that a caller can solve more systems
+/// with the same matrix (the chord Newton correction of the tightener).
+class NormalFactor {
+ public:
+  virtual ~NormalFactor() = default;
+  /// Solves (A_F^T A_F + mu I) z = rhs (rhs and z indexed like free()); false on failure.
+  virtual bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& z) const = 0;
+  /// The free columns, increasing.
+  virtual const std::vector<int>& free() const = 0;
+};
+
 struct NnlsResult {
   Eigen::VectorXd x;
   double residual_norm = 0;  ///< |A x - b|
@@ -45,11 +59,18 @@ struct NnlsResult {
   NnlsMethod method = NnlsMethod::block_pivoting;
   /// Why the block pivoting gave up when method == active_set ("" otherwise).
   std::string fallback_reason;
+  /// The scale D that made A's columns unit vectors, and the final factorisation of the block
+  /// pivoting (null after a fallback).
+  Eigen::VectorXd column_scale;
+  std::shared_ptr<const NormalFactor> factor;
 };
 
 /// Solves min_{x >= 0} |A x - b|. Never throws for numerical trouble: it falls back.
+/// `initial_free` (size A.cols(), or empty for options.start_all_free) is the free set the pivoting
+/// starts from: the final free set of a similar problem makes it converge in a pivot or two.
 NnlsResult solve_nnls(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
-                      const NnlsOptions& options = {});
+                      const NnlsOptions& options = {},
+                      const std::vector<char>& initial_free = {});
 
 /// Lawson-Hanson active-set NNLS on a dense matrix: the reference, and the fallback.
 NnlsResult solve_nnls_dense(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,

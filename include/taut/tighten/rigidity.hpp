@@ -40,8 +40,10 @@ struct ConstrainedGradient {
 };
 
 /// Resolves -grad f against the cone spanned by the columns of A.
+/// `initial_free` warm-starts the NNLS (see solve_nnls).
 ConstrainedGradient constrained_gradient(const Eigen::SparseMatrix<double>& A,
                                          const Eigen::VectorXd& grad_f,
-                                         const NnlsOptions& options = {});
+                                         const NnlsOptions& options = {},
+                                         const std::vector<char>& initial_free = {});
 
 }  // namespace taut::tighten

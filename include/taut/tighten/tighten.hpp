@@ -4,9 +4,11 @@
 // allow), step size chosen by backtracking on the polygonal ropelength, thickness restored by
 // rescaling (ropelength is scale-free), every accepted step certified an isotopy.
 //
-// First version: no Newton correction, refinement, equilateral term, open-curve constraints or
-// checkpoints yet (see issue 3).
+// Drift below the thickness is undone by Newton correction (§4.7) or rescaling; the first trial of
+// each line search is a spectral (Barzilai-Borwein) step. Not yet: refinement, the equilateral
+// term, open-curve constraints (see issue 3).
 
+#include <array>
 #include <functional>
 #include <string>
 
@@ -16,6 +18,11 @@
 #include "taut/topology/isotopy.hpp"
 
 namespace taut::tighten {
+
+/// How a step's drift below the thickness is undone: a Newton step on the active struts and kinks
+/// (Ashton et al. §4.7), or rescaling the whole curve (as in SONO).
+enum class Correction { newton, rescale };
+const char* correction_name(Correction c);
 
 struct TightenOptions {
   /// Stiffness tau >= 1: MinRad >= tau x thickness.
@@ -31,6 +38,19 @@ struct TightenOptions {
   /// Largest and smallest vertex displacement of a step, relative to the thickness.
   double max_step = 1e-2;
   double min_step = 1e-7;
+  /// Weight w of the equilateral penalty Eq (equilateral.hpp): the method minimises Len + Eq, which
+  /// keeps the edges nearly equal so that CThi stays equal to Thi_p (0: off).
+  double equilateral = 0.0;
+  /// Undoing the drift of a step below the thickness (see Correction).
+  Correction correction = Correction::newton;
+  /// Newton correction stops when the thickness is within this relative distance of 1.
+  double correction_tolerance = 1e-12;
+  /// First trial step of each line search: the Barzilai-Borwein (spectral) step from the last two
+  /// iterates and constrained gradients (true), or twice the last accepted step (false).
+  bool spectral_steps = true;
+  /// A trial is accepted when its merit (Len + Eq) / thickness is below the largest of the last
+  /// this-many accepted merits (1: every step lowers the ropelength; more: a non-monotone search).
+  int nonmonotone_memory = 1;
   NnlsOptions nnls;
   topology::IsotopyOptions isotopy;
 
@@ -46,14 +66,23 @@ const char* termination_name(Termination t);
 /// uninterrupted run would have done (single-threaded runs are deterministic).
 struct TightenStart {
   long steps = 0, certified_steps = 0, rejected_trials = 0, failed_solves = 0;
+  long failed_corrections = 0;
   double step_size = 0;  ///< 0: options.max_step
   double cpu_seconds = 0, wall_seconds = 0;
   double ropelength_initial = 0;  ///< 0: the ropelength of `link`
+  /// The method's memory: positions and constrained gradient of the previous iterate (spectral
+  /// step), the last accepted merits (Len + Eq) / thickness (non-monotone rule) and the constraints that carried
+  /// load (NNLS warm start), as (kind, component, index, component, index) with kind 0 for a
+  /// strut (edge pair) and 1 for a kink (vertex, side in the last field).
+  std::vector<double> previous_positions, previous_direction, recent_merits;
+  std::vector<std::array<int, 5>> loaded_constraints;
 };
 
 struct TightenProgress {
   /// The curve after this step (not rescaled): what a checkpoint must save.
   const geom::Link* link = nullptr;
+  /// The method's memory after this step (see TightenStart).
+  const TightenStart* memory = nullptr;
   long step = 0;
   long certified_steps = 0, rejected_trials = 0;
   double ropelength_initial = 0;
@@ -61,7 +90,8 @@ struct TightenProgress {
   double length = 0, thickness = 0, ropelength = 0, residual = 1;
   int struts = 0, kinks = 0;
   double step_size = 0;  ///< largest vertex displacement of the step, relative to thickness
-  long failed_solves = 0;
+  int corrections = 0;    ///< Newton correction iterations this step took
+  long failed_solves = 0, failed_corrections = 0;
 
   /// What a checkpoint must save, besides *link, to resume the run from here.
   TightenStart checkpoint() const;
@@ -70,6 +100,7 @@ struct TightenProgress {
 struct TightenSummary {
   Termination termination = Termination::max_steps;
   long steps = 0, certified_steps = 0, rejected_trials = 0, failed_solves = 0;
+  long failed_corrections = 0;  ///< Newton corrections that failed (the step fell back on rescaling)
   double ropelength_initial = 0, ropelength = 0, thickness = 0, residual = 1;
   int struts = 0, kinks = 0, vertices = 0;
   double cpu_seconds = 0, wall_seconds = 0;
