@@ -2,6 +2,7 @@ add_library(taut
   geom/link.cpp
   geom/segment_distance.cpp
   geom/chain_tree.cpp
+  geom/resample.cpp
   io/parse_error.cpp
   io/vect.cpp
   io/tsv.cpp

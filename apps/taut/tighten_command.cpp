@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "curve_input.hpp"
 #include "eta.hpp"
+#include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
 #include "taut/tighten/tighten.hpp"
@@ -38,6 +39,7 @@ struct TightenArgs {
   std::string input, format, rundir;
   bool force = false, resume = false;
   long checkpoint_every = 1000;
+  std::vector<double> refine;  ///< vertices per unit ropelength of each stage (empty: one stage)
   tighten::TightenOptions options;
 };
 
@@ -45,7 +47,7 @@ const char* const kOutputs[] = {"final.vect",   "final.struts",    "log.csv",
                                 "summary.json", "checkpoint.vect", "checkpoint.json"};
 const char* const kLogHeader =
     "step,wall_s,cpu_s,length,thickness,ropelength,residual,struts,kinks,step_size,corrections,"
-    "failed_solves\n";
+    "failed_solves,stage\n";
 
 // A run directory must be new or empty, or every file in it one of ours (with --force).
 std::string check_rundir(const TightenArgs& a) {
@@ -109,25 +111,39 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(TightenStart, steps, certified_s
 namespace taut::cli {
 namespace {
 
+// Refinement stages (--refine): the stage being run and what the finished ones reached.
+struct Stages {
+  int current = 0;
+  long first_step = 0;  ///< the step count when the current stage began
+  nlohmann::json records = nlohmann::json::array();
+};
+
 // A checkpoint: the curve exactly as it is (17 digits round-trip doubles), the counters and
 // step size, and the log so far, so that a resumed run repeats the uninterrupted one.
 void write_checkpoint(const fs::path& dir, const tighten::TightenProgress& p,
-                      const std::string& log) {
+                      const std::string& log, const Stages& stages) {
   fs::create_directories(dir);
   write_text(dir / "checkpoint.vect", io::write_vect(*p.link));
-  const nlohmann::json j = p.checkpoint();
+  nlohmann::json j = p.checkpoint();
+  j["stage"] = stages.current;
+  j["stage_first_step"] = stages.first_step;
+  j["stages"] = stages.records;
   write_text(dir / "log.csv", log);
   write_text(dir / "checkpoint.json", j.dump(2) + "\n");
 }
 
 // Loads the checkpoint of a run directory into link, start and log; "" or what is wrong.
 std::string read_checkpoint(const fs::path& dir, geom::Link& link, tighten::TightenStart& start,
-                            std::string& log) {
+                            std::string& log, Stages& stages) {
   const fs::path cp = dir / "checkpoint.json";
   if (!fs::exists(cp)) return dir.string() + ": no checkpoint to resume from (checkpoint.json)";
   try {
     link = io::read_curve_file((dir / "checkpoint.vect").string());
-    start = nlohmann::json::parse(read_text(cp)).get<tighten::TightenStart>();
+    const auto j = nlohmann::json::parse(read_text(cp));
+    start = j.get<tighten::TightenStart>();
+    stages.current = j.value("stage", 0);
+    stages.first_step = j.value("stage_first_step", 0L);
+    stages.records = j.value("stages", nlohmann::json::array());
   } catch (const io::ParseError& e) {
     return e.what();
   } catch (const std::exception& e) {
@@ -138,8 +154,10 @@ std::string read_checkpoint(const fs::path& dir, geom::Link& link, tighten::Tigh
   return "";
 }
 
-nlohmann::json summary_json(const TightenArgs& a, const tighten::TightenSummary& s) {
+nlohmann::json summary_json(const TightenArgs& a, const tighten::TightenSummary& s,
+                            const Stages& stages) {
   nlohmann::json j;
+  j["stages"] = stages.records;
   j["input"] = a.input;
   j["termination"] = tighten::termination_name(s.termination);
   j["ropelength_initial"] = s.ropelength_initial;
@@ -160,10 +178,55 @@ nlohmann::json summary_json(const TightenArgs& a, const tighten::TightenSummary&
   return j;
 }
 
+// Resamples `link` to `rate` vertices per unit ropelength for a refinement stage; "" or why not.
+std::string refine(geom::Link& link, double rate, double tau) {
+  thickness::ThicknessOptions o;
+  o.tau = tau;
+  o.contact_sets = false;
+  o.rho_g = false;
+  const auto r = thickness::measure_thickness(link, o);
+  const double t = std::min(r.thickness, r.minrad_min / tau);
+  if (!(t > 0)) return "the curve intersects itself: cannot refine it";
+  geom::Link next = geom::resample(link, rate / t);
+  // The new polygon must stay well inside the old tube, so that it is the same knot.
+  const double moved = geom::hausdorff_distance(link, next);
+  if (!(moved < 0.25 * t))
+    return fmt::format("resampling to {} vertices per unit ropelength moved the curve by {:.3g} "
+                       "tube radii; refusing (too coarse?)",
+                       rate, moved / t);
+  link = std::move(next);
+  return "";
+}
+
+tighten::TightenStart next_stage_start(const tighten::TightenSummary& s) {
+  tighten::TightenStart start;  // counters and clocks carry on; the method's memory does not
+  start.steps = s.steps;
+  start.certified_steps = s.certified_steps;
+  start.rejected_trials = s.rejected_trials;
+  start.failed_solves = s.failed_solves;
+  start.failed_corrections = s.failed_corrections;
+  start.cpu_seconds = s.cpu_seconds;
+  start.wall_seconds = s.wall_seconds;
+  start.ropelength_initial = s.ropelength_initial;
+  return start;
+}
+
+nlohmann::json stage_record(double rate, const tighten::TightenSummary& s) {
+  return {{"vertices_per_unit_ropelength", rate}, {"vertices", s.vertices},
+          {"ropelength", s.ropelength},          {"residual", s.residual},
+          {"steps", s.steps},                    {"termination", tighten::termination_name(s.termination)}};
+}
+
 int run(const TightenArgs& a) {
   auto loaded = load_curve_or_report(a.input, a.format);
   if (!loaded) return kExitBadInput;
   if (!options_valid_or_report("tighten", a.options)) return kExitBadInput;
+  for (const double rate : a.refine) {
+    if (!(rate > 0) || !std::isfinite(rate)) {
+      std::cerr << "tighten: --refine expects positive vertex counts per unit ropelength\n";
+      return kExitBadInput;
+    }
+  }
   geom::Link& link = *loaded;
   if (const std::string problem = check_rundir(a); !problem.empty()) {
     std::cerr << problem << "\n";
@@ -171,19 +234,22 @@ int run(const TightenArgs& a) {
   }
   std::string log = kLogHeader;
   tighten::TightenStart start;
+  Stages stages;
   if (a.resume) {
-    if (const std::string problem = read_checkpoint(a.rundir, link, start, log); !problem.empty()) {
+    if (const std::string problem = read_checkpoint(a.rundir, link, start, log, stages);
+        !problem.empty()) {
       std::cerr << problem << "\n";
       return kExitBadInput;
     }
   }
+  const std::vector<double> rates = a.refine.empty() ? std::vector<double>{0.0} : a.refine;
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   StopRuleEta eta(a.options.stop_residual, a.options.max_steps, a.options.time_limit);
   auto progress = [&](const tighten::TightenProgress& p) {
-    log += fmt::format("{},{:.6f},{:.6f},{:.12g},{:.12g},{:.12g},{:.6g},{},{},{:.6g},{},{}\n",
+    log += fmt::format("{},{:.6f},{:.6f},{:.12g},{:.12g},{:.12g},{:.6g},{},{},{:.6g},{},{},{}\n",
                        p.step, p.wall_seconds, p.cpu_seconds, p.length, p.thickness, p.ropelength,
                        p.residual, p.struts, p.kinks, p.step_size, p.corrections,
-                       p.failed_solves);
+                       p.failed_solves, stages.current);
     if (terminal && p.step % 100 == 0) {
       const double left = eta.update(p.step, p.wall_seconds, p.cpu_seconds, p.residual);
       std::cerr << fmt::format(
@@ -192,17 +258,35 @@ int run(const TightenArgs& a) {
           StopRuleEta::format(left));
     }
     if (a.checkpoint_every > 0 && p.step % a.checkpoint_every == 0)
-      write_checkpoint(a.rundir, p, log);
+      write_checkpoint(a.rundir, p, log, stages);
     return !g_stop.load();
   };
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   tighten::TightenSummary s;
-  try {
-    s = tighten::tighten(link, a.options, progress, start);
-  } catch (const std::invalid_argument& e) {
-    std::cerr << a.input << ": " << e.what() << "\n";
-    return kExitBadInput;
+  const int first = stages.current;
+  for (; stages.current < static_cast<int>(rates.size()); ++stages.current) {
+    const double rate = rates[static_cast<size_t>(stages.current)];
+    // A resumed stage continues from its checkpoint, which is already at its resolution.
+    if (rate > 0 && !(a.resume && stages.current == first)) {
+      if (const std::string problem = refine(link, rate, a.options.tau); !problem.empty()) {
+        std::cerr << a.input << ": " << problem << "\n";
+        return kExitBadInput;
+      }
+    }
+    if (!(a.resume && stages.current == first)) stages.first_step = start.steps;
+    tighten::TightenOptions options = a.options;
+    options.max_steps = stages.first_step + a.options.max_steps;  // --max-steps is per stage
+    try {
+      s = tighten::tighten(link, options, progress, start);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << a.input << ": " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    stages.records.push_back(stage_record(rate, s));
+    const bool out_of_time = s.termination == tighten::Termination::time_limit;
+    if (s.termination == tighten::Termination::interrupted || out_of_time) break;
+    start = next_stage_start(s);
   }
   if (terminal) std::cerr << "\n";
   for (auto& c : link.components) c.vertices *= kOutputRadius;
@@ -211,7 +295,7 @@ int run(const TightenArgs& a) {
                        true);
   write_text(fs::path(a.rundir) / "final.struts", struts_text(s));
   write_text(fs::path(a.rundir) / "log.csv", log);
-  write_text(fs::path(a.rundir) / "summary.json", summary_json(a, s).dump(2) + "\n");
+  write_text(fs::path(a.rundir) / "summary.json", summary_json(a, s, stages).dump(2) + "\n");
   std::cout << fmt::format(
       "{}: Rop_p {:.6f} -> {:.6f}, residual {:.2e}, {} steps, {:.1f} CPU s ({})\n", a.input,
       s.ropelength_initial, s.ropelength, s.residual, s.steps, s.cpu_seconds,
@@ -262,6 +346,11 @@ std::function<int()> add_tighten_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("!--no-spectral", args->options.spectral_steps,
                 "First trial of each line search twice the last step, not the spectral step");
+  cmd->add_option("--refine", args->refine,
+                  "Refinement stages: resample to this many vertices per unit ropelength before "
+                  "each stage, e.g. 2,4,8 (--max-steps and --stop-residual apply per stage, "
+                  "--time-limit to the whole run)")
+      ->delimiter(',');
   cmd->add_flag("--force", args->force, "Replace the files of a previous run in the run directory");
   cmd->add_flag("--resume", args->resume, "Continue the run in RUNDIR from its last checkpoint");
   cmd->add_option("--checkpoint-every", args->checkpoint_every,

@@ -151,3 +151,42 @@ TEST_F(TightenCli, BadInputWritesNothing) {
 }
 
 }  // namespace
+
+namespace taut::cli {
+namespace {
+
+TEST_F(TightenCli, RefinementStagesResampleAndResumeWhereTheyStopped) {
+  // Checkpoint at step 120 only: in the middle of the second stage (steps 81-160).
+  const std::string args = " --refine 1.5,3 --max-steps 80 --checkpoint-every 120";
+  const fs::path out = dir_ / "stages";
+  ASSERT_EQ(run("tighten builtin:trefoil:200 -o '" + out.string() + "'" + args), 0);
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  ASSERT_EQ(j["stages"].size(), 2u);
+  const int coarse = j["stages"][0]["vertices"], fine = j["stages"][1]["vertices"];
+  // 1.5 and 3 vertices per unit ropelength of a trefoil (Rop 47.5, then below 40).
+  EXPECT_GT(coarse, 50);
+  EXPECT_LT(coarse, 75);
+  EXPECT_GT(fine, 90);
+  EXPECT_LT(fine, coarse * 2);
+  EXPECT_EQ(j["vertices"], fine);
+  EXPECT_EQ(j["steps"], 160);
+  EXPECT_LT(j["stages"][1]["ropelength"].get<double>(), j["ropelength_initial"].get<double>());
+  const auto cp = nlohmann::json::parse(slurp(out / "checkpoint.json"));
+  EXPECT_EQ(cp["stage"], 1);
+  EXPECT_EQ(cp["stages"].size(), 1u);
+  // Resuming from that checkpoint redoes steps 121-160 of the second stage exactly.
+  const std::string final_vect = slurp(out / "final.vect");
+  ASSERT_EQ(run("tighten builtin:trefoil:200 -o '" + out.string() + "'" + args + " --resume"), 0);
+  EXPECT_EQ(slurp(out / "final.vect"), final_vect);
+  const auto again = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(again["stages"], j["stages"]);
+  std::string err;
+  EXPECT_EQ(run("tighten builtin:trefoil:200 -o '" + (dir_ / "bad").string() + "' --refine 2,-1",
+                &err),
+            2);
+  EXPECT_NE(err.find("--refine"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
+}  // namespace
+}  // namespace taut::cli

@@ -1,0 +1,25 @@
+#pragma once
+// Resampling a polygon to another number of vertices (refinement stages of the tightener): a cubic
+// spline through the vertices (periodic for closed components, natural for open ones) with chord
+// length parameters, sampled at equal arc length. The spline has continuous curvature, so the
+// new polygon's turning angles follow the curvature of the old one instead of repeating its
+// corners (this is what keeps MinRad in step with the vertex spacing); open components keep their
+// end points.
+
+#include "taut/geom/link.hpp"
+
+namespace taut::geom {
+
+/// The component resampled to `vertices` vertices (>= 3 closed, >= 2 open). Colours are dropped
+/// unless there is one for the whole component. Throws std::invalid_argument.
+Component resample(const Component& c, int vertices);
+
+/// Every component resampled so that it has about `per_unit_length` vertices per unit of its
+/// length (at least `minimum`). Constraint lines are dropped (they name vertices by index).
+Link resample(const Link& link, double per_unit_length, int minimum = 12);
+
+/// Largest distance from a vertex of `b` to the polygon `a` and back: how far resampling moved the
+/// curve (the new curve lies in the tube of that radius around the old one).
+double hausdorff_distance(const Link& a, const Link& b);
+
+}  // namespace taut::geom

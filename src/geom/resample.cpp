@@ -1,0 +1,116 @@
+#include "taut/geom/resample.hpp"
+
+#include <Eigen/SparseLU>
+#include <cmath>
+#include <stdexcept>
+
+#include "taut/geom/segment_distance.hpp"
+
+namespace taut::geom {
+namespace {
+
+// Second derivatives M of the cubic spline through the knots at parameters t (chord lengths):
+// the standard tridiagonal (cyclic when closed) system of the C2 conditions.
+Eigen::MatrixXd spline_second_derivatives(const Vertices& p, const Eigen::VectorXd& h,
+                                          bool closed) {
+  const int n = static_cast<int>(p.rows());
+  std::vector<Eigen::Triplet<double>> t;
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 3);
+  for (int i = 0; i < n; ++i) {
+    const bool end = !closed && (i == 0 || i == n - 1);
+    if (end) {  // natural spline: zero curvature at the ends
+      t.emplace_back(i, i, 1.0);
+      continue;
+    }
+    const int prev = (i + n - 1) % n, next = (i + 1) % n;
+    const double hp = h[prev], hn = h[i];  // segment lengths before and after knot i
+    t.emplace_back(i, prev, hp / 6);
+    t.emplace_back(i, i, (hp + hn) / 3);
+    t.emplace_back(i, next, hn / 6);
+    rhs.row(i) = (p.row(next) - p.row(i)) / hn - (p.row(i) - p.row(prev)) / hp;
+  }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+  if (lu.info() != Eigen::Success) throw std::invalid_argument("resample: degenerate polygon");
+  return lu.solve(rhs);
+}
+
+}  // namespace
+
+Component resample(const Component& c, int vertices) {
+  const int n = c.vertex_count();
+  const int m = c.edge_count();
+  if (vertices < (c.closed ? 3 : 2)) throw std::invalid_argument("resample: too few vertices");
+  if (m < (c.closed ? 3 : 1)) throw std::invalid_argument("resample: too few input vertices");
+  Eigen::VectorXd h(m);
+  for (int e = 0; e < m; ++e) {
+    h[e] = (c.vertex(c.edge_end(e)) - c.vertex(e)).norm();
+    if (!(h[e] > 0)) throw std::invalid_argument("resample: zero-length edge");
+  }
+  const Eigen::MatrixXd M = spline_second_derivatives(c.vertices, h, c.closed);
+  // Dense samples of the spline, their arc length, then equal-arc-length picks.
+  constexpr int kPerSegment = 32;
+  std::vector<Vec3> dense;
+  dense.reserve(static_cast<size_t>(m * kPerSegment + 1));
+  for (int e = 0; e < m; ++e) {
+    const int j = c.edge_end(e);
+    for (int k = 0; k < kPerSegment; ++k) {
+      const double u = static_cast<double>(k) / kPerSegment, a = 1 - u;
+      const Eigen::RowVector3d q = a * c.vertices.row(e) + u * c.vertices.row(j) +
+                                   h[e] * h[e] / 6 *
+                                       ((a * a * a - a) * M.row(e) + (u * u * u - u) * M.row(j));
+      dense.push_back(q.transpose());
+    }
+  }
+  dense.push_back(c.closed ? dense.front() : c.vertex(n - 1));
+  std::vector<double> s(dense.size(), 0.0);
+  for (size_t i = 1; i < dense.size(); ++i) s[i] = s[i - 1] + (dense[i] - dense[i - 1]).norm();
+  const double total = s.back();
+  Component out;
+  out.closed = c.closed;
+  if (c.colors.size() == 1) out.colors = c.colors;
+  out.vertices.resize(vertices, 3);
+  const int intervals = c.closed ? vertices : vertices - 1;
+  size_t k = 0;
+  for (int i = 0; i < vertices; ++i) {
+    const double target = total * i / intervals;
+    while (k + 2 < s.size() && s[k + 1] < target) ++k;
+    const double span = s[k + 1] - s[k];
+    const double f = span > 0 ? std::clamp((target - s[k]) / span, 0.0, 1.0) : 0.0;
+    out.vertices.row(i) = ((1 - f) * dense[k] + f * dense[k + 1]).transpose();
+  }
+  return out;
+}
+
+Link resample(const Link& link, double per_unit_length, int minimum) {
+  if (!(per_unit_length > 0) || !std::isfinite(per_unit_length))
+    throw std::invalid_argument("resample: vertices per unit length must be positive");
+  Link out;
+  for (const auto& c : link.components) {
+    const double want = std::round(per_unit_length * component_length(c));
+    const int count = static_cast<int>(std::max<double>(minimum, std::min(want, 1e8)));
+    out.components.push_back(resample(c, count));
+  }
+  return out;
+}
+
+double hausdorff_distance(const Link& a, const Link& b) {
+  auto one_way = [](const Link& from, const Link& to) {
+    double worst = 0;
+    for (const auto& c : from.components) {
+      for (int i = 0; i < c.vertex_count(); ++i) {
+        double best = std::numeric_limits<double>::infinity();
+        for (const auto& d : to.components)
+          for (int e = 0; e < d.edge_count(); ++e)
+            best = std::min(best,
+                            closest_point(c.vertex(i), d.vertex(e), d.vertex(d.edge_end(e))).distance);
+        worst = std::max(worst, best);
+      }
+    }
+    return worst;
+  };
+  return std::max(one_way(a, b), one_way(b, a));
+}
+
+}  // namespace taut::geom
