@@ -256,7 +256,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     const auto cg = constrained_gradient(
         A, objective_gradient(link, options), options.nnls,
         warm_start(keys, memory.loaded_constraints, previous_keys));
-    if (cg.nnls.method == NnlsMethod::active_set) ++s.failed_solves;
+    if (!cg.nnls.fallback_reason.empty()) ++s.failed_solves;  // recovered: dense or last iterate
     memory.loaded_constraints = loaded_keys(keys, cg.multipliers);
     previous_keys = keys;
     std::sort(previous_keys.begin(), previous_keys.end());
@@ -304,7 +304,12 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     const StepSystem system{&A, &report.struts, &report.kinks, &cg.nnls};
     bool accepted = false;
     int corrections = 0;
+    bool out_of_time = false;
     for (h = std::min(first, options.max_step); h >= options.min_step; h /= 2) {
+      if (options.time_limit > 0 && cpu_now() - cpu0 >= options.time_limit) {
+        out_of_time = true;  // a long line search must not overrun the budget
+        break;
+      }
       Trial trial = make_trial(link, cg.direction, h / move, system, options, s);
       if (trial.report.self_intersection ||
           !(merit(trial.link, trial.report, options) < reference) ||
@@ -319,7 +324,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
       break;
     }
     if (!accepted) {
-      s.termination = Termination::stalled;
+      s.termination = out_of_time ? Termination::time_limit : Termination::stalled;
       break;
     }
     ++s.steps;

@@ -29,7 +29,7 @@ struct NnlsOptions {
   /// Start the pivoting with every column free (true) or none (false).
   bool start_all_free = true;
   /// The dense active-set fallback is used only below this many matrix entries.
-  long max_dense_entries = 20'000'000;
+  long max_dense_entries = 250'000;
 
   /// Settings that solve the NNLS problem exactly (to rounding): tiny mu, many proximal steps.
   static NnlsOptions exact();
