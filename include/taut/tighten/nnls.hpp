@@ -28,7 +28,8 @@ struct NnlsOptions {
   int max_proximal_steps = 1;
   /// Start the pivoting with every column free (true) or none (false).
   bool start_all_free = true;
-  /// The dense active-set fallback is used only below this many matrix entries.
+  /// The dense active-set fallback is used only below this many matrix entries (it is cubic: a
+  /// 1200 x 3000 problem took 30 s); larger failures return the last feasible iterate.
   long max_dense_entries = 250'000;
 
   /// Settings that solve the NNLS problem exactly (to rounding): tiny mu, many proximal steps.

@@ -5,8 +5,9 @@
 // rescaling (ropelength is scale-free), every accepted step certified an isotopy.
 //
 // Drift below the thickness is undone by Newton correction (§4.7) or rescaling; the first trial of
-// each line search is a spectral (Barzilai-Borwein) step. Not yet: refinement, the equilateral
-// term, open-curve constraints (see issue 3).
+// each line search is a spectral (Barzilai-Borwein) step; f = Len + Eq with the optional
+// equilateral term. Refinement stages are the CLI's (geom/resample.hpp between tighten() calls).
+// Not yet: open-curve end constraints, tau in the VB set (see issue 3).
 
 #include <array>
 #include <functional>
