@@ -71,11 +71,7 @@ double shortfall(const thickness::ThicknessReport& r, double tau, double target)
 // Minimum-norm W with A^T W = rhs, through the regularised normal equations of unit columns.
 bool minimum_norm_solution(const SpMat& A, const Eigen::VectorXd& rhs, double mu,
                            Eigen::VectorXd& W) {
-  Eigen::VectorXd inverse_norm(A.cols());
-  for (int c = 0; c < A.cols(); ++c) {
-    const double n = A.col(c).norm();
-    inverse_norm[c] = n > 0 ? 1 / n : 1.0;
-  }
+  const Eigen::VectorXd inverse_norm = unit_column_scale(A);
   const SpMat unit = A * inverse_norm.asDiagonal();
   SpMat M = SpMat(unit.transpose()) * unit;
   for (int c = 0; c < M.cols(); ++c) M.coeffRef(c, c) += mu;

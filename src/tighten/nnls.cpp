@@ -29,25 +29,19 @@ class FreeSolver : public NormalFactor {
     chol_.setMode(Eigen::CholmodSimplicialLLt);
   }
 
-  // False when CHOLMOD fails or the result is not finite.
+  // Factorises the free set F (unless it is the one factored) and solves its system; false when
+  // CHOLMOD fails or the result is not finite.
   bool solve(const std::vector<int>& F, const Eigen::VectorXd& center, Eigen::VectorXd& z) {
-    if (F.empty()) {
-      factored_.clear();
-      ready_ = true;
-      z.resize(0);
-      return true;
-    }
     if (F != factored_ || !ready_) {
-      chol_.compute(principal_submatrix(F));
-      ready_ = chol_.info() == Eigen::Success;
       factored_ = F;
+      if (!F.empty()) chol_.compute(principal_submatrix(F));
+      ready_ = F.empty() || chol_.info() == Eigen::Success;
       if (!ready_) return false;
     }
     Eigen::VectorXd rhs(static_cast<long>(F.size()));
     for (size_t k = 0; k < F.size(); ++k)
       rhs[static_cast<long>(k)] = Atb_[F[k]] + mu_ * center[F[k]];
-    z = chol_.solve(rhs);
-    return chol_.info() == Eigen::Success && z.allFinite();
+    return solve(rhs, z);
   }
 
   bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& z) const override {
@@ -173,6 +167,15 @@ NnlsResult solve_scaled(const SpMat& A, const Eigen::VectorXd& b, const NnlsOpti
                         const std::vector<char>& initial_free);
 }  // namespace
 
+Eigen::VectorXd unit_column_scale(const SpMat& A) {
+  Eigen::VectorXd scale = Eigen::VectorXd::Ones(A.cols());
+  for (int c = 0; c < A.cols(); ++c) {
+    const double norm = A.col(c).norm();
+    if (norm > 0) scale[c] = 1 / norm;
+  }
+  return scale;
+}
+
 NnlsResult solve_nnls(const SpMat& A, const Eigen::VectorXd& b, const NnlsOptions& options,
                       const std::vector<char>& initial_free) {
   options.validate();
@@ -181,11 +184,7 @@ NnlsResult solve_nnls(const SpMat& A, const Eigen::VectorXd& b, const NnlsOption
     throw std::invalid_argument("solve_nnls: initial_free must have A.cols() entries");
   // NNLS is invariant under positive column scaling; unit columns make one mu fit all of them
   // (kink columns are ~1/l^2 longer than strut columns, Cor. 3.5).
-  Eigen::VectorXd scale = Eigen::VectorXd::Ones(A.cols());
-  for (int c = 0; c < A.cols(); ++c) {
-    const double norm = A.col(c).norm();
-    if (norm > 0) scale[c] = 1 / norm;
-  }
+  Eigen::VectorXd scale = unit_column_scale(A);
   const SpMat unit = A * scale.asDiagonal();
   NnlsResult r = solve_scaled(unit, b, options, initial_free);
   r.x = r.x.cwiseProduct(scale);

@@ -67,6 +67,9 @@ struct NnlsResult {
 };
 
 /// Solves min_{x >= 0} |A x - b|. Never throws for numerical trouble: it falls back.
+/// 1 / |column| for each column of A (1 for a zero column): A D has unit columns.
+Eigen::VectorXd unit_column_scale(const Eigen::SparseMatrix<double>& A);
+
 /// `initial_free` (size A.cols(), or empty for options.start_all_free) is the free set the pivoting
 /// starts from: the final free set of a similar problem makes it converge in a pivot or two.
 NnlsResult solve_nnls(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
