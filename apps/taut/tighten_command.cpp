@@ -185,7 +185,7 @@ std::string refine(geom::Link& link, double rate, double tau) {
   o.contact_sets = false;
   o.rho_g = false;
   const auto r = thickness::measure_thickness(link, o);
-  const double t = std::min(r.thickness, r.minrad_min / tau);
+  const double t = thickness::stiff_thickness(r, tau);
   if (!(t > 0)) return "the curve intersects itself: cannot refine it";
   geom::Link next = geom::resample(link, rate / t);
   // The new polygon must stay well inside the old tube, so that it is the same knot.

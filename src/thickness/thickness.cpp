@@ -94,6 +94,10 @@ Eigen::Matrix<double, 4, 3> strut_gradient(const CriticalPair& pair) {
   return g;
 }
 
+double stiff_thickness(const ThicknessReport& r, double tau) {
+  return std::min(r.thickness, r.minrad_min / tau);
+}
+
 ThicknessReport measure_thickness(const geom::Link& link, const ThicknessOptions& options) {
   options.validate();
   geom::validate_link(link);
@@ -145,8 +149,8 @@ void add_contact_sets(const geom::Link& link, const geom::EdgeTree& tree, const 
 
   // Struts and kinks are taken against the thickness that sets the (stiff) ropelength,
   // min(Thi_p, min MinRad / tau); it equals CThi whenever Cor. 2.8 holds.
-  const double t = options.contact_radius > 0 ? options.contact_radius
-                                              : std::min(r.thickness, r.minrad_min / options.tau);
+  const double t =
+      options.contact_radius > 0 ? options.contact_radius : stiff_thickness(r, options.tau);
   const double limit = t * (1 + options.tolerance);
   if (std::isfinite(limit) && limit > 0) {
     r.struts = critical_pairs_within(link, tree, arcs, 2 * limit, r.vb_gap);

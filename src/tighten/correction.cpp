@@ -23,20 +23,15 @@ Eigen::VectorXd wanted_increase(const thickness::ThicknessReport& r, double tau,
   return c;
 }
 
-// Global indices of the vertices a constraint depends on (4 for a strut, 3 for a kink).
+// Flattened-layout indices of the vertices the constraint in column `column` depends on.
 std::vector<int> constraint_vertices(const geom::Link& link, const std::vector<int>& offsets,
                                      const thickness::ThicknessReport& r, size_t column) {
   if (column < r.struts.size()) {
-    const auto& s = r.struts[column];
-    const auto& a = link.components[s.comp_a];
-    const auto& b = link.components[s.comp_b];
-    return {offsets[s.comp_a] + s.edge_a, offsets[s.comp_a] + a.edge_end(s.edge_a),
-            offsets[s.comp_b] + s.edge_b, offsets[s.comp_b] + b.edge_end(s.edge_b)};
+    const auto v = strut_vertices(link, offsets, r.struts[column]);
+    return {v.begin(), v.end()};
   }
-  const auto& k = r.kinks[column - r.struts.size()];
-  const int n = link.components[k.component].vertex_count();
-  const int o = offsets[k.component];
-  return {o + (k.vertex + n - 1) % n, o + k.vertex, o + (k.vertex + 1) % n};
+  const auto v = kink_vertices(link, offsets, r.kinks[column - r.struts.size()]);
+  return {v.begin(), v.end()};
 }
 
 // The constraints below the target and every constraint sharing a vertex with one of them (held
@@ -64,8 +59,7 @@ thickness::ThicknessReport local_system(const geom::Link& link, const thickness:
 }
 
 double shortfall(const thickness::ThicknessReport& r, double tau, double target) {
-  if (r.self_intersection) return 1.0;
-  return std::max(target - std::min(r.thickness, r.minrad_min / tau), 0.0) / target;
+  return std::max(target - thickness::stiff_thickness(r, tau), 0.0) / target;
 }
 
 // Minimum-norm W with A^T W = rhs, through the regularised normal equations of unit columns.

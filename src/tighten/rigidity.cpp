@@ -37,6 +37,21 @@ Eigen::VectorXd length_gradient(const geom::Link& link) {
   return g;
 }
 
+std::array<int, 4> strut_vertices(const geom::Link& link, const std::vector<int>& offsets,
+                                  const thickness::CriticalPair& s) {
+  const auto& a = link.components[s.comp_a];
+  const auto& b = link.components[s.comp_b];
+  return {offsets[s.comp_a] + s.edge_a, offsets[s.comp_a] + a.edge_end(s.edge_a),
+          offsets[s.comp_b] + s.edge_b, offsets[s.comp_b] + b.edge_end(s.edge_b)};
+}
+
+std::array<int, 3> kink_vertices(const geom::Link& link, const std::vector<int>& offsets,
+                                 const thickness::Kink& k) {
+  const int n = link.components[k.component].vertex_count();
+  const int o = offsets[k.component];
+  return {o + (k.vertex + n - 1) % n, o + k.vertex, o + (k.vertex + 1) % n};
+}
+
 Eigen::SparseMatrix<double> rigidity_matrix(const geom::Link& link,
                                             const std::vector<thickness::CriticalPair>& struts,
                                             const std::vector<thickness::Kink>& kinks) {
@@ -49,24 +64,17 @@ Eigen::SparseMatrix<double> rigidity_matrix(const geom::Link& link,
   };
   int col = 0;
   for (const auto& s : struts) {
-    const auto& A = link.components[s.comp_a];
-    const auto& B = link.components[s.comp_b];
     const Eigen::Matrix<double, 4, 3> g = thickness::strut_gradient(s);
-    const int verts[4] = {off[s.comp_a] + s.edge_a, off[s.comp_a] + A.edge_end(s.edge_a),
-                          off[s.comp_b] + s.edge_b, off[s.comp_b] + B.edge_end(s.edge_b)};
+    const auto verts = strut_vertices(link, off, s);
     for (int r = 0; r < 4; ++r) add(col, verts[r], g.row(r).transpose());
     ++col;
   }
   for (const auto& k : kinks) {
     const auto& c = link.components[k.component];
-    const int n = c.vertex_count();
-    const int prev = (k.vertex + n - 1) % n, next = (k.vertex + 1) % n;
-    const auto m = k.side > 0 ? thickness::minrad_plus_with_gradient(
-                                    c.vertex(prev), c.vertex(k.vertex), c.vertex(next))
-                              : thickness::minrad_minus_with_gradient(
-                                    c.vertex(prev), c.vertex(k.vertex), c.vertex(next));
-    const int verts[3] = {off[k.component] + prev, off[k.component] + k.vertex,
-                          off[k.component] + next};
+    const auto verts = kink_vertices(link, off, k);
+    const auto at = [&](int r) { return c.vertex(verts[r] - off[k.component]); };
+    const auto m = k.side > 0 ? thickness::minrad_plus_with_gradient(at(0), at(1), at(2))
+                              : thickness::minrad_minus_with_gradient(at(0), at(1), at(2));
     for (int r = 0; r < 3; ++r) add(col, verts[r], m.gradient.segment<3>(3 * r));
     ++col;
   }

@@ -30,10 +30,7 @@ thickness::ThicknessOptions contact_options(const TightenOptions& o) {
   return t;
 }
 
-// The thickness that sets the stiff ropelength: min(Thi_p, MinRad / tau).
-double stiff_thickness(const thickness::ThicknessReport& r, double tau) {
-  return r.self_intersection ? 0.0 : std::min(r.thickness, r.minrad_min / tau);
-}
+using thickness::stiff_thickness;
 
 double stiff_ropelength(const thickness::ThicknessReport& r, double tau) {
   const double t = stiff_thickness(r, tau);

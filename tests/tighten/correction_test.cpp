@@ -21,8 +21,7 @@ geom::Link tight_trefoil() {
 }
 
 double stiff_thickness(const geom::Link& link) {
-  const auto r = thickness::measure_thickness(link);
-  return std::min(r.thickness, r.minrad_min);
+  return thickness::stiff_thickness(thickness::measure_thickness(link), 1.0);
 }
 
 TEST(NewtonCorrection, RestoresTheThicknessAfterAPerturbation) {

@@ -73,6 +73,10 @@ struct ThicknessReport {
   std::optional<SelfIntersection> self_intersection;
 };
 
+/// min(Thi_p, min MinRad / tau): the thickness at stiffness tau, which sets the stiff ropelength
+/// (0 for a self-intersecting polygon, whose Thi_p is 0).
+double stiff_thickness(const ThicknessReport& r, double tau);
+
 /// Measures a link. Throws std::invalid_argument for an invalid link (see geom::validate_link).
 ThicknessReport measure_thickness(const geom::Link& link, const ThicknessOptions& options = {});
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <array>
 #include <vector>
 
 #include "taut/geom/link.hpp"
@@ -19,6 +20,13 @@ Eigen::VectorXd flatten(const geom::Link& link);
 void unflatten(const Eigen::VectorXd& x, geom::Link& link);
 /// Index of the first vertex of each component in the flattened layout (plus the total).
 std::vector<int> vertex_offsets(const geom::Link& link);
+
+/// Flattened-layout vertex indices a constraint depends on, in the order of its gradient rows:
+/// the ends of a strut's two edges; a kink's vertex with the one before and the one after.
+std::array<int, 4> strut_vertices(const geom::Link& link, const std::vector<int>& offsets,
+                                  const thickness::CriticalPair& strut);
+std::array<int, 3> kink_vertices(const geom::Link& link, const std::vector<int>& offsets,
+                                 const thickness::Kink& kink);
 
 /// Gradient of the total length (Prop. 3.2), flattened.
 Eigen::VectorXd length_gradient(const geom::Link& link);
