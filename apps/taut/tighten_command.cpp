@@ -198,19 +198,6 @@ std::string refine(geom::Link& link, double rate, double tau) {
   return "";
 }
 
-tighten::TightenStart next_stage_start(const tighten::TightenSummary& s) {
-  tighten::TightenStart start;  // counters and clocks carry on; the method's memory does not
-  start.steps = s.steps;
-  start.certified_steps = s.certified_steps;
-  start.rejected_trials = s.rejected_trials;
-  start.failed_solves = s.failed_solves;
-  start.failed_corrections = s.failed_corrections;
-  start.cpu_seconds = s.cpu_seconds;
-  start.wall_seconds = s.wall_seconds;
-  start.ropelength_initial = s.ropelength_initial;
-  return start;
-}
-
 nlohmann::json stage_record(double rate, const tighten::TightenSummary& s) {
   return {{"vertices_per_unit_ropelength", rate}, {"vertices", s.vertices},
           {"ropelength", s.ropelength},          {"residual", s.residual},
@@ -286,7 +273,8 @@ int run(const TightenArgs& a) {
     stages.records.push_back(stage_record(rate, s));
     const bool out_of_time = s.termination == tighten::Termination::time_limit;
     if (s.termination == tighten::Termination::interrupted || out_of_time) break;
-    start = next_stage_start(s);
+    start = {};  // counters and clocks carry on; the method's memory does not
+    tighten::carry_counters(s, start);
   }
   if (terminal) std::cerr << "\n";
   for (auto& c : link.components) c.vertices *= kOutputRadius;

@@ -184,19 +184,17 @@ std::string TightenOptions::to_string() const {
       nnls.to_string(), isotopy.to_string());
 }
 
-TightenStart TightenProgress::checkpoint() const {
-  if (memory) return *memory;
-  TightenStart state;
-  state.steps = step;
-  state.certified_steps = certified_steps;
-  state.rejected_trials = rejected_trials;
-  state.failed_solves = failed_solves;
-  state.failed_corrections = failed_corrections;
-  state.step_size = step_size;
-  state.cpu_seconds = cpu_seconds;
-  state.wall_seconds = wall_seconds;
-  state.ropelength_initial = ropelength_initial;
-  return state;
+TightenStart TightenProgress::checkpoint() const { return memory ? *memory : TightenStart{}; }
+
+void carry_counters(const TightenSummary& s, TightenStart& to) {
+  to.steps = s.steps;
+  to.certified_steps = s.certified_steps;
+  to.rejected_trials = s.rejected_trials;
+  to.failed_solves = s.failed_solves;
+  to.failed_corrections = s.failed_corrections;
+  to.cpu_seconds = s.cpu_seconds;
+  to.wall_seconds = s.wall_seconds;
+  to.ropelength_initial = s.ropelength_initial;
 }
 
 const char* termination_name(Termination t) {
@@ -327,15 +325,8 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     ++s.steps;
     ++s.certified_steps;
     if (callback) {
-      memory.steps = s.steps;
-      memory.certified_steps = s.certified_steps;
-      memory.rejected_trials = s.rejected_trials;
-      memory.failed_solves = s.failed_solves;
-      memory.failed_corrections = s.failed_corrections;
+      carry_counters(s, memory);
       memory.step_size = h;
-      memory.cpu_seconds = s.cpu_seconds;
-      memory.wall_seconds = s.wall_seconds;
-      memory.ropelength_initial = s.ropelength_initial;
       p.link = &link;
       p.memory = &memory;
       p.certified_steps = s.certified_steps;

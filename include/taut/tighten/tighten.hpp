@@ -82,7 +82,8 @@ struct TightenStart {
 struct TightenProgress {
   /// The curve after this step (not rescaled): what a checkpoint must save.
   const geom::Link* link = nullptr;
-  /// The method's memory after this step (see TightenStart).
+  /// Everything a resumed run needs besides *link: counters, step size and the method's memory
+  /// after this step (see TightenStart). Set by tighten().
   const TightenStart* memory = nullptr;
   long step = 0;
   long certified_steps = 0, rejected_trials = 0;
@@ -94,7 +95,7 @@ struct TightenProgress {
   int corrections = 0;    ///< Newton correction iterations this step took
   long failed_solves = 0, failed_corrections = 0;
 
-  /// What a checkpoint must save, besides *link, to resume the run from here.
+  /// What a checkpoint must save, besides *link, to resume the run from here (*memory).
   TightenStart checkpoint() const;
 };
 
@@ -111,6 +112,10 @@ struct TightenSummary {
   std::vector<thickness::Kink> final_kinks;
   Eigen::VectorXd multipliers;
 };
+
+/// Copies the counters, clocks and initial ropelength of `s` into `to`, leaving its step size and
+/// method memory alone: a run (or a refinement stage) that carries on from `s`.
+void carry_counters(const TightenSummary& s, TightenStart& to);
 
 /// Called after every accepted step; return false to stop (termination "interrupted").
 using TightenCallback = std::function<bool(const TightenProgress&)>;
