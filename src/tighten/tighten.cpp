@@ -122,8 +122,10 @@ struct Trial {
 Trial make_trial(const geom::Link& link, const Eigen::VectorXd& direction, double alpha,
                  const StepSystem& system, const TightenOptions& options, TightenSummary& s) {
   Trial t{moved(link, direction, alpha), {}};
-  const auto copts = contact_options(options);
+  auto copts = contact_options(options);
   if (options.correction == Correction::rescale) {
+    // The next step rescales and measures the contacts again: a trial needs its ropelength only.
+    copts.contact_sets = false;
     t.report = thickness::measure_thickness(t.link, copts);
     return t;
   }
