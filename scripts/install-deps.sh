@@ -10,6 +10,7 @@ packages=(
   libcli11-dev         # command-line parsing
   nlohmann-json3-dev   # JSON curve files and --json output
   libfmt-dev           # formatting of tables and messages
+  libhomfly-dev libgc-dev  # HOMFLY-PT polynomial (identification); libhomfly allocates with Boehm GC
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev     # bench/
 )

@@ -19,12 +19,40 @@ add_library(taut
   tighten/correction.cpp
   tighten/equilateral.cpp
   topology/isotopy.cpp
+  topology/polynomial.cpp
+  topology/diagram.cpp
+  topology/pd_code.cpp
+  topology/projection.cpp
+  topology/simplify.cpp
+  topology/alexander.cpp
+  topology/homfly.cpp
+  topology/invariant_table.cpp
+  topology/identify.cpp
+  topology/table_build.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/invariant_table_data.cpp
   tighten/tighten.cpp
 )
 add_library(taut::taut ALIAS taut)
+
+# The invariant table (data/invariants.tsv, written by `taut identify-table`) is compiled in.
+set(TAUT_TABLE_FILE ${PROJECT_SOURCE_DIR}/data/invariants.tsv)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TAUT_TABLE_FILE})
+if(EXISTS ${TAUT_TABLE_FILE})
+  file(READ ${TAUT_TABLE_FILE} TAUT_TABLE_TEXT)
+else()
+  set(TAUT_TABLE_TEXT "name\talias\tcomponents\tcrossings\torientation\thomfly\talexander\tdeterminant\tlinking\n")
+endif()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/invariant_table_data.cpp
+     CONTENT "// Generated from data/invariants.tsv by CMake; do not edit.\nnamespace taut::topology {\nextern const char* const kInvariantTableTsv;\nconst char* const kInvariantTableTsv = R\"TAUT(@TAUT_TABLE_TEXT@)TAUT\";\n}\n"
+     @ONLY)
 target_include_directories(taut PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(taut PUBLIC Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD fmt::fmt nlohmann_json::nlohmann_json)
+find_library(HOMFLY_LIBRARY homfly REQUIRED)
+find_library(GC_LIBRARY gc REQUIRED)
+find_path(HOMFLY_INCLUDE_DIR homfly.h REQUIRED)
+target_include_directories(taut PRIVATE ${HOMFLY_INCLUDE_DIR})
+target_link_libraries(taut PUBLIC Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD fmt::fmt nlohmann_json::nlohmann_json
+                      ${HOMFLY_LIBRARY} ${GC_LIBRARY})
 target_compile_options(taut PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(taut PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -21,6 +21,16 @@ add_executable(taut_tests
   tighten/correction_test.cpp
   tighten/equilateral_test.cpp
   topology/isotopy_test.cpp
+  topology/polynomial_test.cpp
+  topology/diagram_test.cpp
+  topology/pd_code_test.cpp
+  topology/projection_test.cpp
+  topology/simplify_test.cpp
+  topology/alexander_test.cpp
+  topology/homfly_test.cpp
+  topology/invariant_table_test.cpp
+  topology/identify_test.cpp
+  cli/identify_cli_test.cpp
   tighten/tighten_test.cpp
   cli/tighten_cli_test.cpp
 )
@@ -28,6 +38,7 @@ target_include_directories(taut_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(taut_tests PRIVATE taut GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(taut_tests PRIVATE
   TAUT_DEFAULT_SHARED="${PROJECT_SOURCE_DIR}/../shared"
+  TAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TAUT_CLI="$<TARGET_FILE:taut_cli>")
 add_dependencies(taut_tests taut_cli)
 gtest_discover_tests(taut_tests DISCOVERY_TIMEOUT 60)

@@ -12,6 +12,9 @@ constexpr int kExitBadInput = 2;
 
 /// Adds `measure` to the app; the returned function runs it after parsing.
 std::function<int()> add_measure_command(CLI::App& app);
+/// Adds `identify` and `identify-table`.
+std::function<int()> add_identify_command(CLI::App& app);
+std::function<int()> add_identify_table_command(CLI::App& app);
 /// Adds `tighten`.
 std::function<int()> add_tighten_command(CLI::App& app);
 

@@ -1,0 +1,209 @@
+// `taut identify INPUT`: what knot or link a curve or a PD code is; `taut identify-table`:
+// regenerate the invariant table from the reference data. Parsing and printing only.
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.hpp"
+#include "curve_input.hpp"
+#include "taut/io/curve_file.hpp"
+#include "taut/io/parse_error.hpp"
+#include "taut/topology/identify.hpp"
+#include "taut/topology/pd_code.hpp"
+#include "taut/topology/table_build.hpp"
+
+namespace taut::cli {
+namespace {
+
+struct IdentifyArgs {
+  std::string input;
+  std::string format;
+  bool json = false;
+  topology::IdentifyOptions options;
+};
+
+// A PD code inline ("pd:..."), a file holding one, or a curve.
+topology::Identification identify_input(const IdentifyArgs& a) {
+  using namespace topology;
+  if (a.input.rfind("pd:", 0) == 0 || a.input.rfind("PD[", 0) == 0) {
+    return identify(diagram_from_pd(parse_pd_code(a.input, "pd code"), "pd code"), a.options);
+  }
+  if (a.input.rfind("builtin:", 0) != 0 && a.format.empty()) {
+    const std::string ext = std::filesystem::path(a.input).extension().string();
+    if (ext != ".vect" && ext != ".json") {
+      std::ifstream in(a.input, std::ios::binary);
+      if (!in) throw io::ParseError(a.input, 0, "cannot read the file");
+      std::stringstream ss;
+      ss << in.rdbuf();
+      if (looks_like_pd_code(ss.str()))
+        return identify(diagram_from_pd(parse_pd_code(ss.str(), a.input), a.input), a.options);
+    }
+  }
+  return identify(load_curve(a.input, a.format), a.options);
+}
+
+nlohmann::json to_json(const topology::Identification& id) {
+  nlohmann::json j;
+  j["components"] = id.components;
+  j["crossings"] = id.crossings;
+  j["projected_crossings"] = id.projected_crossings;
+  j["type"] = id.type ? nlohmann::json(*id.type) : nlohmann::json();
+  nlohmann::json names = nlohmann::json::array(), details = nlohmann::json::array();
+  for (const auto& c : id.candidates) {
+    names.push_back(c.name);
+    details.push_back({{"name", c.name},
+                       {"table_name", c.table_name},
+                       {"mirror", c.mirror ? nlohmann::json(*c.mirror) : nlohmann::json()}});
+  }
+  j["candidates"] = names;
+  j["candidate_details"] = details;
+  j["mirror"] = id.mirror ? nlohmann::json(*id.mirror) : nlohmann::json();
+  j["alexander"] = id.alexander.to_string("t");
+  j["determinant"] = id.determinant;
+  j["homfly"] = id.homfly_known ? nlohmann::json(id.homfly.to_string()) : nlohmann::json();
+  j["jones"] = id.homfly_known ? nlohmann::json(id.jones.to_string("t", 2)) : nlohmann::json();
+  if (!id.homfly_known) j["homfly_error"] = id.homfly_error;
+  j["linking_numbers"] = id.linking_numbers;
+  j["pd"] = id.pd;
+  j["reidemeister_moves"] = {{"I", id.moves.reidemeister_1}, {"II", id.moves.reidemeister_2}};
+  return j;
+}
+
+void print_table(const std::string& input, const topology::Identification& id) {
+  auto row = [](const std::string& key, const std::string& value) {
+    fmt::print("{:<16}{}\n", key, value);
+  };
+  std::string names;
+  for (const auto& c : id.candidates) names += (names.empty() ? "" : ", ") + c.name;
+  row("input", input);
+  row("type", topology::describe(id));
+  row("candidates", names.empty() ? "none in the table" : names);
+  row("components", std::to_string(id.components));
+  row("crossings", fmt::format("{} (projection {}; Reidemeister I x{}, II x{})", id.crossings,
+                               id.projected_crossings, id.moves.reidemeister_1,
+                               id.moves.reidemeister_2));
+  row("alexander", id.alexander.to_string("t"));
+  row("determinant", std::to_string(id.determinant));
+  row("homfly (v,z)", id.homfly_known ? id.homfly.to_string() : "not computed: " + id.homfly_error);
+  row("jones", id.homfly_known ? id.jones.to_string("t", 2) : "-");
+  std::string lk;
+  for (int x : id.linking_numbers) lk += (lk.empty() ? "" : " ") + std::to_string(x);
+  row("linking", lk.empty() ? "-" : lk);
+  row("pd", id.pd);
+}
+
+int run_identify(const IdentifyArgs& a) {
+  if (!options_valid_or_report("identify", a.options)) return kExitBadInput;
+  topology::Identification id;
+  try {
+    id = identify_input(a);
+  } catch (const io::ParseError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << a.input << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << a.input << ": " << e.what() << "\n";
+    return 1;
+  }
+  if (a.json) {
+    std::cout << to_json(id).dump(2) << "\n";
+  } else {
+    print_table(a.input, id);
+  }
+  return kExitOk;
+}
+
+struct TableArgs {
+  std::string data;
+  std::string output;
+  bool force = false;
+};
+
+std::string default_data_dir() {
+  if (const char* env = std::getenv("TAUT_SHARED"); env && *env) return std::string(env) + "/data";
+  return "../shared/data";
+}
+
+int run_table(const TableArgs& a) {
+  const std::string data = a.data.empty() ? default_data_dir() : a.data;
+  topology::TableBuildReport report;
+  topology::InvariantTable table;
+  try {
+    table = topology::build_invariant_table(data, report);
+  } catch (const io::ParseError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "taut identify-table: " << e.what() << "\n";
+    return 1;
+  }
+  fmt::print("{} knots, {} links, {} rows; checked: {} Jones polynomials, {} KnotInfo codes, {} "
+             "curves\n",
+             report.knots, report.links, report.rows, report.jones_checked,
+             report.knotinfo_checked, report.curves_checked);
+  for (const auto& p : report.problems) std::cerr << "check failed: " << p << "\n";
+  if (!report.problems.empty()) {
+    std::cerr << "taut identify-table: " << report.problems.size()
+              << " checks failed; no table written\n";
+    return 1;
+  }
+  try {
+    io::write_file_atomically(a.output, table.to_tsv(), a.force);
+  } catch (const std::exception& e) {
+    std::cerr << "taut identify-table: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  fmt::print("wrote {}\n", a.output);
+  return kExitOk;
+}
+
+}  // namespace
+
+std::function<int()> add_identify_command(CLI::App& app) {
+  auto args = std::make_shared<IdentifyArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "identify",
+      "Knot or link type of a curve or a PD code: Alexander, HOMFLY-PT, Jones, linking numbers, "
+      "and the matching prime knots (<= 10 crossings) and links (<= 11 crossings)");
+  cmd->add_option("input", args->input,
+                  "Curve file (.vect, .tsv/.xyz/.txt, .json), builtin:NAME, a PD code "
+                  "\"pd:[[1,5,2,4],[3,1,4,6],[5,3,6,2]]\", or a file of PD codes (KnotTheory "
+                  "PD[X[...]] or one crossing per line: four labels and the handedness)")
+      ->required();
+  cmd->add_option("--format", args->format, "Curve format when the extension does not tell")
+      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "json"}));
+  cmd->add_flag("--json", args->json, "Print a JSON object instead of a table");
+  cmd->add_option("--seed", args->options.projection.seed, "Seed of the projection directions")
+      ->capture_default_str();
+  cmd->add_option("--directions", args->options.directions,
+                  "View directions tried; the smallest simplified diagram is used")
+      ->capture_default_str();
+  cmd->add_option("--homfly-cpu", args->options.homfly.cpu_seconds,
+                  "CPU seconds the HOMFLY-PT computation of a large diagram may take")
+      ->capture_default_str();
+  return [args] { return run_identify(*args); };
+}
+
+std::function<int()> add_identify_table_command(CLI::App& app) {
+  auto args = std::make_shared<TableArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "identify-table",
+      "Regenerate the invariant table (data/invariants.tsv) from the Knot Atlas PD codes, "
+      "checking the Atlas Jones polynomials, the KnotInfo PD codes and the known-type curves");
+  cmd->add_option("--data", args->data,
+                  "The shared data folder (default: $TAUT_SHARED/data or ../shared/data)");
+  cmd->add_option("-o,--output", args->output, "Table file to write")->required();
+  cmd->add_flag("--force", args->force, "Replace an existing table file");
+  return [args] { return run_table(*args); };
+}
+
+}  // namespace taut::cli

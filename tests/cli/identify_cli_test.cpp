@@ -1,0 +1,117 @@
+// End-to-end tests of `taut identify`: the JSON contract, PD input, bad input.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "support/shared_data.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+class IdentifyCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("taut-identify-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result run(const std::string& args) {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string cmd = "timeout 120 '" TAUT_CLI "' identify " + args + " > '" + out.string() +
+                            "' 2> '" + err.string() + "'";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+  static std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
+  fs::path dir_;
+};
+
+TEST_F(IdentifyCli, JsonHasTheContractFields) {
+  const Result r = run("'pd:[[1,5,2,4],[3,1,4,6],[5,3,6,2]]' --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"components", "crossings", "type", "candidates", "mirror", "alexander", "homfly",
+                          "linking_numbers", "determinant", "jones", "pd"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["type"], "3_1");
+  EXPECT_EQ(j["mirror"], true);
+  EXPECT_EQ(j["crossings"], 3);
+  EXPECT_EQ(j["alexander"], "t^-1 - 1 + t");
+  EXPECT_EQ(j["candidates"], nlohmann::json::array({"3_1"}));
+}
+
+TEST_F(IdentifyCli, CurvesAndPdFiles) {
+  Result r = run("builtin:hopf:30 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["type"], "2^2_1");
+  EXPECT_EQ(j["components"], 2);
+  EXPECT_EQ(j["linking_numbers"].size(), 1u);
+  const std::string pd = write("knot.pd", "PD[X[4, 2, 5, 1], X[8, 6, 1, 5], X[6, 3, 7, 4], X[2, 7, 3, 8]]\n");
+  r = run("'" + pd + "' --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["type"], "4_1");
+  EXPECT_TRUE(j["mirror"].is_null());
+  r = run("builtin:trefoil");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("3_1"), std::string::npos);
+}
+
+TEST_F(IdentifyCli, BadInputExitsTwoWithAReason) {
+  Result r = run("'pd:[[1,5,2,4],[3,1,4,6],[5,3,6]]'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("crossing 3: expected 4 edge labels"), std::string::npos) << r.err;
+  const std::string odd = write("odd.tsv", "0 3 1 4 -1\n2 5 3 0 -1\n4 1 5 7 -1\n");
+  r = run("'" + odd + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(":2: crossing 2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("exactly twice"), std::string::npos) << r.err;
+  r = run("'PD[X[4, 2, 5, 1], X[8, 6, 1, 5], X[6, 3, 7, 4], X[2, 8, 3, 7]]'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("not planar"), std::string::npos) << r.err;
+  // Two squares sharing an edge: the strands intersect.
+  const std::string bad = write("touch.tsv", "0 0 0\n1 0 0\n1 1 0\n0 1 0\n\n1 0 0\n2 0 0\n2 1 0\n1 1 0\n");
+  r = run("'" + bad + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("intersect"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST_F(IdentifyCli, HardUnknotFromAPdFile) {
+  TAUT_REQUIRE_SHARED(path, "hard_unknots_mit/Culprit.tsv");
+  const Result r = run("'" + path + "' --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["type"], "0_1");
+}
+
+}  // namespace

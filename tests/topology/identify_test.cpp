@@ -1,0 +1,160 @@
+#include "taut/topology/identify.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "support/shared_data.hpp"
+#include "taut/catalog/builtin.hpp"
+#include "taut/geom/resample.hpp"
+#include "taut/io/curve_file.hpp"
+#include "taut/topology/pd_code.hpp"
+
+namespace taut::topology {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool has_candidate(const Identification& id, const std::string& name) {
+  return std::any_of(id.candidates.begin(), id.candidates.end(),
+                     [&](const Candidate& c) { return c.name == name; });
+}
+
+Identification identify_pd(const std::string& code) {
+  return identify(diagram_from_pd(parse_pd_code(code, "test"), "test"));
+}
+
+TEST(Identify, SmallKnotsAndLinksWithChirality) {
+  const Identification right = identify_pd("pd:[[1,5,2,4],[3,1,4,6],[5,3,6,2]]");
+  EXPECT_EQ(right.type, "3_1");
+  EXPECT_EQ(right.mirror, true);  // the Atlas 3_1 is the left-handed one
+  const Identification left = identify_pd("pd:[[1,4,2,5],[3,6,4,1],[5,2,6,3]]");
+  EXPECT_EQ(left.type, "3_1");
+  EXPECT_EQ(left.mirror, false);
+  const Identification fig8 = identify_pd("PD[X[4, 2, 5, 1], X[8, 6, 1, 5], X[6, 3, 7, 4], X[2, 7, 3, 8]]");
+  EXPECT_EQ(fig8.type, "4_1");
+  EXPECT_EQ(fig8.mirror, std::nullopt);  // amphichiral
+  const Identification hopf = identify_pd("PD[X[4, 1, 3, 2], X[2, 3, 1, 4]]");
+  EXPECT_EQ(hopf.type, "2^2_1");
+  EXPECT_EQ(hopf.candidates.at(0).table_name, "L2a1");
+  EXPECT_EQ(hopf.linking_numbers, std::vector<int>{-1});
+  const Identification hopf_curve = identify(catalog::builtin_curve("hopf:40"));
+  EXPECT_EQ(hopf_curve.type, "2^2_1");
+  EXPECT_EQ(identify_pd("pd:[]").type, "0_1");
+}
+
+TEST(Identify, KnotsTheInvariantsCannotSeparateGetAllCandidates) {
+  // 10_25 and 10_56 share the HOMFLY-PT polynomial; the Atlas diagram of 10_25 has 10 crossings.
+  TAUT_REQUIRE_SHARED(path, "knot_atlas_gpl/PD4Knots.m");
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const auto start = text.find("PD[Knot[10,25]]=");
+  const auto end = text.find("PD[Knot[10,26]]=");
+  const Identification id = identify_pd(text.substr(text.find('=', start) + 1, end - text.find('=', start) - 1));
+  EXPECT_FALSE(id.type.has_value());
+  EXPECT_TRUE(has_candidate(id, "10_25"));
+  EXPECT_TRUE(has_candidate(id, "10_56"));
+}
+
+TEST(Identify, CompositeKnotIsNotNamed) {
+  // 3_1 # 3_1 as a Gauss code: two right trefoils one after the other. Not prime: not in the table.
+  Diagram d;
+  d.components = {{{0, true}, {1, false}, {2, true}, {0, false}, {1, true}, {2, false},
+                   {3, true}, {4, false}, {5, true}, {3, false}, {4, true}, {5, false}}};
+  d.signs = {1, 1, 1, 1, 1, 1};
+  const Identification composite = identify(d);
+  EXPECT_EQ(composite.crossings, 6);
+  EXPECT_FALSE(composite.type.has_value());
+  EXPECT_TRUE(composite.candidates.empty());
+  const Identification trefoil = identify_pd("pd:[[1,5,2,4],[3,1,4,6],[5,3,6,2]]");
+  EXPECT_EQ(composite.homfly, trefoil.homfly * trefoil.homfly);
+  EXPECT_EQ(describe(composite), "unknown");
+}
+
+TEST(Identify, TightCc0FilesAreTheirTypes) {
+  const std::vector<std::pair<std::string, std::string>> files{
+      {"3_1.tsv", "3_1"}, {"4_1.tsv", "4_1"}, {"5_1.tsv", "5_1"}, {"2_2_1.tsv", "2^2_1"}};
+  for (const auto& [file, type] : files) {
+    TAUT_REQUIRE_SHARED(path, "tight_cc0/" + file);
+    const Identification id = identify(io::read_curve_file(path));
+    EXPECT_EQ(id.type, type) << file << ": " << describe(id);
+  }
+}
+
+TEST(Identify, AllStickKnotsAreTheirTypeOrAmongTheCandidates) {
+  TAUT_REQUIRE_SHARED(dir, "stick_knots_mit/mseq_knots_le10");
+  int named = 0, ambiguous = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string type = entry.path().stem().string();
+    const Identification id = identify(io::read_curve_file(entry.path().string()));
+    EXPECT_TRUE(has_candidate(id, type)) << type << ": " << describe(id);
+    if (id.type) {
+      EXPECT_EQ(*id.type, type);
+      ++named;
+    } else {
+      ++ambiguous;
+    }
+  }
+  EXPECT_EQ(named + ambiguous, 249);
+  // Only the HOMFLY-PT pairs 5_1/10_132, 8_8/10_129, 8_16/10_156 (when no small diagram is
+  // seen), 10_25/10_56 and 10_40/10_103 may stay ambiguous.
+  EXPECT_LE(ambiguous, 10);
+}
+
+TEST(Identify, HardUnknotsAreUnknots) {
+  TAUT_REQUIRE_SHARED(dir, "hard_unknots_mit");
+  IdentifyOptions options;
+  options.homfly.cpu_seconds = 5;
+  options.homfly.memory_bytes = std::size_t{256} << 20;
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".tsv") continue;
+    std::ifstream in(entry.path());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const Diagram d = diagram_from_pd(parse_pd_code(ss.str(), entry.path().string()), entry.path().string());
+    const Identification id = identify(d, options);
+    EXPECT_EQ(id.type, "0_1") << entry.path() << ": " << describe(id) << " " << id.homfly_error;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 21);
+}
+
+TEST(Identify, RotationsAndResamplingsGiveTheSameAnswer) {
+  TAUT_REQUIRE_SHARED(path, "starts/trefoil150.vect");
+  const geom::Link start = io::read_curve_file(path);
+  const Identification reference = identify(start);
+  ASSERT_EQ(reference.type, "3_1");
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> vertices(40, 400);
+  for (int k = 0; k < 100; ++k) {
+    const Eigen::Matrix3d R = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    geom::Link moved;
+    moved.components.push_back(geom::resample(start.components[0], vertices(rng)));
+    moved.components[0].vertices = moved.components[0].vertices * R.transpose();
+    const Identification id = identify(moved);
+    EXPECT_EQ(id.type, reference.type) << k;
+    EXPECT_EQ(id.mirror, reference.mirror) << k;
+    EXPECT_TRUE(same_type(id, reference)) << k;
+  }
+}
+
+TEST(Identify, SameTypeSeesAMirrorImage) {
+  const geom::Link t = catalog::builtin_curve("trefoil:80");
+  geom::Link m = t;
+  m.components[0].vertices.col(2) *= -1;
+  const Identification a = identify(t), b = identify(m);
+  EXPECT_EQ(a.type, b.type);
+  EXPECT_NE(a.mirror, b.mirror);
+  EXPECT_FALSE(same_type(a, b));
+  EXPECT_TRUE(same_type(a, identify(t)));
+}
+
+}  // namespace
+}  // namespace taut::topology
