@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
@@ -21,6 +22,7 @@
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
 #include "taut/tighten/tighten.hpp"
+#include "taut/topology/identify.hpp"
 
 namespace taut::cli {
 namespace {
@@ -154,6 +156,28 @@ std::string read_checkpoint(const fs::path& dir, geom::Link& link, tighten::Tigh
   return "";
 }
 
+// The knot or link type of a curve, or nothing when it cannot be identified (the run goes on).
+std::optional<topology::Identification> identify_quietly(const geom::Link& link) {
+  try {
+    return topology::identify(link);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+// type_initial, type_final, type_preserved: the invariant check of the whole run (every step is
+// certified an isotopy; resampling between refinement stages is not, this covers it too).
+void add_type_check(nlohmann::json& j, const std::optional<topology::Identification>& before,
+                    const std::optional<topology::Identification>& after) {
+  auto name = [](const std::optional<topology::Identification>& id) {
+    return id ? nlohmann::json(topology::describe(*id)) : nlohmann::json();
+  };
+  j["type_initial"] = name(before);
+  j["type_final"] = name(after);
+  j["type_preserved"] = before && after ? nlohmann::json(topology::same_type(*before, *after))
+                                        : nlohmann::json();
+}
+
 nlohmann::json summary_json(const TightenArgs& a, const tighten::TightenSummary& s,
                             const Stages& stages) {
   nlohmann::json j;
@@ -215,6 +239,7 @@ int run(const TightenArgs& a) {
     }
   }
   geom::Link& link = *loaded;
+  const auto type_initial = identify_quietly(link);
   if (const std::string problem = check_rundir(a); !problem.empty()) {
     std::cerr << problem << "\n";
     return kExitBadInput;
@@ -277,17 +302,26 @@ int run(const TightenArgs& a) {
     tighten::carry_counters(s, start);
   }
   if (terminal) std::cerr << "\n";
+  const auto type_final = identify_quietly(link);
+  nlohmann::json summary = summary_json(a, s, stages);
+  add_type_check(summary, type_initial, type_final);
   for (auto& c : link.components) c.vertices *= kOutputRadius;
   fs::create_directories(a.rundir);
   io::write_curve_file((fs::path(a.rundir) / "final.vect").string(), link, io::CurveFormat::vect,
                        true);
   write_text(fs::path(a.rundir) / "final.struts", struts_text(s));
   write_text(fs::path(a.rundir) / "log.csv", log);
-  write_text(fs::path(a.rundir) / "summary.json", summary_json(a, s, stages).dump(2) + "\n");
+  write_text(fs::path(a.rundir) / "summary.json", summary.dump(2) + "\n");
   std::cout << fmt::format(
       "{}: Rop_p {:.6f} -> {:.6f}, residual {:.2e}, {} steps, {:.1f} CPU s ({})\n", a.input,
       s.ropelength_initial, s.ropelength, s.residual, s.steps, s.cpu_seconds,
       tighten::termination_name(s.termination));
+  if (type_initial && type_final)
+    std::cout << fmt::format("type {} -> {}{}\n", topology::describe(*type_initial),
+                             topology::describe(*type_final),
+                             topology::same_type(*type_initial, *type_final)
+                                 ? " (invariants preserved)"
+                                 : " (INVARIANTS CHANGED)");
   std::cout << "results in " << a.rundir << "/ (final.vect, final.struts, log.csv, summary.json)\n";
   return kExitOk;
 }

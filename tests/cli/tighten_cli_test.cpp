@@ -56,6 +56,10 @@ TEST_F(TightenCli, WritesTheRunDirectory) {
   EXPECT_EQ(j["steps"], 50);
   EXPECT_EQ(j["termination"], "max_steps");
   EXPECT_LT(j["ropelength"].get<double>(), j["ropelength_initial"].get<double>());
+  // The invariant check at start and end (identification).
+  EXPECT_EQ(j["type_initial"], "3_1");
+  EXPECT_EQ(j["type_final"], "3_1");
+  EXPECT_EQ(j["type_preserved"], true);
   std::ifstream log(out / "log.csv");
   std::string header;
   std::getline(log, header);
