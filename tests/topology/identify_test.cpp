@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <iostream>
 #include <sstream>
 
 #include "support/shared_data.hpp"
@@ -154,6 +155,70 @@ TEST(Identify, SameTypeSeesAMirrorImage) {
   EXPECT_NE(a.mirror, b.mirror);
   EXPECT_FALSE(same_type(a, b));
   EXPECT_TRUE(same_type(a, identify(t)));
+}
+
+}  // namespace
+}  // namespace taut::topology
+
+namespace taut::topology {
+namespace {
+
+// Every named PD code of the Atlas (250 knots, 1424 links up to 11 crossings) is identified as
+// its own name, or as a candidate set containing it.
+TEST(Identify, EveryAtlasCodeIsItsOwnType) {
+  TAUT_REQUIRE_SHARED(knots, "knot_atlas_gpl/PD4Knots.m");
+  TAUT_REQUIRE_SHARED(links, "knot_atlas_gpl/PD4Links.m");
+  int checked = 0, named = 0, links_up_to_9 = 0, links_up_to_9_named = 0;
+  for (const auto& [path, marker] : {std::pair{knots, std::string("PD[Knot[")}, std::pair{links, std::string("PD[Link[")}}) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    for (auto pos = text.find(marker); pos != std::string::npos;) {
+      const auto close = text.find(']', pos + marker.size());
+      std::string args = text.substr(pos + marker.size(), close - pos - marker.size());
+      args.erase(std::remove(args.begin(), args.end(), ' '), args.end());
+      const auto next = text.find(marker, close);
+      const auto eq = text.find('=', close);
+      std::string code = text.substr(eq + 1, (next == std::string::npos ? text.size() : next) - eq - 1);
+      code = code.substr(0, code.find("End["));
+      std::string name;
+      int crossings = 0;
+      {
+        std::stringstream a(args);
+        std::string n, k, kind;
+        std::getline(a, n, ',');
+        crossings = std::stoi(n);
+        if (marker == "PD[Knot[") {
+          std::getline(a, k, ',');
+          name = n + "_" + k;
+        } else {
+          std::getline(a, kind, ',');
+          std::getline(a, k, ',');
+          name = "L" + n + (kind == "Alternating" ? "a" : "n") + k;
+        }
+      }
+      const Identification id = identify_pd(code);
+      const bool found = std::any_of(id.candidates.begin(), id.candidates.end(),
+                                     [&](const Candidate& c) { return c.table_name == name; });
+      EXPECT_TRUE(found) << name << ": " << describe(id);
+      ++checked;
+      named += id.type.has_value();
+      if (marker == "PD[Link[" && crossings <= 9) {
+        ++links_up_to_9;
+        links_up_to_9_named += id.type.has_value();
+      }
+      pos = next;
+    }
+  }
+  EXPECT_EQ(checked, 250 + 1424);
+  EXPECT_GT(links_up_to_9, 100);
+  // Most types are named outright; the rest are HOMFLY-PT twins listed as candidates.
+  EXPECT_GT(named, checked * 8 / 10);
+  RecordProperty("named", named);
+  RecordProperty("links_up_to_9_named", links_up_to_9_named);
+  std::cout << "named " << named << " of " << checked << "; links <= 9 crossings named "
+            << links_up_to_9_named << " of " << links_up_to_9 << "\n";
 }
 
 }  // namespace
