@@ -70,6 +70,9 @@ nlohmann::json to_json(const topology::Identification& id) {
   j["homfly"] = id.homfly_known ? nlohmann::json(id.homfly.to_string()) : nlohmann::json();
   j["jones"] = id.homfly_known ? nlohmann::json(id.jones.to_string("t", 2)) : nlohmann::json();
   if (!id.homfly_known) j["homfly_error"] = id.homfly_error;
+  j["invariants_used"] = id.homfly_known
+                             ? nlohmann::json::array({"homfly", "linking_numbers"})
+                             : nlohmann::json::array({"alexander", "linking_numbers"});
   j["linking_numbers"] = id.linking_numbers;
   j["pd"] = id.pd;
   j["reidemeister_moves"] = {{"I", id.moves.reidemeister_1}, {"II", id.moves.reidemeister_2}};
@@ -83,7 +86,8 @@ void print_table(const std::string& input, const topology::Identification& id) {
   std::string names;
   for (const auto& c : id.candidates) names += (names.empty() ? "" : ", ") + c.name;
   row("input", input);
-  row("type", topology::describe(id));
+  row("type", topology::describe(id) +
+                  (id.homfly_known ? "" : "  (by the Alexander polynomial and linking numbers only)"));
   row("candidates", names.empty() ? "none in the table" : names);
   row("components", std::to_string(id.components));
   row("crossings", fmt::format("{} (projection {}; Reidemeister I x{}, II x{})", id.crossings,

@@ -102,3 +102,86 @@ TEST(Isotopy, ClearanceOfSquareAndMismatchedLinks) {
 
 }  // namespace
 }  // namespace taut::topology
+
+namespace taut::topology {
+namespace {
+
+IsotopyOptions exact_only() {
+  IsotopyOptions o;
+  o.max_depth = 0;  // the cheap test, then straight to the exact check
+  return o;
+}
+
+TEST(IsotopyExact, StrandPassageIsACollision) {
+  geom::Link a = square(0, 0);
+  geom::Component upright;
+  upright.vertices.resize(4, 3);
+  upright.vertices << 0.5, 0.5, 0.5, 0.5, -1, 0.5, 0.5, -1, 2, 0.5, 0.5, 2;
+  a.components.push_back(upright);
+  geom::Link b = a;
+  b.components[1].vertices.col(2).array() -= 1.0;
+  const auto cert = certify_isotopy(a, b, exact_only());
+  EXPECT_TRUE(cert.exact);
+  EXPECT_TRUE(cert.collision);
+  EXPECT_FALSE(cert.certified);
+  // Stopping short of the other ring (its bottom edge ends 0.1 above z = 0) is safe.
+  geom::Link c = a;
+  c.components[1].vertices.col(2).array() -= 0.4;
+  const auto safe = certify_isotopy(a, c, exact_only());
+  EXPECT_TRUE(safe.certified);
+  EXPECT_FALSE(safe.collision);
+}
+
+TEST(IsotopyExact, LargeSafeMotionIsCertifiedWithoutSubdivision) {
+  const geom::Link a = catalog::parametric_trefoil(60);
+  geom::Link b = a;
+  b.components[0].vertices.col(2).array() += 5.0;
+  const auto cert = certify_isotopy(a, b, exact_only());
+  EXPECT_TRUE(cert.exact);
+  EXPECT_TRUE(cert.certified);
+}
+
+TEST(IsotopyExact, FoldIsACollision) {
+  geom::Component open;
+  open.closed = false;
+  open.vertices.resize(3, 3);
+  open.vertices << 0, 0, 0, 1, 0, 0, 2, 0.1, 0;
+  geom::Link a;
+  a.components.push_back(open);
+  geom::Link b = a;
+  b.components[0].vertices.row(2) << 0.5, 0, 0;
+  EXPECT_FALSE(motion_is_intersection_free(a, b));
+  b.components[0].vertices.row(2) << 1.5, 1, 0;  // turns further away from the fold: safe
+  EXPECT_TRUE(motion_is_intersection_free(a, b));
+}
+
+TEST(IsotopyExact, CoplanarMotionsAreDecided) {
+  // Two unit squares in the plane z = 0; the second slides left in the plane.
+  geom::Link a = square(0, 0);
+  a.components.push_back(square(0, 3).components[0]);
+  geom::Link through = a;
+  through.components[1].vertices.col(0).array() -= 2.5;  // its left edge ends inside the first
+  EXPECT_FALSE(motion_is_intersection_free(a, through));
+  geom::Link short_of = a;
+  short_of.components[1].vertices.col(0).array() -= 1.5;  // stops 0.5 away
+  EXPECT_TRUE(motion_is_intersection_free(a, short_of));
+}
+
+TEST(IsotopyExact, NearMissIsSafe) {
+  geom::Component p, q;
+  p.closed = q.closed = false;
+  p.vertices.resize(2, 3);
+  q.vertices.resize(2, 3);
+  p.vertices << -1, 0, 0, 1, 0, 0;
+  q.vertices << 0, -1, 1, 0, 1, 1;
+  geom::Link a;
+  a.components = {p, q};
+  geom::Link b = a;
+  b.components[1].vertices.col(2).array() = 1e-3;  // comes down to 1e-3 above, never touches
+  EXPECT_TRUE(motion_is_intersection_free(a, b));
+  b.components[1].vertices.col(2).array() = -1e-3;  // goes through
+  EXPECT_FALSE(motion_is_intersection_free(a, b));
+}
+
+}  // namespace
+}  // namespace taut::topology

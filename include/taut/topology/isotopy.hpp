@@ -12,9 +12,15 @@
 // displacement m. If 2 m < delta, no distance counted in delta reaches zero, so no two edges
 // meet except at shared vertices: the motion is an isotopy.
 //
-// The fall-back: when the cheap test fails, the motion is split in halves at the intermediate
-// polygon and each half is certified the same way, recursively up to a depth limit. A motion
-// that is not certified is not proven to cross; it is merely not proven safe.
+// The fall-backs: when the cheap test fails, the motion is split in halves at the intermediate
+// polygon and each half is certified the same way, recursively up to a depth limit. When that
+// fails too, the exact check decides: on the linear homotopy two edges can only meet at a time
+// when their four endpoints are coplanar (a cubic in t); every such time in [0, 1] is found and
+// the edges' distance there is measured (coplanar motions: the times an endpoint is collinear
+// with the other edge, a quadratic). Adjacent edges fold (turning angle pi) only when their
+// cross product vanishes (quadratics) with the edges pointing the same way. Edge pairs are
+// culled with the tree over the boxes each edge sweeps. A motion passing the exact check is
+// certified; one failing it has two edges meet (to a relative 1e-12) on the way.
 
 #include <string>
 
@@ -25,6 +31,8 @@ namespace taut::topology {
 struct IsotopyOptions {
   /// Largest number of bisections of the motion in the fall-back (2^depth sub-steps at most).
   int max_depth = 12;
+  /// The exact check after the bisection.
+  bool exact_fallback = true;
   void validate() const;
   std::string to_string() const;
 };
@@ -35,7 +43,13 @@ struct IsotopyCertificate {
   double clearance = 0;         ///< delta of the start polygon
   int depth = 0;                ///< 0 when the cheap test sufficed
   int substeps = 0;             ///< sub-steps certified by the cheap test
+  bool exact = false;           ///< the exact check was run (and decided)
+  bool collision = false;       ///< the exact check found two edges meeting on the way
 };
+
+/// The exact check alone: true when no two non-adjacent edges meet and no turning angle reaches
+/// pi on the linear motion before -> after (same shapes required).
+bool motion_is_intersection_free(const geom::Link& before, const geom::Link& after);
 
 /// Clearance delta of a polygon (see above); 0 when it touches or folds on itself.
 double clearance(const geom::Link& link);
