@@ -203,29 +203,41 @@ NnlsResult solve_scaled(const SpMat& A, const Eigen::VectorXd& b, const NnlsOpti
   // Proximal point iterations: each subproblem adds mu |x - x_k|^2, which makes it strictly
   // convex even when A has more columns than rows or dependent columns (many struts), and the
   // iterates converge to a solution of the NNLS problem itself.
-  const double mu = options.regularization;  // columns have unit length here
   // Start with every column free: at a nearly critical configuration most struts and kinks
   // carry load, so this is close to the final partition.
-  std::vector<char> in_free =
+  const std::vector<char> start_free =
       initial_free.empty() ? std::vector<char>(n, options.start_all_free ? 1 : 0) : initial_free;
-  Eigen::VectorXd center = x;
   int iterations = 0;
   std::string reason;
-  auto solver = std::make_shared<FreeSolver>(A, b, mu);
-  for (int outer = 0; outer < options.max_proximal_steps; ++outer) {
-    if (!block_pivoting(A, b, mu, *solver, center, tol, options.max_iterations, in_free, x,
-                        iterations, reason))
-      break;
-    // A x (the resolved part of b) is what is unique; stop when it no longer moves.
-    const double change = (A * (x - center)).norm();
-    center = x;
-    if (mu == 0 || change <= 1e-13 * (1 + b.norm()) || outer + 1 == options.max_proximal_steps) {
-      NnlsResult r = finish(A, b, x, iterations, NnlsMethod::block_pivoting, "");
-      r.factor = std::move(solver);
-      return r;
+  Eigen::VectorXd center = x;
+  // The pivoting can need very many exchanges when mu is tiny and the struts nearly dependent
+  // (a tight atlas knot after one step). Then mu is raised 100-fold, up to kLargestMu, and
+  // proximal steps bring the solution back to that of the exact NNLS problem.
+  constexpr double kLargestMu = 1e-2;
+  int proximal_steps = options.max_proximal_steps;
+  for (double mu = options.regularization;; mu = 100 * (mu > 0 ? mu : 1e-8)) {
+    std::vector<char> in_free = start_free;
+    center.setZero(n);
+    reason.clear();
+    auto solver = std::make_shared<FreeSolver>(A, b, mu);
+    for (int outer = 0; outer < proximal_steps; ++outer) {
+      if (!block_pivoting(A, b, mu, *solver, center, tol, options.max_iterations, in_free, x,
+                          iterations, reason))
+        break;
+      // A x (the resolved part of b) is what is unique; stop when it no longer moves.
+      const double change = (A * (x - center)).norm();
+      center = x;
+      if (mu == 0 || change <= 1e-13 * (1 + b.norm()) || outer + 1 == proximal_steps) {
+        NnlsResult r = finish(A, b, x, iterations, NnlsMethod::block_pivoting, "");
+        r.factor = std::move(solver);
+        r.regularization = mu;
+        return r;
+      }
     }
+    if (reason.empty()) return finish(A, b, x, iterations, NnlsMethod::block_pivoting, "");
+    if (100 * mu > kLargestMu) break;
+    proximal_steps = std::max(proximal_steps, 50);
   }
-  if (reason.empty()) return finish(A, b, x, iterations, NnlsMethod::block_pivoting, "");
   if (static_cast<long>(A.rows()) * n > options.max_dense_entries) {
     // Too large for the dense fallback: return the last feasible iterate.
     return finish(A, b, center.cwiseMax(0.0), iterations, NnlsMethod::block_pivoting, reason);

@@ -132,11 +132,24 @@ TEST(Nnls, DefaultRegularisedSolveIsCloseToExact) {
   }
 }
 
-TEST(Nnls, WithoutRegularisationSingularNormalEquationsFallBackToTheActiveSetMethod) {
+TEST(Nnls, WithoutRegularisationSingularNormalEquationsRaiseItAndStayExact) {
   std::mt19937 rng(11);
   const auto [D, b] = rank_deficient(rng);
   NnlsOptions o;
-  o.regularization = 0;
+  o.regularization = 0;  // singular normal equations: the factorisation fails at mu = 0
+  const auto r = solve_nnls(D.sparseView(), b, o);
+  EXPECT_EQ(r.method, NnlsMethod::block_pivoting);
+  EXPECT_TRUE(r.fallback_reason.empty());
+  EXPECT_GT(r.regularization, 0);
+  EXPECT_NEAR(r.residual_norm, solve_nnls_dense(D, b).residual_norm, 1e-8 * b.norm());
+}
+
+TEST(Nnls, PivotingThatDoesNotConvergeFallsBackToTheActiveSetMethod) {
+  std::mt19937 rng(11);
+  const auto [D, b] = rank_deficient(rng);
+  NnlsOptions o;
+  o.max_iterations = 1;  // no pivoting converges in one exchange, at any regularization
+  o.start_all_free = false;
   const auto r = solve_nnls(D.sparseView(), b, o);
   EXPECT_EQ(r.method, NnlsMethod::active_set);
   EXPECT_FALSE(r.fallback_reason.empty());

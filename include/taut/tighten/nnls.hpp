@@ -15,7 +15,7 @@ namespace taut::tighten {
 
 struct NnlsOptions {
   /// Pivoting iterations per proximal step before falling back to the active-set method.
-  int max_iterations = 500;
+  int max_iterations = 100;
   /// Relative tolerance of the complementarity test (scaled by |A^T b|).
   double tolerance = 1e-12;
   /// Proximal weight mu, for A with its columns scaled to unit length: each step solves
@@ -24,7 +24,9 @@ struct NnlsOptions {
   /// A x differs from the exact one by O(mu); the block pivoting converges fast at this size.
   double regularization = 1e-6;
   /// Proximal steps (warm-started block-pivoting solves). 1 = Tikhonov-regularised NNLS; more
-  /// steps with a smaller regularization converge to the exact NNLS solution.
+  /// steps with a smaller regularization converge to the exact NNLS solution. When the pivoting
+  /// does not converge, the solve is repeated with 100 times the regularization (up to 1e-2)
+  /// and at least 50 proximal steps, which restore the exact NNLS solution.
   int max_proximal_steps = 1;
   /// Start the pivoting with every column free (true) or none (false).
   bool start_all_free = true;
@@ -64,6 +66,9 @@ struct NnlsResult {
   /// pivoting (null after a fallback).
   Eigen::VectorXd column_scale;
   std::shared_ptr<const NormalFactor> factor;
+  /// The proximal weight the pivoting converged with (options.regularization, or larger when
+  /// it had to be raised).
+  double regularization = 0;
 };
 
 /// Solves min_{x >= 0} |A x - b|. Never throws for numerical trouble: it falls back.
