@@ -42,8 +42,34 @@ struct TightenArgs {
   bool force = false, resume = false;
   long checkpoint_every = 1000;
   std::vector<double> refine;  ///< vertices per unit ropelength of each stage (empty: one stage)
+  int coarsen = 1;             ///< first stage on every K-th vertex of the input
   tighten::TightenOptions options;
 };
+
+// The stages of a run: an optional coarse start, then refinement stages (or, after a coarse
+// start without --refine, one stage back at the input's vertex counts).
+struct StagePlan {
+  enum class Kind { plain, coarsen, refine, restore } kind = Kind::plain;
+  double value = 0;  ///< K of coarsen, vertices per unit ropelength of refine
+};
+
+std::vector<StagePlan> plan_stages(const TightenArgs& a) {
+  std::vector<StagePlan> plan;
+  if (a.coarsen > 1) plan.push_back({StagePlan::Kind::coarsen, static_cast<double>(a.coarsen)});
+  for (const double rate : a.refine) plan.push_back({StagePlan::Kind::refine, rate});
+  if (a.refine.empty()) plan.push_back({a.coarsen > 1 ? StagePlan::Kind::restore : StagePlan::Kind::plain, 0});
+  return plan;
+}
+
+const char* stage_kind_name(StagePlan::Kind k) {
+  switch (k) {
+    case StagePlan::Kind::coarsen: return "coarsen";
+    case StagePlan::Kind::refine: return "refine";
+    case StagePlan::Kind::restore: return "restore";
+    case StagePlan::Kind::plain: break;
+  }
+  return "plain";
+}
 
 const char* const kOutputs[] = {"final.vect",   "final.struts",    "log.csv",
                                 "summary.json", "checkpoint.vect", "checkpoint.json"};
@@ -222,10 +248,65 @@ std::string refine(geom::Link& link, double rate, double tau) {
   return "";
 }
 
-nlohmann::json stage_record(double rate, const tighten::TightenSummary& s) {
-  return {{"vertices_per_unit_ropelength", rate}, {"vertices", s.vertices},
-          {"ropelength", s.ropelength},          {"residual", s.residual},
-          {"steps", s.steps},                    {"termination", tighten::termination_name(s.termination)}};
+// Every K-th vertex of each component (the coarse start of --coarsen); "" or why not. The
+// coarse polygon must have the input's invariants: subsampling an untight curve can change its
+// knot type.
+std::string coarsen(geom::Link& link, int k, const std::optional<topology::Identification>& type) {
+  geom::Link coarse = link;
+  for (auto& c : coarse.components) {
+    const int n = (c.vertex_count() + k - 1) / k;
+    if (n < 8)
+      return fmt::format("--coarsen {} leaves {} vertices of a {}-vertex component (at least 8)", k,
+                         n, c.vertex_count());
+    geom::Vertices v(n, 3);
+    for (int i = 0; i < n; ++i) v.row(i) = c.vertices.row(i * k);
+    c.vertices = std::move(v);
+    c.colors.clear();
+  }
+  if (!type) return "--coarsen needs the input's knot type, which could not be computed";
+  std::optional<topology::Identification> coarse_type;
+  try {
+    coarse_type = topology::identify(coarse);
+  } catch (const std::exception& e) {
+    return fmt::format("every {}th vertex does not give a simple curve ({})", k, e.what());
+  }
+  if (!topology::same_type(*type, *coarse_type))
+    return fmt::format("every {}th vertex gives another curve ({}, the input is {}); use a "
+                       "smaller --coarsen",
+                       k, topology::describe(*coarse_type), topology::describe(*type));
+  link = std::move(coarse);
+  return "";
+}
+
+// Back to the input's vertex counts after a coarse stage, with the refinement's tube check.
+std::string restore(geom::Link& link, const std::vector<int>& counts, double tau) {
+  thickness::ThicknessOptions o;
+  o.tau = tau;
+  o.contact_sets = false;
+  o.rho_g = false;
+  const double t = thickness::stiff_thickness(thickness::measure_thickness(link, o), tau);
+  if (!(t > 0)) return "the curve intersects itself: cannot resample it";
+  geom::Link next = link;
+  for (size_t k = 0; k < counts.size(); ++k)
+    next.components[k] = geom::resample(link.components[k], counts[k]);
+  const double moved = geom::hausdorff_distance(link, next);
+  if (!(moved < 0.25 * t))
+    return fmt::format("resampling back to the input's vertex counts moved the curve by {:.3g} "
+                       "tube radii; refusing",
+                       moved / t);
+  link = std::move(next);
+  return "";
+}
+
+nlohmann::json stage_record(const StagePlan& stage, const tighten::TightenSummary& s) {
+  return {{"kind", stage_kind_name(stage.kind)},
+          {"vertices_per_unit_ropelength", stage.kind == StagePlan::Kind::refine ? stage.value : 0.0},
+          {"coarsen", stage.kind == StagePlan::Kind::coarsen ? stage.value : 1.0},
+          {"vertices", s.vertices},
+          {"ropelength", s.ropelength},
+          {"residual", s.residual},
+          {"steps", s.steps},
+          {"termination", tighten::termination_name(s.termination)}};
 }
 
 int run(const TightenArgs& a) {
@@ -254,7 +335,16 @@ int run(const TightenArgs& a) {
       return kExitBadInput;
     }
   }
-  const std::vector<double> rates = a.refine.empty() ? std::vector<double>{0.0} : a.refine;
+  const std::vector<StagePlan> plan = plan_stages(a);
+  std::vector<int> input_counts;
+  for (const auto& c : loaded->components) input_counts.push_back(c.vertex_count());
+  if (!a.resume && a.coarsen > 1) {
+    // Checked before anything runs, so a refused coarsening writes nothing.
+    if (const std::string problem = coarsen(link, a.coarsen, type_initial); !problem.empty()) {
+      std::cerr << a.input << ": " << problem << "\n";
+      return kExitBadInput;
+    }
+  }
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   StopRuleEta eta(a.options.stop_residual, a.options.max_steps, a.options.time_limit);
   auto progress = [&](const tighten::TightenProgress& p) {
@@ -277,11 +367,15 @@ int run(const TightenArgs& a) {
   std::signal(SIGTERM, request_stop);
   tighten::TightenSummary s;
   const int first = stages.current;
-  for (; stages.current < static_cast<int>(rates.size()); ++stages.current) {
-    const double rate = rates[static_cast<size_t>(stages.current)];
-    // A resumed stage continues from its checkpoint, which is already at its resolution.
-    if (rate > 0 && !(a.resume && stages.current == first)) {
-      if (const std::string problem = refine(link, rate, a.options.tau); !problem.empty()) {
+  for (; stages.current < static_cast<int>(plan.size()); ++stages.current) {
+    const StagePlan& stage = plan[static_cast<size_t>(stages.current)];
+    // A resumed stage continues from its checkpoint, which is already at its resolution; the
+    // coarse start was applied above.
+    if (!(a.resume && stages.current == first)) {
+      std::string problem;
+      if (stage.kind == StagePlan::Kind::refine) problem = refine(link, stage.value, a.options.tau);
+      if (stage.kind == StagePlan::Kind::restore) problem = restore(link, input_counts, a.options.tau);
+      if (!problem.empty()) {
         std::cerr << a.input << ": " << problem << "\n";
         return kExitBadInput;
       }
@@ -295,7 +389,7 @@ int run(const TightenArgs& a) {
       std::cerr << a.input << ": " << e.what() << "\n";
       return kExitBadInput;
     }
-    stages.records.push_back(stage_record(rate, s));
+    stages.records.push_back(stage_record(stage, s));
     const bool out_of_time = s.termination == tighten::Termination::time_limit;
     if (s.termination == tighten::Termination::interrupted || out_of_time) break;
     start = {};  // counters and clocks carry on; the method's memory does not
@@ -373,6 +467,12 @@ std::function<int()> add_tighten_command(CLI::App& app) {
                   "each stage, e.g. 2,4,8 (--max-steps and --stop-residual apply per stage, "
                   "--time-limit to the whole run)")
       ->delimiter(',');
+  cmd->add_option("--coarsen", args->coarsen,
+                  "Start on every K-th vertex of the input (checked to be the same knot type), "
+                  "then the --refine stages or one stage at the input's vertex counts: a coarse "
+                  "polygon escapes stalls of fine ones (fig8_180: --coarsen 4 --refine 4)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->add_flag("--force", args->force, "Replace the files of a previous run in the run directory");
   cmd->add_flag("--resume", args->resume, "Continue the run in RUNDIR from its last checkpoint");
   cmd->add_option("--checkpoint-every", args->checkpoint_every,

@@ -61,8 +61,28 @@ geom::Link hopf_link(int vertices, double looseness) {
   return link;
 }
 
+geom::Link borromean_rings(int vertices) {
+  if (vertices < 3) throw std::invalid_argument("a closed curve needs at least 3 vertices");
+  geom::Link link;
+  for (int k = 0; k < 3; ++k) {
+    geom::Component c;
+    c.closed = true;
+    c.vertices.resize(vertices, 3);
+    for (int i = 0; i < vertices; ++i) {
+      const double t = 2 * std::numbers::pi * i / vertices;
+      // Ellipse k lies in the plane of axes k and k+1, its major axis (2) along axis k.
+      geom::Vec3 p = geom::Vec3::Zero();
+      p[k] = 2 * std::cos(t);
+      p[(k + 1) % 3] = std::sin(t);
+      c.vertices.row(i) = p.transpose();
+    }
+    link.components.push_back(std::move(c));
+  }
+  return link;
+}
+
 std::vector<std::string> builtin_names() {
-  return {"trefoil", "figure-eight", "circle", "hopf", "hopf-loose"};
+  return {"trefoil", "figure-eight", "circle", "hopf", "hopf-loose", "borromean"};
 }
 
 geom::Link builtin_curve(const std::string& spec) {
@@ -85,9 +105,10 @@ geom::Link builtin_curve(const std::string& spec) {
   if (name == "circle") return circle(n ? n : 100);
   if (name == "hopf") return hopf_link(n ? n : 100, 0.0);
   if (name == "hopf-loose") return hopf_link(n ? n : 100, 0.1);
+  if (name == "borromean") return borromean_rings(n ? n : 130);
   throw std::invalid_argument(
       "builtin:" + spec +
-      ": unknown curve (expected trefoil, figure-eight, circle, hopf or hopf-loose)");
+      ": unknown curve (expected trefoil, figure-eight, circle, hopf, hopf-loose or borromean)");
 }
 
 }  // namespace taut::catalog

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "taut/topology/identify.hpp"
+
 namespace taut::catalog {
 namespace {
 
@@ -31,6 +33,21 @@ TEST(Builtin, TrefoilMatchesTheStartFileFormula) {
   const auto t = parametric_trefoil(150);
   EXPECT_NEAR(t.components[0].vertices(0, 1), -1.0, 1e-15);
   EXPECT_NEAR(t.components[0].vertices(1, 0), 0.209231340394, 1e-12);
+}
+
+TEST(Builtin, BorromeanRingsAreThreeOrthogonalEllipsesOfTypeL6a4) {
+  const auto b = builtin_curve("borromean:48");
+  ASSERT_EQ(b.component_count(), 3);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(b.components[k].vertex_count(), 48);
+    // Ellipse k lies in the plane of axes k, k+1: its third coordinate vanishes.
+    EXPECT_EQ(b.components[k].vertices.col((k + 2) % 3).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_DOUBLE_EQ(b.components[k].vertices(0, k), 2.0);
+  }
+  const auto id = topology::identify(b);
+  EXPECT_EQ(id.type, "6^3_2");
+  EXPECT_EQ(id.linking_numbers, (std::vector<int>{0, 0, 0}));
+  EXPECT_EQ(builtin_curve("borromean").vertex_count(), 390);
 }
 
 }  // namespace

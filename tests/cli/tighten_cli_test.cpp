@@ -192,5 +192,24 @@ TEST_F(TightenCli, RefinementStagesResampleAndResumeWhereTheyStopped) {
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
+TEST_F(TightenCli, CoarseStartOnEveryKthVertexThenBackToTheInputResolution) {
+  const fs::path out = dir_ / "coarse";
+  ASSERT_EQ(run("tighten builtin:trefoil:120 -o '" + out.string() + "' --coarsen 3 --max-steps 60"), 0);
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  ASSERT_EQ(j["stages"].size(), 2u);
+  EXPECT_EQ(j["stages"][0]["kind"], "coarsen");
+  EXPECT_EQ(j["stages"][0]["vertices"], 40);
+  EXPECT_EQ(j["stages"][1]["kind"], "restore");
+  EXPECT_EQ(j["stages"][1]["vertices"], 120);
+  EXPECT_EQ(j["vertices"], 120);
+  EXPECT_EQ(j["type_preserved"], true);
+  EXPECT_LT(j["ropelength"].get<double>(), j["ropelength_initial"].get<double>());
+  // Too coarse: refused before anything is written.
+  std::string err;
+  EXPECT_EQ(run("tighten builtin:trefoil:60 -o '" + (dir_ / "bad").string() + "' --coarsen 10", &err), 2);
+  EXPECT_NE(err.find("--coarsen 10 leaves 6 vertices"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
 }  // namespace
 }  // namespace taut::cli

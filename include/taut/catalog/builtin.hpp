@@ -20,9 +20,14 @@ geom::Link circle(int vertices);
 /// fraction about their centres, which stay 1 apart ("hopf-loose" is 10%).
 geom::Link hopf_link(int vertices_per_component, double looseness);
 
+/// The Borromean rings as three mutually orthogonal ellipses with semi-axes 2 and 1: ellipse k
+/// lies in the plane of coordinate axes k and k + 1, its major axis along axis k (N vertices
+/// each; the default 130 is about 6 per unit ropelength).
+geom::Link borromean_rings(int vertices_per_component);
+
 /// Names accepted by builtin_curve().
 std::vector<std::string> builtin_names();
-/// "trefoil", "trefoil:300", "figure-eight", "circle:64", "hopf:100" (N per component), ... Throws std::invalid_argument.
+/// "trefoil", "trefoil:300", "figure-eight", "circle:64", "hopf:100", "borromean:130" (N per component), ... Throws std::invalid_argument.
 geom::Link builtin_curve(const std::string& spec);
 
 }  // namespace taut::catalog
