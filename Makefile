@@ -15,10 +15,11 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
 
-# The main job on the built-in default: tighten a trefoil, then measure the result.
+# The main job on the built-in default: tighten a trefoil (coarse start on every 5th vertex, then
+# doubling back to 150 vertices), then measure the result.
 RUN_DIR ?= run/trefoil
 run: build
-	@$(BUILD)/bin/taut tighten builtin:trefoil:150 -o $(RUN_DIR) --time-limit 20 --force
+	@$(BUILD)/bin/taut tighten builtin:trefoil:150 -o $(RUN_DIR) --coarsen 5 --time-limit 20 --force
 	@$(BUILD)/bin/taut measure $(RUN_DIR)/final.vect --smooth
 	@echo "report: $(RUN_DIR)/summary.json, $(RUN_DIR)/log.csv, $(RUN_DIR)/final.vect, $(RUN_DIR)/final.struts"
 

@@ -57,7 +57,10 @@ std::vector<StagePlan> plan_stages(const TightenArgs& a) {
   std::vector<StagePlan> plan;
   if (a.coarsen > 1) plan.push_back({StagePlan::Kind::coarsen, static_cast<double>(a.coarsen)});
   for (const double rate : a.refine) plan.push_back({StagePlan::Kind::refine, rate});
-  if (a.refine.empty()) plan.push_back({a.coarsen > 1 ? StagePlan::Kind::restore : StagePlan::Kind::plain, 0});
+  if (a.refine.empty() && a.coarsen <= 1) plan.push_back({StagePlan::Kind::plain, 0});
+  // Back to the input's resolution by doublings, each small enough for the tube check.
+  if (a.refine.empty() && a.coarsen > 1)
+    for (int j = 1; (1 << (j - 1)) < a.coarsen; ++j) plan.push_back({StagePlan::Kind::restore, static_cast<double>(j)});
   return plan;
 }
 
@@ -278,7 +281,7 @@ std::string coarsen(geom::Link& link, int k, const std::optional<topology::Ident
   return "";
 }
 
-// Back to the input's vertex counts after a coarse stage, with the refinement's tube check.
+// Resampled to given vertex counts after a coarse stage, with the refinement's tube check.
 std::string restore(geom::Link& link, const std::vector<int>& counts, double tau) {
   thickness::ThicknessOptions o;
   o.tau = tau;
@@ -289,11 +292,16 @@ std::string restore(geom::Link& link, const std::vector<int>& counts, double tau
   geom::Link next = link;
   for (size_t k = 0; k < counts.size(); ++k)
     next.components[k] = geom::resample(link.components[k], counts[k]);
-  const double moved = geom::hausdorff_distance(link, next);
+  double moved = geom::hausdorff_distance(link, next);
+  if (!(moved < 0.25 * t)) {
+    // The spline bulges out of a coarse polygon's tube; points on the polygon itself do not.
+    for (size_t k = 0; k < counts.size(); ++k)
+      next.components[k] = geom::resample_polygon(link.components[k], counts[k]);
+    moved = geom::hausdorff_distance(link, next);
+  }
   if (!(moved < 0.25 * t))
-    return fmt::format("resampling back to the input's vertex counts moved the curve by {:.3g} "
-                       "tube radii; refusing",
-                       moved / t);
+    return fmt::format("resampling to {} vertices moved the curve by {:.3g} tube radii; refusing",
+                       next.vertex_count(), moved / t);
   link = std::move(next);
   return "";
 }
@@ -339,6 +347,14 @@ int run(const TightenArgs& a) {
   std::vector<int> input_counts;
   for (const auto& c : loaded->components) input_counts.push_back(c.vertex_count());
   if (!a.resume && a.coarsen > 1) {
+    // The run starts from the input, whatever polygon its first stage works on.
+    thickness::ThicknessOptions o;
+    o.tau = a.options.tau;
+    o.contact_sets = false;
+    o.rho_g = false;
+    const auto r = thickness::measure_thickness(link, o);
+    const double t = thickness::stiff_thickness(r, a.options.tau);
+    if (t > 0) start.ropelength_initial = r.length / t;
     // Checked before anything runs, so a refused coarsening writes nothing.
     if (const std::string problem = coarsen(link, a.coarsen, type_initial); !problem.empty()) {
       std::cerr << a.input << ": " << problem << "\n";
@@ -374,7 +390,12 @@ int run(const TightenArgs& a) {
     if (!(a.resume && stages.current == first)) {
       std::string problem;
       if (stage.kind == StagePlan::Kind::refine) problem = refine(link, stage.value, a.options.tau);
-      if (stage.kind == StagePlan::Kind::restore) problem = restore(link, input_counts, a.options.tau);
+      if (stage.kind == StagePlan::Kind::restore) {
+        std::vector<int> counts = input_counts;  // the coarse counts doubled j times, at most these
+        for (int& n : counts)
+          n = std::min(n, ((n + a.coarsen - 1) / a.coarsen) << static_cast<int>(stage.value));
+        problem = restore(link, counts, a.options.tau);
+      }
       if (!problem.empty()) {
         std::cerr << a.input << ": " << problem << "\n";
         return kExitBadInput;
@@ -469,8 +490,9 @@ std::function<int()> add_tighten_command(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--coarsen", args->coarsen,
                   "Start on every K-th vertex of the input (checked to be the same knot type), "
-                  "then the --refine stages or one stage at the input's vertex counts: a coarse "
-                  "polygon escapes stalls of fine ones (fig8_180: --coarsen 4 --refine 4)")
+                  "then the --refine stages, or stages doubling the vertex counts back to the input's: "
+                  "a coarse polygon escapes stalls of fine ones and converges much faster "
+                  "(trefoil150: --coarsen 5; fig8_180: --coarsen 4)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_flag("--force", args->force, "Replace the files of a previous run in the run directory");

@@ -38,6 +38,11 @@ Eigen::MatrixXd spline_second_derivatives(const Vertices& p, const Eigen::Vector
 
 }  // namespace
 
+namespace {
+// Points at equal arc length along the polyline `dense` (closed: it ends where it starts).
+Component equal_arc_length(const std::vector<Vec3>& dense, const Component& c, int vertices);
+}  // namespace
+
 Component resample(const Component& c, int vertices) {
   const int n = c.vertex_count();
   const int m = c.edge_count();
@@ -64,6 +69,20 @@ Component resample(const Component& c, int vertices) {
     }
   }
   dense.push_back(c.closed ? dense.front() : c.vertex(n - 1));
+  return equal_arc_length(dense, c, vertices);
+}
+
+Component resample_polygon(const Component& c, int vertices) {
+  if (vertices < (c.closed ? 3 : 2)) throw std::invalid_argument("resample: too few vertices");
+  if (c.edge_count() < (c.closed ? 3 : 1)) throw std::invalid_argument("resample: too few input vertices");
+  std::vector<Vec3> points;
+  for (int i = 0; i < c.vertex_count(); ++i) points.push_back(c.vertex(i));
+  if (c.closed) points.push_back(c.vertex(0));
+  return equal_arc_length(points, c, vertices);
+}
+
+namespace {
+Component equal_arc_length(const std::vector<Vec3>& dense, const Component& c, int vertices) {
   std::vector<double> s(dense.size(), 0.0);
   for (size_t i = 1; i < dense.size(); ++i) s[i] = s[i - 1] + (dense[i] - dense[i - 1]).norm();
   const double total = s.back();
@@ -82,6 +101,7 @@ Component resample(const Component& c, int vertices) {
   }
   return out;
 }
+}  // namespace
 
 Link resample(const Link& link, double per_unit_length, int minimum) {
   if (!(per_unit_length > 0) || !std::isfinite(per_unit_length))

@@ -9,6 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "taut/catalog/builtin.hpp"
+#include "taut/thickness/thickness.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -196,11 +199,16 @@ TEST_F(TightenCli, CoarseStartOnEveryKthVertexThenBackToTheInputResolution) {
   const fs::path out = dir_ / "coarse";
   ASSERT_EQ(run("tighten builtin:trefoil:120 -o '" + out.string() + "' --coarsen 3 --max-steps 60"), 0);
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
-  ASSERT_EQ(j["stages"].size(), 2u);
+  // 40 vertices, then doubling back: 80, 120.
+  ASSERT_EQ(j["stages"].size(), 3u);
   EXPECT_EQ(j["stages"][0]["kind"], "coarsen");
   EXPECT_EQ(j["stages"][0]["vertices"], 40);
   EXPECT_EQ(j["stages"][1]["kind"], "restore");
-  EXPECT_EQ(j["stages"][1]["vertices"], 120);
+  EXPECT_EQ(j["stages"][1]["vertices"], 80);
+  EXPECT_EQ(j["stages"][2]["vertices"], 120);
+  // The initial ropelength is the input's, not the coarse polygon's.
+  const auto input = thickness::measure_thickness(catalog::builtin_curve("trefoil:120"));
+  EXPECT_NEAR(j["ropelength_initial"].get<double>(), input.ropelength, 1e-9);
   EXPECT_EQ(j["vertices"], 120);
   EXPECT_EQ(j["type_preserved"], true);
   EXPECT_LT(j["ropelength"].get<double>(), j["ropelength_initial"].get<double>());

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 
 #include "taut/catalog/builtin.hpp"
@@ -48,6 +49,42 @@ TEST(Resample, LinkRateAndHausdorffDistance) {
   EXPECT_LT(moved, 0.2);  // a 30-gon cuts the corners of the curve a little
   EXPECT_EQ(hausdorff_distance(t, t), 0.0);
   EXPECT_THROW(resample(t, 0.0), std::invalid_argument);
+}
+
+TEST(Resample, PolygonResamplingKeepsTheVerticesOnThePolygon) {
+  const Link coarse = catalog::parametric_trefoil(20);
+  for (const bool closed : {true, false}) {
+    Component c = coarse.components[0];
+    c.closed = closed;
+    const Component r = resample_polygon(c, 57);
+    ASSERT_EQ(r.vertex_count(), 57);
+    EXPECT_EQ(r.closed, closed);
+    Link a, b;
+    a.components = {c};
+    b.components = {r};
+    // Every new vertex lies on the old polygon (the distance back is the corners cut).
+    double worst = 0;
+    for (int i = 0; i < r.vertex_count(); ++i) {
+      double best = 1e300;
+      for (int e = 0; e < c.edge_count(); ++e) {
+        const Vec3 q0 = c.vertex(e), q1 = c.vertex(c.edge_end(e)), x = r.vertex(i);
+        const double t = std::clamp((x - q0).dot(q1 - q0) / (q1 - q0).squaredNorm(), 0.0, 1.0);
+        best = std::min(best, (q0 + t * (q1 - q0) - x).norm());
+      }
+      worst = std::max(worst, best);
+    }
+    EXPECT_LT(worst, 1e-12);
+    EXPECT_GT(hausdorff_distance(a, b), 0.0);
+    // Equal spacing along the old polygon: the new edges are chords of equal arc length, so
+    // none is longer than that arc.
+    const double arc = component_length(c) / (closed ? 57 : 56);
+    for (int e = 0; e < r.edge_count(); ++e)
+      EXPECT_LE((r.vertex(r.edge_end(e)) - r.vertex(e)).norm(), arc * (1 + 1e-9));
+    if (!closed) {
+      EXPECT_EQ(r.vertex(0), c.vertex(0));
+      EXPECT_LT((r.vertex(56) - c.vertex(19)).norm(), 1e-12);
+    }
+  }
 }
 
 }  // namespace

@@ -14,6 +14,11 @@ namespace taut::geom {
 /// unless there is one for the whole component. Throws std::invalid_argument.
 Component resample(const Component& c, int vertices);
 
+/// The component resampled to `vertices` points at equal arc length along the polygon itself
+/// (linear interpolation): the new vertices lie on the old polygon, so the curve moves only by
+/// the corners the new edges cut. The fall-back when the spline moves a coarse polygon too far.
+Component resample_polygon(const Component& c, int vertices);
+
 /// Every component resampled so that it has about `per_unit_length` vertices per unit of its
 /// length (at least `minimum`). Constraint lines are dropped (they name vertices by index).
 Link resample(const Link& link, double per_unit_length, int minimum = 12);
