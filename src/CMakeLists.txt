@@ -18,6 +18,7 @@ add_library(taut
   tighten/rigidity.cpp
   tighten/correction.cpp
   tighten/equilateral.cpp
+  tighten/vertex_constraints.cpp
   topology/isotopy.cpp
   topology/polynomial.cpp
   topology/diagram.cpp

@@ -20,6 +20,7 @@ add_executable(taut_tests
   tighten/rigidity_test.cpp
   tighten/correction_test.cpp
   tighten/equilateral_test.cpp
+  tighten/vertex_constraints_test.cpp
   topology/isotopy_test.cpp
   topology/polynomial_test.cpp
   topology/diagram_test.cpp

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <filesystem>
@@ -22,6 +23,7 @@
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
 #include "taut/tighten/tighten.hpp"
+#include "taut/tighten/vertex_constraints.hpp"
 #include "taut/topology/identify.hpp"
 
 namespace taut::cli {
@@ -197,14 +199,17 @@ std::optional<topology::Identification> identify_quietly(const geom::Link& link)
 // type_initial, type_final, type_preserved: the invariant check of the whole run (every step is
 // certified an isotopy; resampling between refinement stages is not, this covers it too).
 void add_type_check(nlohmann::json& j, const std::optional<topology::Identification>& before,
-                    const std::optional<topology::Identification>& after) {
+                    const std::optional<topology::Identification>& after, bool open) {
   auto name = [](const std::optional<topology::Identification>& id) {
     return id ? nlohmann::json(topology::describe(*id)) : nlohmann::json();
   };
   j["type_initial"] = name(before);
   j["type_final"] = name(after);
-  j["type_preserved"] = before && after ? nlohmann::json(topology::same_type(*before, *after))
-                                        : nlohmann::json();
+  // An open arc's type is that of its direct closure, which moving the arc may change without
+  // any strand passage: nothing to check then.
+  j["type_preserved"] = before && after && !open
+                            ? nlohmann::json(topology::same_type(*before, *after))
+                            : nlohmann::json();
 }
 
 nlohmann::json summary_json(const TightenArgs& a, const tighten::TightenSummary& s,
@@ -328,6 +333,12 @@ int run(const TightenArgs& a) {
     }
   }
   geom::Link& link = *loaded;
+  if (!link.constraint_lines.empty() && (a.coarsen > 1 || !a.refine.empty())) {
+    std::cerr << a.input
+              << ": --refine and --coarsen renumber the vertices, which the curve's constraint "
+                 "lines name; not supported for constrained curves\n";
+    return kExitBadInput;
+  }
   const auto type_initial = identify_quietly(link);
   if (const std::string problem = check_rundir(a); !problem.empty()) {
     std::cerr << problem << "\n";
@@ -419,8 +430,10 @@ int run(const TightenArgs& a) {
   if (terminal) std::cerr << "\n";
   const auto type_final = identify_quietly(link);
   nlohmann::json summary = summary_json(a, s, stages);
-  add_type_check(summary, type_initial, type_final);
-  for (auto& c : link.components) c.vertices *= kOutputRadius;
+  const bool open = std::any_of(link.components.begin(), link.components.end(),
+                                [](const geom::Component& c) { return !c.closed; });
+  add_type_check(summary, type_initial, type_final, open);
+  tighten::scale_link(link, kOutputRadius);  // vertices and constraint lines
   fs::create_directories(a.rundir);
   io::write_curve_file((fs::path(a.rundir) / "final.vect").string(), link, io::CurveFormat::vect,
                        true);
@@ -434,7 +447,8 @@ int run(const TightenArgs& a) {
   if (type_initial && type_final)
     std::cout << fmt::format("type {} -> {}{}\n", topology::describe(*type_initial),
                              topology::describe(*type_final),
-                             topology::same_type(*type_initial, *type_final)
+                             open ? " (of the direct closure: open curves keep no knot type)"
+                             : topology::same_type(*type_initial, *type_final)
                                  ? " (invariants preserved)"
                                  : " (INVARIANTS CHANGED)");
   std::cout << "results in " << a.rundir << "/ (final.vect, final.struts, log.csv, summary.json)\n";

@@ -1,5 +1,7 @@
 #include "taut/tighten/tighten.hpp"
 
+#include "taut/tighten/vertex_constraints.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -37,10 +39,20 @@ double stiff_ropelength(const thickness::ThicknessReport& r, double tau) {
   return t > 0 ? r.length / t : std::numeric_limits<double>::infinity();
 }
 
+// Ropelength as the run sees it: with vertex constraints the scale is fixed, so a thickness
+// above 1 does not count.
+double run_ropelength(const thickness::ThicknessReport& r, double tau, bool constrained) {
+  if (!constrained) return stiff_ropelength(r, tau);
+  const double t = stiff_thickness(r, tau);
+  return t > 0 ? r.length / std::min(t, 1.0) : std::numeric_limits<double>::infinity();
+}
+
 // What the line search lowers: (Len + Eq) / thickness, the ropelength when Eq is off.
 double merit(const geom::Link& link, const thickness::ThicknessReport& r,
-             const TightenOptions& o) {
-  const double t = stiff_thickness(r, o.tau);
+             const TightenOptions& o, bool constrained = false) {
+  double t = stiff_thickness(r, o.tau);
+  // Vertex constraints fix the scale: only length counts, with the thickness held at 1.
+  if (constrained) t = std::min(t, 1.0);
   if (!(t > 0)) return std::numeric_limits<double>::infinity();
   const double eq = o.equilateral > 0 ? equilateral_energy(link, o.equilateral) : 0.0;
   return (r.length + eq) / t;
@@ -120,8 +132,10 @@ struct Trial {
 // The polygon a step of largest vertex move h reaches, with its drift corrected: chord Newton steps
 // on the loaded constraints, then full Newton steps if new contacts appeared (or rescaling only).
 Trial make_trial(const geom::Link& link, const Eigen::VectorXd& direction, double alpha,
-                 const StepSystem& system, const TightenOptions& options, TightenSummary& s) {
+                 const StepSystem& system, const TightenOptions& options,
+                 const std::vector<VertexConstraint>& cons, TightenSummary& s) {
   Trial t{moved(link, direction, alpha), {}};
+  impose(cons, t.link);  // the direction respects them; this removes the rounding
   auto copts = contact_options(options);
   if (options.correction == Correction::rescale) {
     // The next step rescales and measures the contacts again: a trial needs its ropelength only.
@@ -143,6 +157,8 @@ Trial make_trial(const geom::Link& link, const Eigen::VectorXd& direction, doubl
     if (!c.ok) ++s.failed_corrections;
     t.corrections += c.iterations;
     t.report = std::move(c.report);
+    // The full correction moves every vertex it needs; put constrained ones back.
+    if (impose(cons, t.link) > 0) t.report = thickness::measure_thickness(t.link, copts);
   }
   return t;
 }
@@ -219,6 +235,8 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
                        const TightenCallback& callback, const TightenStart& start) {
   options.validate();
   geom::validate_link(link);
+  std::vector<VertexConstraint> cons = parse_vertex_constraints(link);
+  impose(cons, link);
   const auto copts = contact_options(options);
   auto report = thickness::measure_thickness(link, copts);
   if (report.self_intersection || !(report.thickness > 0))
@@ -242,26 +260,50 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
   // Step size: largest vertex move relative to thickness.
   double h = start.step_size > 0 ? start.step_size : options.max_step;
   TightenProgress p;
+  bool first_iteration = true;
   while (true) {
     const double t = stiff_thickness(report, options.tau);
-    if (options.correction == Correction::rescale || std::abs(t - 1) > kRescaleThreshold) {
+    bool rescale = options.correction == Correction::rescale || std::abs(t - 1) > kRescaleThreshold;
+    if (!cons.empty()) {
+      // Constraints fix the scale: once, at the start, the tube radius becomes the input's
+      // thickness (the constraints scale with the curve); later only a curve that drifted below
+      // thickness 1 is scaled up, and one thicker than 1 stays as it is.
+      rescale = (first_iteration && start.steps == 0) ? rescale : t < 1 - kRescaleThreshold;
+    }
+    first_iteration = false;
+    if (rescale) {
       scale(link, 1 / t);  // ropelength is scale-free
+      if (!cons.empty()) {
+        scale_constraints(cons, 1 / t);
+        link.constraint_lines.clear();
+        for (const auto& c : cons) link.constraint_lines.push_back(constraint_line(c));
+        impose(cons, link);
+      }
       report = thickness::measure_thickness(link, copts);
     }
     const auto keys = constraint_keys(report);
-    const auto A = rigidity_matrix(link, report.struts, report.kinks);
+    // With vertex constraints both the gradient and the constraint gradients are projected onto
+    // the motions the constrained vertices may make (Ashton et al. 4.8).
+    auto A = rigidity_matrix(link, report.struts, report.kinks);
+    if (!cons.empty()) A = project_rows(cons, link, A);
+    Eigen::VectorXd gradient = objective_gradient(link, options);
+    const double full_gradient_norm = gradient.norm();
+    project_motion(cons, link, gradient);
     const auto cg = constrained_gradient(
-        A, objective_gradient(link, options), options.nnls,
+        A, gradient, options.nnls,
         warm_start(keys, memory.loaded_constraints, previous_keys));
     if (!cg.nnls.fallback_reason.empty()) ++s.failed_solves;  // recovered: dense or last iterate
     memory.loaded_constraints = loaded_keys(keys, cg.multipliers);
     previous_keys = keys;
     std::sort(previous_keys.begin(), previous_keys.end());
     const bool contacts = A.cols() > 0;
-    s.residual = contacts ? cg.residual : 1.0;
+    // With vertex constraints the supports take load too: the residual is what is left of the
+    // whole gradient, so a straight rope between fixed ends has residual 0.
+    s.residual = !cons.empty() ? cg.direction.norm() / std::max(full_gradient_norm, 1e-300)
+                               : (contacts ? cg.residual : 1.0);
     s.struts = static_cast<int>(report.struts.size());
     s.kinks = static_cast<int>(report.kinks.size());
-    s.ropelength = stiff_ropelength(report, options.tau);
+    s.ropelength = run_ropelength(report, options.tau, !cons.empty());
     s.thickness = report.thickness;
     s.final_struts = report.struts;
     s.final_kinks = report.kinks;
@@ -269,7 +311,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     s.cpu_seconds = cpu_now() - cpu0;
     s.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    if (contacts && s.residual <= options.stop_residual) {
+    if ((contacts || !cons.empty()) && s.residual <= options.stop_residual) {
       s.termination = Termination::converged;
       break;
     }
@@ -293,7 +335,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
                              : 2 * h;
     memory.previous_positions.assign(x.data(), x.data() + x.size());
     memory.previous_direction.assign(cg.direction.data(), cg.direction.data() + x.size());
-    memory.recent_merits.push_back(merit(link, report, options));
+    memory.recent_merits.push_back(merit(link, report, options, !cons.empty()));
     while (static_cast<int>(memory.recent_merits.size()) > options.nonmonotone_memory)
       memory.recent_merits.erase(memory.recent_merits.begin());
     const double reference =
@@ -307,9 +349,9 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
         out_of_time = true;  // a long line search must not overrun the budget
         break;
       }
-      Trial trial = make_trial(link, cg.direction, h / move, system, options, s);
+      Trial trial = make_trial(link, cg.direction, h / move, system, options, cons, s);
       if (trial.report.self_intersection ||
-          !(merit(trial.link, trial.report, options) < reference) ||
+          !(merit(trial.link, trial.report, options, !cons.empty()) < reference) ||
           !topology::certify_isotopy(link, trial.link, options.isotopy).certified) {
         ++s.rejected_trials;
         continue;
@@ -339,7 +381,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
       p.wall_seconds = s.wall_seconds;
       p.length = report.length;
       p.thickness = report.thickness;
-      p.ropelength = stiff_ropelength(report, options.tau);
+      p.ropelength = run_ropelength(report, options.tau, !cons.empty());
       p.residual = s.residual;
       p.struts = s.struts;
       p.kinks = s.kinks;

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -11,6 +12,8 @@
 
 #include "taut/catalog/builtin.hpp"
 #include "taut/thickness/thickness.hpp"
+#include "taut/io/curve_file.hpp"
+#include "taut/tighten/vertex_constraints.hpp"
 
 namespace {
 
@@ -216,6 +219,35 @@ TEST_F(TightenCli, CoarseStartOnEveryKthVertexThenBackToTheInputResolution) {
   std::string err;
   EXPECT_EQ(run("tighten builtin:trefoil:60 -o '" + (dir_ / "bad").string() + "' --coarsen 10", &err), 2);
   EXPECT_NE(err.find("--coarsen 10 leaves 6 vertices"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
+TEST_F(TightenCli, RopeWithFixedEndsStraightensAndKeepsItsConstraintLines) {
+  // A wiggly open rope from (0,0,0) to (10,0,0), both ends fixed.
+  std::string vect = "VECT\n# Constraint fixed 0 0 0 0 0\n# Constraint fixed 10 0 0 0 40\n1 41 0\n41\n0\n";
+  for (int i = 0; i < 41; ++i) {
+    const double x = 0.25 * i;
+    vect += std::to_string(x) + " " + std::to_string(0.4 * std::sin(x * 1.2566)) + " " +
+            std::to_string(0.3 * std::sin(x * 0.6283)) + "\n";
+  }
+  const fs::path input = dir_ / "rope.vect";
+  std::ofstream(input) << vect;
+  const fs::path out = dir_ / "rope";
+  ASSERT_EQ(run("tighten '" + input.string() + "' -o '" + out.string() + "' --max-steps 2000"), 0);
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(j["termination"], "converged");
+  EXPECT_TRUE(j["type_preserved"].is_null());  // open: no knot type to keep
+  const geom::Link final_link = io::read_curve_file((out / "final.vect").string());
+  const auto cons = tighten::parse_vertex_constraints(final_link);
+  ASSERT_EQ(cons.size(), 2u);
+  const geom::Vec3 a = final_link.components[0].vertex(0), b = final_link.components[0].vertex(40);
+  EXPECT_LT((a - cons[0].point).norm(), 1e-12);
+  EXPECT_LT((b - cons[1].point).norm(), 1e-12);
+  // Straight between the ends: its length is their distance.
+  EXPECT_NEAR(geom::component_length(final_link.components[0]), (b - a).norm(), 1e-3 * (b - a).norm());
+  std::string err;
+  EXPECT_EQ(run("tighten '" + input.string() + "' -o '" + (dir_ / "bad").string() + "' --refine 4", &err), 2);
+  EXPECT_NE(err.find("constraint lines"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
