@@ -32,10 +32,11 @@ add_executable(taut_tests
   topology/invariant_table_test.cpp
   topology/identify_test.cpp
   cli/identify_cli_test.cpp
+  cli/eta_test.cpp
   tighten/tighten_test.cpp
   cli/tighten_cli_test.cpp
 )
-target_include_directories(taut_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(taut_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/apps/taut)
 target_link_libraries(taut_tests PRIVATE taut GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(taut_tests PRIVATE
   TAUT_DEFAULT_SHARED="${PROJECT_SOURCE_DIR}/../shared"

@@ -25,11 +25,15 @@ class StopRuleEta {
     double eta = std::numeric_limits<double>::infinity();
     if (time_limit_ > 0) eta = std::max(time_limit_ - cpu, 0.0);
     if (step > 0 && wall > 0)
-      eta = std::min(eta, static_cast<double>(max_steps_ - step) * wall / static_cast<double>(step));
+      eta = std::min(eta, std::max(static_cast<double>(max_steps_ - step), 0.0) * wall /
+                              static_cast<double>(step));
     const auto& [w0, r0] = samples_.front();
     const double slope = wall > w0 ? (samples_.back().second - r0) / (wall - w0) : 0;
-    if (slope < 0 && stop_residual_ > 0)
-      eta = std::min(eta, std::max(std::log(stop_residual_) - samples_.back().second, 0.0) / slope);
+    if (slope < 0 && stop_residual_ > 0) {
+      // How far the log residual still has to fall (<= 0), at the rate it is falling (< 0).
+      const double to_fall = std::min(std::log(stop_residual_) - samples_.back().second, 0.0);
+      eta = std::min(eta, to_fall / slope);
+    }
     return eta;
   }
 
