@@ -495,6 +495,10 @@ std::function<int()> add_tighten_command(CLI::App& app) {
                   "Accept a step whose ropelength is below the largest of the last M (1: every "
                   "step lowers it)")
       ->capture_default_str();
+  cmd->add_option("--free-boost", args->options.free_boost,
+                  "Multiply the step at vertices no strut or kink touches by this factor "
+                  "(Ashton et al. 4.8: strut-free segments straighten faster; 1: off)")
+      ->capture_default_str();
   cmd->add_flag("!--no-spectral", args->options.spectral_steps,
                 "First trial of each line search twice the last step, not the spectral step");
   cmd->add_option("--refine", args->refine,

@@ -74,6 +74,31 @@ geom::Link moved(const geom::Link& link, const Eigen::VectorXd& direction, doubl
   return out;
 }
 
+// Multiplies the direction at vertices whose rows of A are zero, and whose neighbours' rows are
+// too, by `factor`. No constraint involves those coordinates, so the NNLS multipliers are the same
+// as for the unscaled gradient: this only lengthens the step of the free segments.
+void boost_free_segments(const geom::Link& link, const Eigen::SparseMatrix<double>& A,
+                         double factor, Eigen::VectorXd& direction) {
+  if (factor == 1) return;
+  const int nv = static_cast<int>(direction.size() / 3);
+  std::vector<char> loaded(nv, 0);
+  for (int c = 0; c < A.outerSize(); ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, c); it; ++it) loaded[it.row() / 3] = 1;
+  const auto offsets = vertex_offsets(link);
+  for (int k = 0; k < link.component_count(); ++k) {
+    const auto& comp = link.components[k];
+    const int n = comp.vertex_count();
+    for (int i = 0; i < n; ++i) {
+      auto near_load = [&](int j) {
+        if (!comp.closed && (j < 0 || j >= n)) return false;
+        return loaded[offsets[k] + (j + n) % n] != 0;
+      };
+      if (!near_load(i - 1) && !near_load(i) && !near_load(i + 1))
+        direction.segment<3>(3 * (offsets[k] + i)) *= factor;
+    }
+  }
+}
+
 double largest_vertex_move(const Eigen::VectorXd& d) {
   return d.size() == 0 ? 0.0 : d.reshaped(3, d.size() / 3).colwise().norm().maxCoeff();
 }
@@ -186,6 +211,8 @@ void TightenOptions::validate() const {
     throw std::invalid_argument("TightenOptions.equilateral must be a finite number >= 0");
   if (nonmonotone_memory < 1)
     throw std::invalid_argument("TightenOptions.nonmonotone_memory must be >= 1");
+  if (!(free_boost >= 1) || !(free_boost <= 1e6))
+    throw std::invalid_argument("TightenOptions.free_boost must be in [1, 1e6]");
   nnls.validate();
   isotopy.validate();
 }
@@ -196,10 +223,10 @@ std::string TightenOptions::to_string() const {
   return fmt::format(
       "tau={} stop_residual={} max_steps={} time_limit={} active_tolerance={} max_step={} "
       "min_step={} equilateral={} correction={} correction_tolerance={} spectral_steps={} "
-      "nonmonotone_memory={} nnls=({}) isotopy=({})",
+      "nonmonotone_memory={} free_boost={} nnls=({}) isotopy=({})",
       tau, stop_residual, max_steps, time_limit, active_tolerance, max_step, min_step, equilateral,
       correction_name(correction), correction_tolerance, spectral_steps, nonmonotone_memory,
-      nnls.to_string(), isotopy.to_string());
+      free_boost, nnls.to_string(), isotopy.to_string());
 }
 
 TightenStart TightenProgress::checkpoint() const { return memory ? *memory : TightenStart{}; }
@@ -289,9 +316,11 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     Eigen::VectorXd gradient = objective_gradient(link, options);
     const double full_gradient_norm = gradient.norm();
     project_motion(cons, link, gradient);
-    const auto cg = constrained_gradient(
+    auto cg = constrained_gradient(
         A, gradient, options.nnls,
         warm_start(keys, memory.loaded_constraints, previous_keys));
+    const double direction_norm = cg.direction.norm();  // the residual's, before any boost
+    boost_free_segments(link, A, options.free_boost, cg.direction);
     if (!cg.nnls.fallback_reason.empty()) ++s.failed_solves;  // recovered: dense or last iterate
     memory.loaded_constraints = loaded_keys(keys, cg.multipliers);
     previous_keys = keys;
@@ -299,7 +328,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     const bool contacts = A.cols() > 0;
     // With vertex constraints the supports take load too: the residual is what is left of the
     // whole gradient, so a straight rope between fixed ends has residual 0.
-    s.residual = !cons.empty() ? cg.direction.norm() / std::max(full_gradient_norm, 1e-300)
+    s.residual = !cons.empty() ? direction_norm / std::max(full_gradient_norm, 1e-300)
                                : (contacts ? cg.residual : 1.0);
     s.struts = static_cast<int>(report.struts.size());
     s.kinks = static_cast<int>(report.kinks.size());

@@ -116,3 +116,27 @@ TEST(VertexConstraints, ScaleLinkScalesTheLines) {
 
 }  // namespace
 }  // namespace taut::tighten
+
+namespace taut::tighten {
+namespace {
+
+// The strut-free boost lengthens the step where nothing is loaded; the residual (and so the stop
+// rule) is that of the unboosted direction.
+TEST(FreeBoost, SameResidualAndStillConverges) {
+  geom::Link a = wiggly_rope(), b = wiggly_rope();
+  a.constraint_lines = b.constraint_lines = {"# Constraint fixed 0 0 0 0 0", "# Constraint fixed 10 0 0 0 40"};
+  TightenOptions plain, boosted;
+  plain.max_steps = boosted.max_steps = 0;
+  boosted.free_boost = 10;
+  EXPECT_DOUBLE_EQ(tighten(a, plain).residual, tighten(b, boosted).residual);
+  boosted.max_steps = 5000;
+  const auto s = tighten(b, boosted);
+  EXPECT_EQ(s.termination, Termination::converged);
+  EXPECT_LE(s.residual, boosted.stop_residual);
+  TightenOptions bad;
+  bad.free_boost = 0.5;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace taut::tighten

@@ -52,6 +52,11 @@ struct TightenOptions {
   /// A trial is accepted when its merit (Len + Eq) / thickness is below the largest of the last
   /// this-many accepted merits (1: every step lowers the ropelength; more: a non-monotone search).
   int nonmonotone_memory = 1;
+  /// Strut-free speed-up (Ashton et al. 4.8): the step direction at vertices that no strut or
+  /// kink touches (rows of the rigidity matrix that are zero, with their neighbours) is
+  /// multiplied by this factor, so that nearly straight free segments finish straightening at
+  /// the pace of the loaded regions. 1: off. The residual is that of the unscaled direction.
+  double free_boost = 1.0;
   NnlsOptions nnls;
   topology::IsotopyOptions isotopy;
 
