@@ -14,6 +14,7 @@ add_library(taut
   thickness/rho_g.cpp
   thickness/smooth_bound.cpp
   catalog/builtin.cpp
+  catalog/generators.cpp
   tighten/nnls.cpp
   tighten/rigidity.cpp
   tighten/correction.cpp

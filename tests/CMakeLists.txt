@@ -15,6 +15,8 @@ add_executable(taut_tests
   thickness/rho_g_test.cpp
   thickness/smooth_bound_test.cpp
   catalog/builtin_test.cpp
+  catalog/generators_test.cpp
+  cli/make_cli_test.cpp
   cli/measure_cli_test.cpp
   tighten/nnls_test.cpp
   tighten/rigidity_test.cpp

@@ -1,7 +1,13 @@
 #include "taut/catalog/builtin.hpp"
 
+#include "taut/catalog/generators.hpp"
+
 #include <cmath>
+#include <array>
 #include <functional>
+#include <numeric>
+#include <string>
+#include <vector>
 #include <numbers>
 #include <stdexcept>
 
@@ -82,33 +88,97 @@ geom::Link borromean_rings(int vertices) {
 }
 
 std::vector<std::string> builtin_names() {
-  return {"trefoil", "figure-eight", "circle", "hopf", "hopf-loose", "borromean"};
+  return {"trefoil", "figure-eight", "circle", "unknot", "hopf", "hopf-loose", "borromean", "torus:P,Q",
+          "lissajous:NX,NY,NZ[,PX,PY,PZ]"};
 }
 
-geom::Link builtin_curve(const std::string& spec) {
-  const size_t colon = spec.find(':');
-  const std::string name = spec.substr(0, colon);
+namespace {
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (std::size_t k = 0; k <= s.size(); ++k)
+    if (k == s.size() || s[k] == sep) {
+      out.push_back(s.substr(start, k - start));
+      start = k + 1;
+    }
+  return out;
+}
+
+int vertex_count(const std::string& spec, const std::string& count) {
+  size_t used = 0;
   int n = 0;
-  if (colon != std::string::npos) {
-    const std::string count = spec.substr(colon + 1);
+  try {
+    n = std::stoi(count, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != count.size() || n < 3 || n > 100'000'000)
+    throw std::invalid_argument("builtin:" + spec + ": expected a vertex count of at least 3");
+  return n;
+}
+
+std::vector<double> numbers(const std::string& spec, const std::string& list, size_t expected) {
+  std::vector<double> out;
+  for (const auto& item : split(list, ',')) {
     size_t used = 0;
+    double x = 0;
     try {
-      n = std::stoi(count, &used);
+      x = std::stod(item, &used);
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != count.size() || n < 3 || n > 100'000'000)
-      throw std::invalid_argument("builtin:" + spec + ": expected a vertex count of at least 3");
+    if (used == 0 || used != item.size())
+      throw std::invalid_argument("builtin:" + spec + ": expected numbers separated by commas, found '" + item + "'");
+    out.push_back(x);
   }
+  if (out.size() != expected)
+    throw std::invalid_argument("builtin:" + spec + ": expected " + std::to_string(expected) + " parameters");
+  return out;
+}
+
+int as_int(const std::string& spec, double x) {
+  if (x != std::floor(x) || std::abs(x) > 1e6)
+    throw std::invalid_argument("builtin:" + spec + ": expected whole numbers");
+  return static_cast<int>(x);
+}
+
+}  // namespace
+
+geom::Link builtin_curve(const std::string& spec) {
+  const auto parts = split(spec, ':');
+  const std::string& name = parts[0];
+  if (name == "torus" || name == "lissajous") {
+    if (parts.size() < 2 || parts.size() > 3)
+      throw std::invalid_argument("builtin:" + spec + ": expected " + name +
+                                  (name == "torus" ? ":P,Q[:N]" : ":NX,NY,NZ[,PX,PY,PZ][:N]"));
+    const int n = parts.size() == 3 ? vertex_count(spec, parts[2]) : 0;
+    if (name == "torus") {
+      const auto pq = numbers(spec, parts[1], 2);
+      const int p = as_int(spec, pq[0]), q = as_int(spec, pq[1]);
+      const int d = std::gcd(p, q) > 0 ? std::gcd(p, q) : 1;
+      return torus_link(p, q, n ? n : 30 * (p + q) / d);
+    }
+    const auto items = split(parts[1], ',');
+    const auto v = numbers(spec, parts[1], items.size() == 6 ? 6 : 3);
+    const std::array<int, 3> f{as_int(spec, v[0]), as_int(spec, v[1]), as_int(spec, v[2])};
+    const std::array<double, 3> phase =
+        v.size() == 6 ? std::array<double, 3>{v[3], v[4], v[5]} : std::array<double, 3>{0.1, 0.7, 0.0};
+    return lissajous_knot(f, phase, n ? n : 40 * (f[0] + f[1] + f[2]));
+  }
+  if (parts.size() > 2)
+    throw std::invalid_argument("builtin:" + spec + ": expected NAME or NAME:VERTICES");
+  const int n = parts.size() == 2 ? vertex_count(spec, parts[1]) : 0;
   if (name == "trefoil") return parametric_trefoil(n ? n : 300);
   if (name == "figure-eight") return parametric_figure_eight(n ? n : 360);
-  if (name == "circle") return circle(n ? n : 100);
+  if (name == "circle" || name == "unknot") return circle(n ? n : 100);
   if (name == "hopf") return hopf_link(n ? n : 100, 0.0);
   if (name == "hopf-loose") return hopf_link(n ? n : 100, 0.1);
   if (name == "borromean") return borromean_rings(n ? n : 130);
   throw std::invalid_argument(
       "builtin:" + spec +
-      ": unknown curve (expected trefoil, figure-eight, circle, hopf, hopf-loose or borromean)");
+      ": unknown curve (expected trefoil, figure-eight, circle, unknot, hopf, hopf-loose, "
+      "borromean, torus:P,Q or lissajous:NX,NY,NZ[,PX,PY,PZ])");
 }
 
 }  // namespace taut::catalog

@@ -1,0 +1,55 @@
+// End-to-end tests of `taut make`.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "taut/io/curve_file.hpp"
+#include "taut/topology/identify.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& args, std::string* out = nullptr, std::string* err = nullptr) {
+  const fs::path o = fs::temp_directory_path() / ("taut-make-out-" + std::to_string(::getpid()));
+  const fs::path e = fs::temp_directory_path() / ("taut-make-err-" + std::to_string(::getpid()));
+  const std::string cmd = "timeout 60 '" TAUT_CLI "' make " + args + " > '" + o.string() + "' 2> '" + e.string() + "'";
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  if (out) *out = slurp(o);
+  if (err) *err = slurp(e);
+  fs::remove(o);
+  fs::remove(e);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(MakeCli, WritesTheCurveOfItsTypeAndRefusesToOverwrite) {
+  const fs::path dir = fs::temp_directory_path() / ("taut-make-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string file = (dir / "t34.vect").string();
+  std::string out, err;
+  ASSERT_EQ(run("torus:3,4 -o '" + file + "'", &out, &err), 0) << err;
+  EXPECT_NE(out.find("8_19"), std::string::npos) << out;
+  EXPECT_EQ(taut::topology::identify(taut::io::read_curve_file(file)).type, "8_19");
+  EXPECT_EQ(run("torus:3,4 -o '" + file + "'", nullptr, &err), 2);
+  EXPECT_NE(err.find("refusing to overwrite"), std::string::npos) << err;
+  ASSERT_EQ(run("trefoil -o '" + file + "' --vertices 64 --force"), 0);
+  EXPECT_EQ(taut::io::read_curve_file(file).vertex_count(), 64);
+  EXPECT_EQ(run("'pd:[[1,5,2,4],[3,1,4,6],[5,3,6,2]]' -o '" + (dir / "x.vect").string() + "'", nullptr, &err), 2);
+  EXPECT_NE(err.find("not available yet"), std::string::npos) << err;
+  EXPECT_EQ(run("torus:2,4.5 -o '" + (dir / "y.vect").string() + "'", nullptr, &err), 2);
+  EXPECT_FALSE(fs::exists(dir / "x.vect"));
+  EXPECT_FALSE(fs::exists(dir / "y.vect"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
