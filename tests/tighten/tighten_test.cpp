@@ -119,3 +119,27 @@ TEST(Tighten, RejectsSelfIntersectingCurvesAndBadOptions) {
 
 }  // namespace
 }  // namespace taut::tighten
+
+namespace taut::tighten {
+namespace {
+
+// Stiffness tau: CThi(tau, l) >= 1 means MinRad >= tau, so the tightened curve's curvature is
+// bounded by 1/tau and kinks sit at MinRad = tau; a stiffer rope is longer.
+TEST(Tighten, StiffRopeKeepsMinRadAtLeastTau) {
+  TightenOptions o;
+  o.max_steps = 400;
+  geom::Link soft = catalog::parametric_trefoil(90), stiff = soft;
+  const auto s1 = tighten(soft, o);
+  o.tau = 2;
+  const auto s2 = tighten(stiff, o);
+  thickness::ThicknessOptions m;
+  m.tau = 2;
+  const auto r = thickness::measure_thickness(stiff, m);
+  EXPECT_GE(r.minrad_min, 2 * (1 - 1e-6));
+  EXPECT_GE(thickness::stiff_thickness(r, 2), 1 - 1e-6);
+  EXPECT_GT(s2.kinks, 0);  // the curvature bound is active somewhere
+  EXPECT_GT(s2.ropelength, s1.ropelength);
+}
+
+}  // namespace
+}  // namespace taut::tighten
