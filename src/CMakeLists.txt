@@ -3,11 +3,13 @@ add_library(taut
   geom/segment_distance.cpp
   geom/chain_tree.cpp
   geom/resample.cpp
+  geom/tube.cpp
   io/parse_error.cpp
   io/vect.cpp
   io/tsv.cpp
   io/json_curve.cpp
   io/curve_file.cpp
+  io/mesh_file.cpp
   thickness/minrad.cpp
   thickness/critical_pairs.cpp
   thickness/thickness.cpp

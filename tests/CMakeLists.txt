@@ -6,9 +6,11 @@ add_executable(taut_tests
   geom/segment_distance_test.cpp
   geom/chain_tree_test.cpp
   geom/resample_test.cpp
+  geom/tube_test.cpp
   io/vect_test.cpp
   io/tsv_test.cpp
   io/json_curve_test.cpp
+  io/mesh_file_test.cpp
   thickness/minrad_test.cpp
   thickness/critical_pairs_test.cpp
   thickness/thickness_test.cpp
@@ -17,6 +19,7 @@ add_executable(taut_tests
   catalog/builtin_test.cpp
   catalog/generators_test.cpp
   cli/make_cli_test.cpp
+  cli/mesh_cli_test.cpp
   cli/measure_cli_test.cpp
   tighten/nnls_test.cpp
   tighten/rigidity_test.cpp

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   const auto run_tighten = taut::cli::add_tighten_command(app);
   const auto run_identify = taut::cli::add_identify_command(app);
   const auto run_make = taut::cli::add_make_command(app);
+  const auto run_mesh = taut::cli::add_mesh_command(app);
   const auto run_identify_table = taut::cli::add_identify_table_command(app);
   try {
     app.parse(argc, argv);
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("tighten")) return run_tighten();
   if (app.got_subcommand("identify")) return run_identify();
   if (app.got_subcommand("make")) return run_make();
+  if (app.got_subcommand("mesh")) return run_mesh();
   if (app.got_subcommand("identify-table")) return run_identify_table();
   return taut::cli::kExitBadInput;
 }

@@ -1,0 +1,39 @@
+// End-to-end test of `taut mesh`.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& args) {
+  const std::string cmd = "timeout 60 '" TAUT_CLI "' mesh " + args + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(MeshCli, WritesEachFormatAndRefusesToOverwrite) {
+  const fs::path dir = fs::temp_directory_path() / ("taut-meshcli-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const char* ext : {"ply", "obj", "stl"}) {
+    const fs::path out = dir / (std::string("t.") + ext);
+    ASSERT_EQ(run("builtin:trefoil:60 -o '" + out.string() + "' --sides 8"), 0) << ext;
+    EXPECT_GT(fs::file_size(out), 1000u) << ext;
+    EXPECT_EQ(run("builtin:trefoil:60 -o '" + out.string() + "'"), 2) << ext;  // exists
+  }
+  std::ifstream ply(dir / "t.ply");
+  std::stringstream s;
+  s << ply.rdbuf();
+  EXPECT_NE(s.str().find("element vertex 480\n"), std::string::npos);  // 60 rings of 8
+  EXPECT_NE(s.str().find("element face 960\n"), std::string::npos);
+  EXPECT_EQ(run("builtin:trefoil:60 -o '" + (dir / "t.vect").string() + "'"), 2);  // not a mesh name
+  EXPECT_FALSE(fs::exists(dir / "t.vect"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
