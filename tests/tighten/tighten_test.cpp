@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "support/random_curves.hpp"
+#include "support/shared_data.hpp"
 #include "taut/catalog/builtin.hpp"
+#include "taut/io/curve_file.hpp"
 #include "taut/thickness/thickness.hpp"
 
 namespace taut::tighten {
@@ -139,6 +141,32 @@ TEST(Tighten, StiffRopeKeepsMinRadAtLeastTau) {
   EXPECT_GE(thickness::stiff_thickness(r, 2), 1 - 1e-6);
   EXPECT_GT(s2.kinks, 0);  // the curvature bound is active somewhere
   EXPECT_GT(s2.ropelength, s1.ropelength);
+}
+
+}  // namespace
+}  // namespace taut::tighten
+
+namespace taut::tighten {
+namespace {
+
+// From the CC0 4_1 (400 vertices, ~1000 struts at once: nearly dependent constraints) the NNLS
+// solves every step and the ropelength never rises above the start's.
+TEST(Tighten, AtlasFigureEightKeepsItsRopelengthAndSolvesEveryStep) {
+  TAUT_REQUIRE_SHARED(path, "tight_cc0/4_1.tsv");
+  geom::Link link = io::read_curve_file(path);
+  TightenOptions o;
+  o.stop_residual = 1e-5;
+  o.max_steps = 5;
+  double highest = 0;
+  const auto s = tighten(link, o, [&](const TightenProgress& p) {
+    highest = std::max(highest, p.ropelength);
+    return true;
+  });
+  EXPECT_EQ(s.steps, 5);
+  EXPECT_EQ(s.failed_solves, 0);
+  EXPECT_EQ(s.certified_steps, 5);
+  EXPECT_LE(highest, 42.0971);
+  EXPECT_LT(s.ropelength, s.ropelength_initial);
 }
 
 }  // namespace
