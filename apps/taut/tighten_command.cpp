@@ -138,7 +138,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(TightenStart, steps, certified_s
                                                 failed_corrections, step_size, cpu_seconds,
                                                 wall_seconds, ropelength_initial,
                                                 previous_positions, previous_direction,
-                                                recent_merits, loaded_constraints)
+                                                recent_merits, loaded_constraints,
+                                                previous_constraints)
 }  // namespace taut::tighten
 
 namespace taut::cli {

@@ -283,7 +283,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
   s.failed_solves = start.failed_solves;
   s.failed_corrections = start.failed_corrections;
   TightenStart memory = start;
-  std::vector<ConstraintKey> previous_keys;  // all constraints of the last step, sorted
+  std::vector<ConstraintKey> previous_keys = start.previous_constraints;  // last step's, sorted
   // Step size: largest vertex move relative to thickness.
   double h = start.step_size > 0 ? start.step_size : options.max_step;
   TightenProgress p;
@@ -325,6 +325,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     memory.loaded_constraints = loaded_keys(keys, cg.multipliers);
     previous_keys = keys;
     std::sort(previous_keys.begin(), previous_keys.end());
+    memory.previous_constraints = previous_keys;
     const bool contacts = A.cols() > 0;
     // With vertex constraints the supports take load too: the residual is what is left of the
     // whole gradient, so a straight rope between fixed ends has residual 0.

@@ -82,6 +82,9 @@ struct TightenStart {
   /// strut (edge pair) and 1 for a kink (vertex, side in the last field).
   std::vector<double> previous_positions, previous_direction, recent_merits;
   std::vector<std::array<int, 5>> loaded_constraints;
+  /// Every constraint of the previous step, sorted (the warm start treats the others as new):
+  /// part of the state, so that a resumed run solves exactly what the uninterrupted one did.
+  std::vector<std::array<int, 5>> previous_constraints;
 };
 
 struct TightenProgress {
