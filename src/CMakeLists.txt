@@ -10,6 +10,7 @@ add_library(taut
   io/json_curve.cpp
   io/curve_file.cpp
   io/mesh_file.cpp
+  io/svg_plot.cpp
   thickness/minrad.cpp
   thickness/critical_pairs.cpp
   thickness/thickness.cpp

@@ -11,6 +11,7 @@ add_executable(taut_tests
   io/tsv_test.cpp
   io/json_curve_test.cpp
   io/mesh_file_test.cpp
+  io/svg_plot_test.cpp
   thickness/minrad_test.cpp
   thickness/critical_pairs_test.cpp
   thickness/thickness_test.cpp

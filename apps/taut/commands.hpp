@@ -15,6 +15,8 @@ std::function<int()> add_measure_command(CLI::App& app);
 /// Adds `identify` and `identify-table`.
 std::function<int()> add_identify_command(CLI::App& app);
 std::function<int()> add_identify_table_command(CLI::App& app);
+/// Adds `plot`.
+std::function<int()> add_plot_command(CLI::App& app);
 /// Adds `mesh`.
 std::function<int()> add_mesh_command(CLI::App& app);
 /// Adds `make`.

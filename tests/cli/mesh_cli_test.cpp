@@ -37,3 +37,31 @@ TEST(MeshCli, WritesEachFormatAndRefusesToOverwrite) {
 }
 
 }  // namespace
+
+namespace {
+
+int plot(const std::string& args) {
+  const std::string cmd = "timeout 60 '" TAUT_CLI "' plot " + args + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(PlotCli, ContactMapAndCurvaturePlot) {
+  const fs::path dir = fs::temp_directory_path() / ("taut-plotcli-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  ASSERT_EQ(plot("contacts builtin:hopf:40 -o '" + (dir / "c.svg").string() + "'"), 0);
+  std::ifstream in(dir / "c.svg");
+  std::stringstream s;
+  s << in.rdbuf();
+  const std::string svg = s.str();
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_NE(svg.find("<circle"), std::string::npos);  // the exactly tight Hopf link has struts
+  ASSERT_EQ(plot("curvature builtin:trefoil:80 -o '" + (dir / "k.svg").string() + "'"), 0);
+  EXPECT_TRUE(fs::exists(dir / "k.svg"));
+  EXPECT_EQ(plot("curvature builtin:trefoil:80 -o '" + (dir / "k.svg").string() + "'"), 2);  // exists
+  EXPECT_EQ(plot("bananas builtin:trefoil:80 -o '" + (dir / "x.svg").string() + "'"), 2);
+  EXPECT_FALSE(fs::exists(dir / "x.svg"));
+  fs::remove_all(dir);
+}
+
+}  // namespace

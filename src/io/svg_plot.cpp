@@ -1,0 +1,109 @@
+#include "taut/io/svg_plot.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace taut::io {
+namespace {
+
+constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else out += c;
+  }
+  return out;
+}
+
+std::string header(int w, int h) {
+  return fmt::format(
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
+      "width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" font-family=\"sans-serif\" "
+      "font-size=\"13\">\n<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n",
+      w, h);
+}
+
+}  // namespace
+
+std::string contact_map_svg(const ContactMap& m) {
+  constexpr double size = 480, margin = 40;
+  auto px = [&](double f) { return margin + f * size; };
+  auto py = [&](double f) { return margin + (1 - f) * size; };
+  std::string out = header(static_cast<int>(size + 2 * margin), static_cast<int>(size + 2 * margin + 20));
+  out += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\">{}</text>\n", margin + size / 2,
+                     escape(m.title));
+  out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n",
+                     margin, margin, size, size);
+  // Components as coloured bands along the diagonal.
+  out += "<g class=\"components\" fill-opacity=\"0.25\">\n";
+  for (std::size_t k = 0; k < m.components.size(); ++k) {
+    const auto [a, b] = m.components[k];
+    out += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\"/>\n", px(a),
+                       py(b), (b - a) * size, (b - a) * size, kColours[k % 6]);
+  }
+  out += "</g>\n<g class=\"struts\" fill=\"black\">\n";
+  for (const auto& s : m.struts) {
+    out += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"1.5\"/>\n", px(s[0]), py(s[1]));
+    out += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"1.5\"/>\n", px(s[1]), py(s[0]));
+  }
+  out += "</g>\n<g class=\"kinks\" fill=\"#d62728\">\n";
+  for (double k : m.kinks)
+    out += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"4\" height=\"4\"/>\n", px(k) - 2, py(k) - 2);
+  out += "</g>\n";
+  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">arc length s (fraction of the length)</text>\n",
+                     margin + size / 2, size + 2 * margin + 8);
+  return out + "</svg>\n";
+}
+
+std::string line_plot_svg(const LinePlot& p) {
+  constexpr double w = 640, h = 320, left = 60, right = 20, top = 40, bottom = 50;
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymax = 0;
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    xmin = std::min(xmin, p.x[i]);
+    xmax = std::max(xmax, p.x[i]);
+    if (std::isfinite(p.y[i])) ymax = std::max(ymax, p.y[i]);
+  }
+  if (!(xmax > xmin)) xmax = xmin + 1;
+  if (!(ymax > 0)) ymax = 1;
+  ymax *= 1.05;
+  auto px = [&](double x) { return left + (x - xmin) / (xmax - xmin) * (w - left - right); };
+  auto py = [&](double y) { return top + (1 - y / ymax) * (h - top - bottom); };
+  std::string out = header(static_cast<int>(w), static_cast<int>(h));
+  out += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\">{}</text>\n", w / 2, escape(p.title));
+  out += "<g class=\"highlights\" fill=\"#d62728\" fill-opacity=\"0.2\">\n";
+  for (const auto& [a, b] : p.highlights)
+    out += fmt::format("<rect x=\"{:.2f}\" y=\"{}\" width=\"{:.2f}\" height=\"{}\"/>\n", px(a), top,
+                       std::max(px(b) - px(a), 1.0), h - top - bottom);
+  out += "</g>\n";
+  out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n", left, top,
+                     w - left - right, h - top - bottom);
+  // Axis ticks: 0 and the top value on y, the ends on x.
+  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">0</text>\n", left - 6, py(0) + 4);
+  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{:.3g}</text>\n", left - 6, py(ymax) + 4, ymax);
+  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{:.3g}</text>\n", px(xmin), h - bottom + 16, xmin);
+  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{:.3g}</text>\n", px(xmax), h - bottom + 16, xmax);
+  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", w / 2, h - 12, escape(p.x_label));
+  out += fmt::format("<text x=\"16\" y=\"{}\" transform=\"rotate(-90 16 {})\" text-anchor=\"middle\">{}</text>\n",
+                     h / 2, h / 2, escape(p.y_label));
+  std::string path;
+  bool pen_down = false;
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    if (!std::isfinite(p.y[i])) {
+      pen_down = false;
+      continue;
+    }
+    path += fmt::format("{}{:.2f},{:.2f} ", pen_down ? "L" : "M", px(p.x[i]), py(p.y[i]));
+    pen_down = true;
+  }
+  out += fmt::format("<path class=\"curve\" d=\"{}\" fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\"/>\n", path);
+  return out + "</svg>\n";
+}
+
+}  // namespace taut::io
