@@ -237,19 +237,26 @@ nlohmann::json summary_json(const TightenArgs& a, const tighten::TightenSummary&
   return j;
 }
 
-// Resamples `link` to `rate` vertices per unit ropelength for a refinement stage; "" or why not.
-std::string refine(geom::Link& link, double rate, double tau) {
+// Thickness and length at stiffness tau, without contact sets or rho_G: all a resampling needs.
+thickness::ThicknessReport measure_plain(const geom::Link& link, double tau) {
   thickness::ThicknessOptions o;
   o.tau = tau;
   o.contact_sets = false;
   o.rho_g = false;
-  const auto r = thickness::measure_thickness(link, o);
-  const double t = thickness::stiff_thickness(r, tau);
+  return thickness::measure_thickness(link, o);
+}
+
+// A resampled polygon must stay this many tube radii inside the old tube, so that it is the same
+// knot.
+constexpr double kResampleTube = 0.25;
+
+// Resamples `link` to `rate` vertices per unit ropelength for a refinement stage; "" or why not.
+std::string refine(geom::Link& link, double rate, double tau) {
+  const double t = thickness::stiff_thickness(measure_plain(link, tau), tau);
   if (!(t > 0)) return "the curve intersects itself: cannot refine it";
   geom::Link next = geom::resample(link, rate / t);
-  // The new polygon must stay well inside the old tube, so that it is the same knot.
   const double moved = geom::hausdorff_distance(link, next);
-  if (!(moved < 0.25 * t))
+  if (!(moved < kResampleTube * t))
     return fmt::format("resampling to {} vertices per unit ropelength moved the curve by {:.3g} "
                        "tube radii; refusing (too coarse?)",
                        rate, moved / t);
@@ -289,23 +296,19 @@ std::string coarsen(geom::Link& link, int k, const std::optional<topology::Ident
 
 // Resampled to given vertex counts after a coarse stage, with the refinement's tube check.
 std::string restore(geom::Link& link, const std::vector<int>& counts, double tau) {
-  thickness::ThicknessOptions o;
-  o.tau = tau;
-  o.contact_sets = false;
-  o.rho_g = false;
-  const double t = thickness::stiff_thickness(thickness::measure_thickness(link, o), tau);
+  const double t = thickness::stiff_thickness(measure_plain(link, tau), tau);
   if (!(t > 0)) return "the curve intersects itself: cannot resample it";
   geom::Link next = link;
   for (size_t k = 0; k < counts.size(); ++k)
     next.components[k] = geom::resample(link.components[k], counts[k]);
   double moved = geom::hausdorff_distance(link, next);
-  if (!(moved < 0.25 * t)) {
+  if (!(moved < kResampleTube * t)) {
     // The spline bulges out of a coarse polygon's tube; points on the polygon itself do not.
     for (size_t k = 0; k < counts.size(); ++k)
       next.components[k] = geom::resample_polygon(link.components[k], counts[k]);
     moved = geom::hausdorff_distance(link, next);
   }
-  if (!(moved < 0.25 * t))
+  if (!(moved < kResampleTube * t))
     return fmt::format("resampling to {} vertices moved the curve by {:.3g} tube radii; refusing",
                        next.vertex_count(), moved / t);
   link = std::move(next);
@@ -360,11 +363,7 @@ int run(const TightenArgs& a) {
   for (const auto& c : loaded->components) input_counts.push_back(c.vertex_count());
   if (!a.resume && a.coarsen > 1) {
     // The run starts from the input, whatever polygon its first stage works on.
-    thickness::ThicknessOptions o;
-    o.tau = a.options.tau;
-    o.contact_sets = false;
-    o.rho_g = false;
-    const auto r = thickness::measure_thickness(link, o);
+    const auto r = measure_plain(link, a.options.tau);
     const double t = thickness::stiff_thickness(r, a.options.tau);
     if (t > 0) start.ropelength_initial = r.length / t;
     // Checked before anything runs, so a refused coarsening writes nothing.

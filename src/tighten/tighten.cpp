@@ -302,8 +302,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
       scale(link, 1 / t);  // ropelength is scale-free
       if (!cons.empty()) {
         scale_constraints(cons, 1 / t);
-        link.constraint_lines.clear();
-        for (const auto& c : cons) link.constraint_lines.push_back(constraint_line(c));
+        write_constraint_lines(cons, link);
         impose(cons, link);
       }
       report = thickness::measure_thickness(link, copts);

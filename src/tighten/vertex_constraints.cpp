@@ -192,6 +192,10 @@ void scale_link(geom::Link& link, double factor) {
   for (auto& comp : link.components) comp.vertices *= factor;
   if (cons.empty()) return;
   scale_constraints(cons, factor);
+  write_constraint_lines(cons, link);
+}
+
+void write_constraint_lines(const std::vector<VertexConstraint>& cons, geom::Link& link) {
   link.constraint_lines.clear();
   for (const auto& c : cons) link.constraint_lines.push_back(constraint_line(c));
 }

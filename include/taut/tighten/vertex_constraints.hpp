@@ -38,6 +38,9 @@ std::vector<VertexConstraint> parse_vertex_constraints(const geom::Link& link);
 /// The constraint line for one constraint (the inverse of parsing).
 std::string constraint_line(const VertexConstraint& c);
 
+/// Replaces link.constraint_lines by one line per constraint.
+void write_constraint_lines(const std::vector<VertexConstraint>& cons, geom::Link& link);
+
 /// Projects each constrained vertex's 3-block of a flattened vector (tighten::flatten layout)
 /// onto the directions the vertex may move in.
 void project_motion(const std::vector<VertexConstraint>& cons, const geom::Link& link,
