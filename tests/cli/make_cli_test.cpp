@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/cli.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/topology/identify.hpp"
 
@@ -15,21 +16,10 @@ namespace {
 namespace fs = std::filesystem;
 
 int run(const std::string& args, std::string* out = nullptr, std::string* err = nullptr) {
-  const fs::path o = fs::temp_directory_path() / ("taut-make-out-" + std::to_string(::getpid()));
-  const fs::path e = fs::temp_directory_path() / ("taut-make-err-" + std::to_string(::getpid()));
-  const std::string cmd = "timeout 60 '" TAUT_CLI "' make " + args + " > '" + o.string() + "' 2> '" + e.string() + "'";
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  if (out) *out = slurp(o);
-  if (err) *err = slurp(e);
-  fs::remove(o);
-  fs::remove(e);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const auto r = taut::test::run_cli("make " + args);
+  if (out) *out = r.out;
+  if (err) *err = r.err;
+  return r.code;
 }
 
 TEST(MakeCli, WritesTheCurveOfItsTypeAndRefusesToOverwrite) {

@@ -8,23 +8,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/cli.hpp"
 #include "support/shared_data.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Result = taut::test::CliResult;
+using taut::test::slurp;
 
 class MeasureCli : public ::testing::Test {
  protected:
@@ -37,17 +29,7 @@ class MeasureCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Result run(const std::string& args) {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd = "cd '" + (dir_ / "work").string() + "' && timeout 60 '" TAUT_CLI "' " +
-                            args + " > '" + out.string() + "' 2> '" + err.string() + "'";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
+  Result run(const std::string& args) { return taut::test::run_cli(args, (dir_ / "work").string()); }
 
   std::string write(const std::string& name, const std::string& text) {
     const fs::path p = dir_ / "work" / name;

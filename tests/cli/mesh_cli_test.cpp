@@ -4,6 +4,8 @@
 #include <sys/wait.h>
 
 #include <filesystem>
+
+#include "support/cli.hpp"
 #include <fstream>
 #include <sstream>
 
@@ -11,11 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args) {
-  const std::string cmd = "timeout 60 '" TAUT_CLI "' mesh " + args + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args) { return taut::test::run_cli("mesh " + args).code; }
 
 TEST(MeshCli, WritesEachFormatAndRefusesToOverwrite) {
   const fs::path dir = fs::temp_directory_path() / ("taut-meshcli-" + std::to_string(::getpid()));
@@ -26,11 +24,9 @@ TEST(MeshCli, WritesEachFormatAndRefusesToOverwrite) {
     EXPECT_GT(fs::file_size(out), 1000u) << ext;
     EXPECT_EQ(run("builtin:trefoil:60 -o '" + out.string() + "'"), 2) << ext;  // exists
   }
-  std::ifstream ply(dir / "t.ply");
-  std::stringstream s;
-  s << ply.rdbuf();
-  EXPECT_NE(s.str().find("element vertex 480\n"), std::string::npos);  // 60 rings of 8
-  EXPECT_NE(s.str().find("element face 960\n"), std::string::npos);
+  const std::string ply = taut::test::slurp(dir / "t.ply");
+  EXPECT_NE(ply.find("element vertex 480\n"), std::string::npos);  // 60 rings of 8
+  EXPECT_NE(ply.find("element face 960\n"), std::string::npos);
   EXPECT_EQ(run("builtin:trefoil:60 -o '" + (dir / "t.vect").string() + "'"), 2);  // not a mesh name
   EXPECT_FALSE(fs::exists(dir / "t.vect"));
   fs::remove_all(dir);
@@ -40,20 +36,13 @@ TEST(MeshCli, WritesEachFormatAndRefusesToOverwrite) {
 
 namespace {
 
-int plot(const std::string& args) {
-  const std::string cmd = "timeout 60 '" TAUT_CLI "' plot " + args + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int plot(const std::string& args) { return taut::test::run_cli("plot " + args).code; }
 
 TEST(PlotCli, ContactMapAndCurvaturePlot) {
   const fs::path dir = fs::temp_directory_path() / ("taut-plotcli-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   ASSERT_EQ(plot("contacts builtin:hopf:40 -o '" + (dir / "c.svg").string() + "'"), 0);
-  std::ifstream in(dir / "c.svg");
-  std::stringstream s;
-  s << in.rdbuf();
-  const std::string svg = s.str();
+  const std::string svg = taut::test::slurp(dir / "c.svg");
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
   EXPECT_NE(svg.find("<circle"), std::string::npos);  // the exactly tight Hopf link has struts
   ASSERT_EQ(plot("curvature builtin:trefoil:80 -o '" + (dir / "k.svg").string() + "'"), 0);

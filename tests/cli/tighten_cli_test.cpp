@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/cli.hpp"
 #include "taut/catalog/builtin.hpp"
 #include "taut/thickness/thickness.hpp"
 #include "taut/io/curve_file.hpp"
@@ -20,19 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 
 int run(const std::string& args, std::string* err = nullptr) {
-  const fs::path errfile =
-      fs::temp_directory_path() / ("taut-tighten-err-" + std::to_string(::getpid()));
-  const std::string cmd =
-      "timeout 600 '" TAUT_CLI "' " + args + " > /dev/null 2> '" + errfile.string() + "'";
-  const int status = std::system(cmd.c_str());
-  if (err) {
-    std::ifstream in(errfile);
-    std::stringstream s;
-    s << in.rdbuf();
-    *err = s.str();
-  }
-  fs::remove(errfile);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const auto r = taut::test::run_cli(args, "", 600);
+  if (err) *err = r.err;
+  return r.code;
 }
 
 class TightenCli : public ::testing::Test {
@@ -108,12 +99,7 @@ TEST_F(TightenCli, SigtermWritesTheResultsSoFar) {
   EXPECT_GT(j["steps"].get<int>(), 0);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using taut::test::slurp;
 
 TEST_F(TightenCli, KilledRunResumedFromItsCheckpointEndsLikeAnUninterruptedOne) {
   const std::string args = " --max-steps 600 --checkpoint-every 50";
