@@ -29,42 +29,6 @@ std::string read_text(const fs::path& path) {
   return ss.str();
 }
 
-struct NamedCode {
-  std::string name;
-  std::string code;  // the right-hand side, KnotTheory syntax
-  int crossings = 0;
-};
-
-// "PD[Knot[3,1]]= PD[X[...], ...]" and "PD[Link[6,Alternating,4]]= ...", in file order.
-std::vector<NamedCode> named_codes(const std::string& text, const std::string& kind) {
-  std::vector<NamedCode> out;
-  const std::string marker = "PD[" + kind + "[";
-  for (std::size_t pos = text.find(marker); pos != std::string::npos;) {
-    const std::size_t args = pos + marker.size();
-    const std::size_t close = text.find(']', args);
-    const std::size_t next = text.find(marker, close);
-    std::string inside = text.substr(args, close - args);
-    inside.erase(std::remove(inside.begin(), inside.end(), ' '), inside.end());
-    std::vector<std::string> parts;
-    std::stringstream ss(inside);
-    for (std::string p; std::getline(ss, p, ',');) parts.push_back(p);
-    NamedCode c;
-    c.crossings = std::stoi(parts.at(0));
-    if (kind == "Knot") {
-      c.name = fmt::format("{}_{}", parts.at(0), parts.at(1));
-    } else {
-      c.name = fmt::format("L{}{}{}", parts.at(0), parts.at(1) == "Alternating" ? "a" : "n", parts.at(2));
-    }
-    const std::size_t eq = text.find('=', close);
-    c.code = text.substr(eq + 1, (next == std::string::npos ? text.size() : next) - eq - 1);
-    const std::size_t end_marker = c.code.find("End[");
-    if (end_marker != std::string::npos) c.code.resize(end_marker);
-    out.push_back(std::move(c));
-    pos = next;
-  }
-  return out;
-}
-
 // The list "Js = {a, b, ...}" split at top-level commas.
 std::vector<std::string> jones_list(const std::string& text, const std::string& source) {
   const std::size_t start = text.find("Js = {");
@@ -125,7 +89,7 @@ void add_type(const NamedCode& nc, const std::string& jones_text, const std::str
 
 void add_family(const fs::path& pd_file, const fs::path& jones_file, const std::string& kind,
                 InvariantTable& table, TableBuildReport& report) {
-  const auto codes = named_codes(read_text(pd_file), kind);
+  const auto codes = named_pd_codes(read_text(pd_file), kind);
   const auto jones = jones_list(read_text(jones_file), jones_file.string());
   if (codes.size() != jones.size())
     throw io::ParseError(jones_file.string(), 0,
@@ -196,6 +160,36 @@ void check_curves(const fs::path& data, const InvariantTable& table, TableBuildR
 }
 
 }  // namespace
+
+// "PD[Knot[3,1]]= PD[X[...], ...]" and "PD[Link[6,Alternating,4]]= ...", in file order.
+std::vector<NamedCode> named_pd_codes(const std::string& text, const std::string& kind) {
+  std::vector<NamedCode> out;
+  const std::string marker = "PD[" + kind + "[";
+  for (std::size_t pos = text.find(marker); pos != std::string::npos;) {
+    const std::size_t args = pos + marker.size();
+    const std::size_t close = text.find(']', args);
+    const std::size_t next = text.find(marker, close);
+    std::string inside = text.substr(args, close - args);
+    inside.erase(std::remove(inside.begin(), inside.end(), ' '), inside.end());
+    std::vector<std::string> parts;
+    std::stringstream ss(inside);
+    for (std::string p; std::getline(ss, p, ',');) parts.push_back(p);
+    NamedCode c;
+    c.crossings = std::stoi(parts.at(0));
+    if (kind == "Knot") {
+      c.name = fmt::format("{}_{}", parts.at(0), parts.at(1));
+    } else {
+      c.name = fmt::format("L{}{}{}", parts.at(0), parts.at(1) == "Alternating" ? "a" : "n", parts.at(2));
+    }
+    const std::size_t eq = text.find('=', close);
+    c.code = text.substr(eq + 1, (next == std::string::npos ? text.size() : next) - eq - 1);
+    const std::size_t end_marker = c.code.find("End[");
+    if (end_marker != std::string::npos) c.code.resize(end_marker);
+    out.push_back(std::move(c));
+    pos = next;
+  }
+  return out;
+}
 
 Laurent parse_mathematica_polynomial(const std::string& raw) {
   std::string s;

@@ -14,6 +14,7 @@
 #include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/topology/pd_code.hpp"
+#include "taut/topology/table_build.hpp"
 
 namespace taut::topology {
 namespace {
@@ -54,10 +55,11 @@ TEST(Identify, KnotsTheInvariantsCannotSeparateGetAllCandidates) {
   std::ifstream in(path);
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
-  const auto start = text.find("PD[Knot[10,25]]=");
-  const auto end = text.find("PD[Knot[10,26]]=");
-  const Identification id = identify_pd(text.substr(text.find('=', start) + 1, end - text.find('=', start) - 1));
+  std::string code;
+  for (const NamedCode& nc : named_pd_codes(ss.str(), "Knot"))
+    if (nc.name == "10_25") code = nc.code;
+  ASSERT_FALSE(code.empty());
+  const Identification id = identify_pd(code);
   EXPECT_FALSE(id.type.has_value());
   EXPECT_TRUE(has_candidate(id, "10_25"));
   EXPECT_TRUE(has_candidate(id, "10_56"));
@@ -169,46 +171,21 @@ TEST(Identify, EveryAtlasCodeIsItsOwnType) {
   TAUT_REQUIRE_SHARED(knots, "knot_atlas_gpl/PD4Knots.m");
   TAUT_REQUIRE_SHARED(links, "knot_atlas_gpl/PD4Links.m");
   int checked = 0, named = 0, links_up_to_9 = 0, links_up_to_9_named = 0;
-  for (const auto& [path, marker] : {std::pair{knots, std::string("PD[Knot[")}, std::pair{links, std::string("PD[Link[")}}) {
+  for (const auto& [path, kind] : {std::pair{knots, std::string("Knot")}, std::pair{links, std::string("Link")}}) {
     std::ifstream in(path);
     std::stringstream ss;
     ss << in.rdbuf();
-    const std::string text = ss.str();
-    for (auto pos = text.find(marker); pos != std::string::npos;) {
-      const auto close = text.find(']', pos + marker.size());
-      std::string args = text.substr(pos + marker.size(), close - pos - marker.size());
-      args.erase(std::remove(args.begin(), args.end(), ' '), args.end());
-      const auto next = text.find(marker, close);
-      const auto eq = text.find('=', close);
-      std::string code = text.substr(eq + 1, (next == std::string::npos ? text.size() : next) - eq - 1);
-      code = code.substr(0, code.find("End["));
-      std::string name;
-      int crossings = 0;
-      {
-        std::stringstream a(args);
-        std::string n, k, kind;
-        std::getline(a, n, ',');
-        crossings = std::stoi(n);
-        if (marker == "PD[Knot[") {
-          std::getline(a, k, ',');
-          name = n + "_" + k;
-        } else {
-          std::getline(a, kind, ',');
-          std::getline(a, k, ',');
-          name = "L" + n + (kind == "Alternating" ? "a" : "n") + k;
-        }
-      }
-      const Identification id = identify_pd(code);
+    for (const NamedCode& nc : named_pd_codes(ss.str(), kind)) {
+      const Identification id = identify_pd(nc.code);
       const bool found = std::any_of(id.candidates.begin(), id.candidates.end(),
-                                     [&](const Candidate& c) { return c.table_name == name; });
-      EXPECT_TRUE(found) << name << ": " << describe(id);
+                                     [&](const Candidate& c) { return c.table_name == nc.name; });
+      EXPECT_TRUE(found) << nc.name << ": " << describe(id);
       ++checked;
       named += id.type.has_value();
-      if (marker == "PD[Link[" && crossings <= 9) {
+      if (kind == "Link" && nc.crossings <= 9) {
         ++links_up_to_9;
         links_up_to_9_named += id.type.has_value();
       }
-      pos = next;
     }
   }
   EXPECT_EQ(checked, 250 + 1424);

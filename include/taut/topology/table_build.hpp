@@ -24,6 +24,17 @@ struct TableBuildReport {
 /// failed checks go to report.problems.
 InvariantTable build_invariant_table(const std::string& data_dir, TableBuildReport& report);
 
+/// A named PD code of the Atlas files: "PD[Knot[3,1]]= PD[X[...], ...]" or
+/// "PD[Link[6,Alternating,4]]= ...".
+struct NamedCode {
+  std::string name;  ///< "3_1", "L6a4"
+  std::string code;  ///< the right-hand side, KnotTheory syntax
+  int crossings = 0;
+};
+
+/// Every named code of `kind` ("Knot" or "Link") in an Atlas file's text, in file order.
+std::vector<NamedCode> named_pd_codes(const std::string& text, const std::string& kind);
+
 /// A Mathematica Laurent polynomial in q as in the Atlas files ("-q^(-4) + 2/q^3 + Sqrt[q]"),
 /// in doubled exponents. Throws std::invalid_argument.
 Laurent parse_mathematica_polynomial(const std::string& text);
