@@ -13,6 +13,7 @@ packages=(
   libhomfly-dev libgc-dev  # HOMFLY-PT polynomial (identification); libhomfly allocates with Boehm GC
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev     # bench/
+  libmuparser-dev      # surfaces given as expressions (taut adsorb --surface expr:...)
 )
 
 missing=()

@@ -36,6 +36,12 @@ add_library(taut
   topology/table_build.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/invariant_table_data.cpp
   tighten/tighten.cpp
+  surface/surface.cpp
+  fem/p2_curve.cpp
+  fem/assembly.cpp
+  fem/bending.cpp
+  fem/constraints.cpp
+  fem/proximity.cpp
 )
 add_library(taut::taut ALIAS taut)
 
@@ -57,7 +63,7 @@ find_library(HOMFLY_LIBRARY homfly REQUIRED)
 find_library(GC_LIBRARY gc REQUIRED)
 find_path(HOMFLY_INCLUDE_DIR homfly.h REQUIRED)
 target_include_directories(taut PRIVATE ${HOMFLY_INCLUDE_DIR})
-target_link_libraries(taut PUBLIC Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(taut PUBLIC Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK muparser::muparser fmt::fmt nlohmann_json::nlohmann_json
                       ${HOMFLY_LIBRARY} ${GC_LIBRARY})
 target_compile_options(taut PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(taut PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -41,6 +41,12 @@ add_executable(taut_tests
   cli/eta_test.cpp
   tighten/tighten_test.cpp
   cli/tighten_cli_test.cpp
+  surface/surface_test.cpp
+  fem/p2_curve_test.cpp
+  fem/assembly_test.cpp
+  fem/bending_test.cpp
+  fem/constraints_test.cpp
+  fem/proximity_test.cpp
 )
 target_include_directories(taut_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/apps/taut)
 target_link_libraries(taut_tests PRIVATE taut GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)

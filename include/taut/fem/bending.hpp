@@ -1,0 +1,22 @@
+#pragma once
+// Bending energy J_b = ½ ∫ |κ|² ds (Walker (38)) in the mixed form: the curvature vector κ is a
+// P2 function defined weakly by m(κ, W) = m(τ, ∂s W) for all W vanishing at free ends (63)-(65),
+// so κ = 0 at the ends of an open curve. Its shape sensitivity is (42):
+//   δJ_b(V) = ∫ ∂s κ · ∂s V − (3/2) ∫ (τ·∂s κ)(τ·∂s V)   (end terms vanish with κ = 0 there).
+
+#include "taut/fem/assembly.hpp"
+
+namespace taut::fem {
+
+/// The discrete curvature vector κ_h at every node (3n entries; zero at free ends).
+Eigen::VectorXd weak_curvature(const P2Curve& curve);
+
+/// ½ m(κ_h, κ_h) with κ_h = weak_curvature(curve).
+double bending_energy(const P2Curve& curve);
+double bending_energy(const P2Curve& curve, const Eigen::VectorXd& kappa);
+
+/// The 3n x 3n matrix D with (D κ)·Y = ∫ ∂s κ·∂s Y − (3/2) ∫ (τ·∂s κ)(τ·∂s Y), so that the
+/// sensitivity (42) of J_b in direction Y is Y·(D κ).
+SparseMatrix bending_operator(const P2Curve& curve);
+
+}  // namespace taut::fem

@@ -1,0 +1,99 @@
+#include "taut/fem/assembly.hpp"
+
+#include <vector>
+
+namespace taut::fem {
+
+namespace {
+
+using Triplets = std::vector<Eigen::Triplet<double>>;
+
+template <class Local>
+SparseMatrix assemble_scalar(const P2Curve& curve, Local&& local) {
+  const int n = curve.node_count();
+  Triplets t;
+  t.reserve(static_cast<size_t>(curve.element_count()) * 9);
+  for (int e = 0; e < curve.element_count(); ++e) {
+    const auto nodes = curve.element_nodes(e);
+    double block[3][3] = {};
+    for (const auto& q : element_quadrature(curve, e))
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) block[a][b] += local(q, a, b);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) t.emplace_back(nodes[a], nodes[b], block[a][b]);
+  }
+  SparseMatrix m(n, n);
+  m.setFromTriplets(t.begin(), t.end());
+  return m;
+}
+
+}  // namespace
+
+SparseMatrix scalar_mass(const P2Curve& curve) {
+  return assemble_scalar(curve, [](const QuadraturePoint& q, int a, int b) {
+    return q.weight * q.phi[a] * q.phi[b];
+  });
+}
+
+SparseMatrix scalar_stiffness(const P2Curve& curve) {
+  return assemble_scalar(curve, [](const QuadraturePoint& q, int a, int b) {
+    return q.weight * q.dphi[a] * q.dphi[b] / (q.jacobian * q.jacobian);
+  });
+}
+
+SparseMatrix tangential_stiffness(const P2Curve& curve) {
+  const int n = curve.node_count();
+  Triplets t;
+  t.reserve(static_cast<size_t>(curve.element_count()) * 81);
+  for (int e = 0; e < curve.element_count(); ++e) {
+    const auto nodes = curve.element_nodes(e);
+    for (const auto& q : element_quadrature(curve, e)) {
+      const double s = q.weight / (q.jacobian * q.jacobian);
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          for (int c = 0; c < 3; ++c)
+            for (int d = 0; d < 3; ++d)
+              t.emplace_back(3 * nodes[a] + c, 3 * nodes[b] + d,
+                             s * q.dphi[a] * q.dphi[b] * q.tangent[c] * q.tangent[d]);
+    }
+  }
+  SparseMatrix m(3 * n, 3 * n);
+  m.setFromTriplets(t.begin(), t.end());
+  return m;
+}
+
+SparseMatrix vector_form(const SparseMatrix& scalar) {
+  Triplets t;
+  t.reserve(static_cast<size_t>(scalar.nonZeros()) * 3);
+  for (int k = 0; k < scalar.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(scalar, k); it; ++it)
+      for (int c = 0; c < 3; ++c)
+        t.emplace_back(3 * static_cast<int>(it.row()) + c, 3 * static_cast<int>(it.col()) + c,
+                       it.value());
+  SparseMatrix m(3 * scalar.rows(), 3 * scalar.cols());
+  m.setFromTriplets(t.begin(), t.end());
+  return m;
+}
+
+Eigen::VectorXd tangent_load(const P2Curve& curve) {
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(curve.x.size());
+  for (int e = 0; e < curve.element_count(); ++e) {
+    const auto nodes = curve.element_nodes(e);
+    for (const auto& q : element_quadrature(curve, e))
+      for (int a = 0; a < 3; ++a)
+        r.segment<3>(3 * nodes[a]) += (q.weight * q.dphi[a] / q.jacobian) * q.tangent;
+  }
+  return r;
+}
+
+Eigen::VectorXd node_weights(const P2Curve& curve) {
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(curve.node_count());
+  for (int e = 0; e < curve.element_count(); ++e) {
+    const auto nodes = curve.element_nodes(e);
+    for (const auto& q : element_quadrature(curve, e))
+      for (int a = 0; a < 3; ++a) w[nodes[a]] += q.weight * q.phi[a];
+  }
+  return w;
+}
+
+}  // namespace taut::fem

@@ -1,0 +1,51 @@
+#include "taut/fem/bending.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <stdexcept>
+
+namespace taut::fem {
+
+Eigen::VectorXd weak_curvature(const P2Curve& curve) {
+  const int n = curve.node_count();
+  const int nk = curvature_node_count(curve);
+  const SparseMatrix m = scalar_mass(curve);
+  // The mass matrix restricted to the curvature nodes.
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(static_cast<size_t>(m.nonZeros()));
+  for (int k = 0; k < m.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(m, k); it; ++it) {
+      const int i = curvature_index(curve, static_cast<int>(it.row()));
+      const int j = curvature_index(curve, static_cast<int>(it.col()));
+      if (i >= 0 && j >= 0) t.emplace_back(i, j, it.value());
+    }
+  SparseMatrix mk(nk, nk);
+  mk.setFromTriplets(t.begin(), t.end());
+  Eigen::SimplicialLDLT<SparseMatrix> solver(mk);
+  if (solver.info() != Eigen::Success) throw std::runtime_error("weak_curvature: singular mass matrix");
+  const Eigen::VectorXd r = tangent_load(curve);
+  Eigen::MatrixXd rhs(nk, 3);
+  for (int i = 0; i < n; ++i) {
+    const int k = curvature_index(curve, i);
+    if (k >= 0) rhs.row(k) = r.segment<3>(3 * i).transpose();
+  }
+  const Eigen::MatrixXd sol = solver.solve(rhs);
+  Eigen::VectorXd kappa = Eigen::VectorXd::Zero(3 * n);
+  for (int i = 0; i < n; ++i) {
+    const int k = curvature_index(curve, i);
+    if (k >= 0) kappa.segment<3>(3 * i) = sol.row(k).transpose();
+  }
+  return kappa;
+}
+
+double bending_energy(const P2Curve& curve, const Eigen::VectorXd& kappa) {
+  const SparseMatrix m = vector_form(scalar_mass(curve));
+  return 0.5 * kappa.dot(m * kappa);
+}
+
+double bending_energy(const P2Curve& curve) { return bending_energy(curve, weak_curvature(curve)); }
+
+SparseMatrix bending_operator(const P2Curve& curve) {
+  return SparseMatrix(vector_form(scalar_stiffness(curve)) - 1.5 * tangential_stiffness(curve));
+}
+
+}  // namespace taut::fem

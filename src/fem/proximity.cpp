@@ -1,0 +1,153 @@
+#include "taut/fem/proximity.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "taut/geom/chain_tree.hpp"
+
+namespace taut::fem {
+
+ContactValue contact_value(const Vec3& a, const Vec3& tau) {
+  const double r2 = a.squaredNorm();
+  const double c = a.dot(tau);
+  const double den = r2 - c * c;
+  ContactValue out{std::numeric_limits<double>::infinity(), Vec3::Zero(), Vec3::Zero()};
+  if (!(den > 0)) return out;
+  const double r = std::sqrt(r2);
+  out.radius_sum = r2 * r / den;
+  out.d_a = (3 * r / den) * a - (r2 * r / (den * den)) * (2 * a - 2 * c * tau);
+  out.d_tau = (2 * r2 * r * c / (den * den)) * a;
+  return out;
+}
+
+namespace {
+
+geom::Aabb element_box(const P2Curve& curve, int e) {
+  const auto n = curve.element_nodes(e);
+  const Vec3 a = curve.node(n[0]), m = curve.node(n[1]), b = curve.node(n[2]);
+  geom::Aabb box;
+  box.extend(a);
+  box.extend(b);
+  box.extend(Vec3(2 * m - 0.5 * (a + b)));  // Bézier control point: the element lies in the hull
+  return box;
+}
+
+// The nodes element e is responsible for (each node belongs to exactly one element).
+int owned_nodes(const P2Curve& curve, int e, int out[3]) {
+  out[0] = 2 * e;
+  out[1] = 2 * e + 1;
+  if (!curve.closed && e == curve.element_count() - 1) {
+    out[2] = 2 * e + 2;
+    return 3;
+  }
+  return 2;
+}
+
+struct Workspace {
+  const P2Curve& curve;
+  double two_d;
+  bool with_gradient;
+  std::vector<std::array<QuadraturePoint, kQuadraturePoints>> quad;
+  std::vector<geom::Aabb> boxes;
+  Eigen::VectorXd q;              // Q_p at nodes
+  Eigen::VectorXd node_weight;    // μ_i = ∫ f_h φ_i ds
+  Eigen::VectorXd grad;
+  long active = 0;
+  // Pass 1 accumulates Q_i; pass 2 (gradient) needs μ_i, so each pair is visited twice.
+  int pass = 1;
+
+  // Contributions of the quadrature points of element e to node i.
+  void node_element(int i, int e) {
+    const Vec3 x = curve.node(i);
+    if (geom::box_distance(boxes[e], geom::Aabb{x, x}) >= two_d) return;
+    const auto nodes = curve.element_nodes(e);
+    for (const QuadraturePoint& p : quad[e]) {
+      const Vec3 a = x - p.position;
+      const ContactValue cv = contact_value(a, p.tangent);
+      const double s = cv.radius_sum - two_d;
+      if (!(s < 0)) continue;
+      const double psi = 0.5 * s * s;  // ψ(S) and ψ'(S) = S
+      if (pass == 1) {
+        q[i] += p.weight * psi;
+        ++active;
+        continue;
+      }
+      const double mu = node_weight[i];
+      grad.segment<3>(3 * i) += (mu * p.weight * s) * cv.d_a;
+      const Vec3 d_tau = cv.d_tau - cv.d_tau.dot(p.tangent) * p.tangent;
+      for (int b = 0; b < 3; ++b) {
+        grad.segment<3>(3 * nodes[b]) +=
+            mu * (p.weight * s * (-p.phi[b] * cv.d_a + (p.dphi[b] / p.jacobian) * d_tau) +
+                  (psi * quadrature_weights()[&p - quad[e].data()] * p.dphi[b]) * p.tangent);
+      }
+    }
+  }
+
+  void element_pair(int e1, int e2) {
+    int own[3];
+    const int n1 = owned_nodes(curve, e1, own);
+    for (int k = 0; k < n1; ++k) node_element(own[k], e2);
+    if (e1 == e2) return;
+    const int n2 = owned_nodes(curve, e2, own);
+    for (int k = 0; k < n2; ++k) node_element(own[k], e1);
+  }
+};
+
+}  // namespace
+
+ProximityResult proximity(const P2Curve& curve, double thickness, bool with_gradient,
+                          const Eigen::VectorXd* weights) {
+  if (!(thickness > 0)) throw std::invalid_argument("proximity: thickness must be positive");
+  const int ne = curve.element_count();
+  const int n = curve.node_count();
+  if (weights && weights->size() != n) throw std::invalid_argument("proximity: one weight per node");
+  Workspace w{curve, 2 * thickness, with_gradient, {}, {}, Eigen::VectorXd::Zero(n), {}, {}, 0, 1};
+  w.quad.resize(ne);
+  w.boxes.resize(ne);
+  for (int e = 0; e < ne; ++e) {
+    w.quad[e] = element_quadrature(curve, e);
+    w.boxes[e] = element_box(curve, e);
+  }
+  const geom::ChainTree tree(w.boxes, std::vector<int>(ne, 0));
+  auto sweep = [&] {
+    for (int e = 0; e < ne; ++e) w.element_pair(e, e);
+    tree.for_each_pair([&](const geom::ChainNode&, const geom::ChainNode&, double dist) { return dist < w.two_d; },
+                       [&](int i, int j) {
+                         if (geom::box_distance(w.boxes[i], w.boxes[j]) < w.two_d) w.element_pair(i, j);
+                       });
+  };
+  sweep();
+
+  // J = Σ_e Σ_q ds f_h Q_h; μ_i = ∫ f_h φ_i ds.
+  ProximityResult out;
+  w.node_weight = Eigen::VectorXd::Zero(n);
+  auto nodal = [&](const Eigen::VectorXd& v, const std::array<int, 3>& nodes, const QuadraturePoint& p) {
+    return p.phi[0] * v[nodes[0]] + p.phi[1] * v[nodes[1]] + p.phi[2] * v[nodes[2]];
+  };
+  if (with_gradient) w.grad = Eigen::VectorXd::Zero(3 * n);
+  for (int e = 0; e < ne; ++e) {
+    const auto nodes = curve.element_nodes(e);
+    for (int k = 0; k < kQuadraturePoints; ++k) {
+      const QuadraturePoint& p = w.quad[e][k];
+      const double f = weights ? nodal(*weights, nodes, p) : 1.0;
+      const double qh = nodal(w.q, nodes, p);
+      out.energy += p.weight * f * qh;
+      for (int b = 0; b < 3; ++b) w.node_weight[nodes[b]] += p.weight * f * p.phi[b];
+      if (with_gradient)
+        for (int b = 0; b < 3; ++b)  // d(ds)/dX at fixed Q_i
+          w.grad.segment<3>(3 * nodes[b]) += (quadrature_weights()[k] * f * qh * p.dphi[b]) * p.tangent;
+    }
+  }
+  out.active_pairs = w.active;
+  if (with_gradient && w.active > 0) {
+    w.pass = 2;
+    sweep();
+  }
+  out.node_penalty = std::move(w.q);
+  if (with_gradient) out.gradient = std::move(w.grad);
+  return out;
+}
+
+}  // namespace taut::fem

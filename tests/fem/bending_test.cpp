@@ -1,0 +1,75 @@
+#include "taut/fem/bending.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace taut::fem {
+namespace {
+
+Vec3 ellipse_knot(double t) {
+  const double u = 2 * M_PI * t;
+  return Vec3(1.5 * std::cos(u), std::sin(u), 0.4 * std::sin(2 * u));
+}
+
+// A smooth perturbation field, evaluated at the nodes.
+Eigen::VectorXd smooth_field(const P2Curve& c) {
+  Eigen::VectorXd v(c.x.size());
+  for (int i = 0; i < c.node_count(); ++i) {
+    const Vec3 p = c.node(i);
+    v.segment<3>(3 * i) = Vec3(std::sin(p.y() + 0.3), 0.5 * p.x() * p.z(), std::cos(p.x()) - 0.2 * p.y());
+  }
+  return v;
+}
+
+// Relative error of the sensitivity (42) against a central difference of the discrete J_b.
+double sensitivity_error(const P2Curve& c) {
+  const Eigen::VectorXd v = smooth_field(c);
+  const Eigen::VectorXd kappa = weak_curvature(c);
+  const double analytic = v.dot(bending_operator(c) * kappa);
+  const double h = 1e-6;
+  P2Curve a = c, b = c;
+  a.x += h * v;
+  b.x -= h * v;
+  const double numeric = (bending_energy(a) - bending_energy(b)) / (2 * h);
+  return std::abs(analytic - numeric) / std::abs(numeric);
+}
+
+TEST(Bending, CircleCurvatureAndEnergy) {
+  const double r = 1.7;
+  const P2Curve c = interpolate([r](double t) { return Vec3(r * std::cos(2 * M_PI * t), r * std::sin(2 * M_PI * t), 0); }, 40, true);
+  const Eigen::VectorXd k = weak_curvature(c);
+  for (int i = 0; i < c.node_count(); ++i) EXPECT_NEAR((k.segment<3>(3 * i) - c.node(i) / (r * r)).norm(), 0, 2e-3);  // O(h²) at the nodes
+  EXPECT_NEAR(bending_energy(c), M_PI / r, 1e-5);
+}
+
+TEST(Bending, StraightLineHasNoBending) {
+  const P2Curve c = interpolate([](double t) { return Vec3(t, 2 * t, -t); }, 10, false);
+  EXPECT_NEAR(weak_curvature(c).norm(), 0, 1e-12);
+  EXPECT_NEAR(bending_energy(c), 0, 1e-20);
+}
+
+TEST(Bending, RadialScalingOfACircle) {
+  // δJ_b(X) for V = X on a circle is -π/R (J_b = π/R and the circle scales).
+  const double r = 0.8;
+  const P2Curve c = interpolate([r](double t) { return Vec3(r * std::cos(2 * M_PI * t), r * std::sin(2 * M_PI * t), 0); }, 40, true);
+  EXPECT_NEAR(c.x.dot(bending_operator(c) * weak_curvature(c)), -M_PI / r, 1e-4);
+}
+
+TEST(Bending, SensitivityMatchesFiniteDifferencesOnCurvedMeshes) {
+  // (42) is the shape derivative of the continuous energy; on the P2 mesh it approaches the
+  // derivative of the discrete J_b as the mesh is refined.
+  const double coarse = sensitivity_error(interpolate(ellipse_knot, 25, true));
+  const double fine = sensitivity_error(interpolate(ellipse_knot, 100, true));
+  EXPECT_LT(fine, 2e-3);
+  EXPECT_LT(fine, coarse / 4);
+  const auto open_arc = [](double t) { return Vec3(std::cos(3 * t), std::sin(3 * t), 0.3 * t * t); };
+  const double open_coarse = sensitivity_error(interpolate(open_arc, 25, false));
+  const double open_fine = sensitivity_error(interpolate(open_arc, 100, false));
+  RecordProperty("closed_error", std::to_string(fine));
+  EXPECT_LT(open_fine, 2e-2);
+  EXPECT_LT(open_fine, open_coarse);
+}
+
+}  // namespace
+}  // namespace taut::fem

@@ -1,0 +1,127 @@
+#include "taut/fem/proximity.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "support/finite_difference.hpp"
+
+namespace taut::fem {
+namespace {
+
+// A hairpin: a straight strand along x, a half circle, and a straight strand back at height h.
+struct Hairpin {
+  double half = 5, h = 0.3;
+  double length() const { return 4 * half + M_PI * h / 2; }
+  Vec3 operator()(double t) const {
+    double s = t * length();
+    if (s <= 2 * half) return Vec3(-half + s, 0, 0);
+    s -= 2 * half;
+    const double arc = M_PI * h / 2;
+    if (s <= arc) {
+      const double a = s / (h / 2);
+      return Vec3(half + (h / 2) * std::sin(a), h / 2 - (h / 2) * std::cos(a), 0);
+    }
+    s -= arc;
+    return Vec3(half - s, h, 0);
+  }
+};
+
+TEST(Proximity, ContactValueIsTheModifiedPointTangentRadius) {
+  // |a| / N² with N² = 1 − (â·τ)²: a at 60 degrees to τ has N² = 3/4.
+  const Vec3 tau(1, 0, 0);
+  const Vec3 a(0.5, std::sqrt(3.0) / 2, 0);
+  EXPECT_NEAR(contact_value(a, tau).radius_sum, 4.0 / 3, 1e-15);
+  EXPECT_TRUE(std::isinf(contact_value(Vec3(2, 0, 0), tau).radius_sum));
+  const auto r = test::check_gradient([&](const Eigen::VectorXd& v) { return contact_value(v, tau).radius_sum; },
+                                      a, contact_value(a, tau).d_a);
+  EXPECT_EQ(r.compared, 3);
+  EXPECT_LT(r.max_error, 1e-8);
+  const Vec3 a2(0.3, -0.2, 0.5);
+  const auto rt = test::check_gradient([&](const Eigen::VectorXd& t) { return contact_value(a2, t).radius_sum; },
+                                       Vec3(0.6, 0.0, 0.8), contact_value(a2, Vec3(0.6, 0.0, 0.8)).d_tau);
+  EXPECT_EQ(rt.compared, 3);
+  EXPECT_LT(rt.max_error, 1e-8);
+}
+
+TEST(Proximity, ParallelStrandsMatchTheOneDimensionalIntegral) {
+  // At the middle of the lower strand only the upper strand is near: with a = (s, -h) and
+  // τ = (−1, 0), S_c = (s² + h²)^{3/2} / h² − 2d, so Q_p = ∫ ψ(S_c) ds over the line.
+  const Hairpin hp;
+  const double d = 0.2;
+  const int elements = 1000;
+  const P2Curve c = interpolate(hp, elements, false);
+  const ProximityResult r = proximity(c, d, false);
+  EXPECT_GT(r.active_pairs, 0);
+  const int mid = elements / 2 - 40;  // an end node on the lower strand near x = -0.4
+  const Vec3 x = c.node(mid);
+  ASSERT_NEAR(x.y(), 0, 1e-12);
+  double exact = 0;
+  const int steps = 200000;
+  const double smax = 1.0, ds = 2 * smax / steps;
+  for (int k = 0; k < steps; ++k) {
+    const double s = -smax + (k + 0.5) * ds;
+    const double sc = std::pow(s * s + hp.h * hp.h, 1.5) / (hp.h * hp.h) - 2 * d;
+    if (sc < 0) exact += 0.5 * sc * sc * ds;
+  }
+  EXPECT_GT(exact, 1e-4);
+  EXPECT_NEAR(r.node_penalty[mid], exact, 2e-3 * exact);
+  // No self-contact anywhere when the strands are 2d apart or more.
+  Hairpin wide;
+  wide.h = 0.41;
+  EXPECT_EQ(proximity(interpolate(wide, 400, false), d, false).energy, 0);
+}
+
+P2Curve squashed_loop(unsigned seed) {
+  P2Curve c = interpolate([](double t) {
+    const double u = 2 * M_PI * t;
+    return Vec3(1.5 * std::cos(u), 0.17 * std::sin(u), 0.05 * std::sin(3 * u));
+  }, 40, true);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0, 0.01);
+  for (int i = 0; i < c.x.size(); ++i) c.x[i] += n(rng);
+  return c;
+}
+
+TEST(Proximity, GradientMatchesFiniteDifferences) {
+  const double d = 0.2;
+  const P2Curve c = squashed_loop(3);
+  Eigen::VectorXd f(c.node_count());
+  for (int i = 0; i < f.size(); ++i) f[i] = 1 + 0.5 * std::sin(0.3 * i);
+  for (const Eigen::VectorXd* w : std::vector<const Eigen::VectorXd*>{nullptr, &f}) {
+    const ProximityResult r = proximity(c, d, true, w);
+    ASSERT_GT(r.active_pairs, 100);
+    ASSERT_GT(r.energy, 0);
+    const auto fd = test::check_gradient([&](const Eigen::VectorXd& x) {
+      P2Curve e = c;
+      e.x = x;
+      return proximity(e, d, false, w).energy;
+    }, c.x, r.gradient, 1e-7);
+    EXPECT_EQ(fd.compared, c.x.size());
+    EXPECT_LT(fd.max_error, 1e-6);
+  }
+}
+
+TEST(Proximity, OpenCurveGradient) {
+  const double d = 0.2;
+  Hairpin hp;
+  hp.half = 0.6;
+  hp.h = 0.25;
+  P2Curve c = interpolate(hp, 30, false);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0, 0.01);
+  for (int i = 0; i < c.x.size(); ++i) c.x[i] += n(rng);
+  const ProximityResult r = proximity(c, d, true);
+  ASSERT_GT(r.active_pairs, 10);
+  const auto fd = test::check_gradient([&](const Eigen::VectorXd& x) {
+    P2Curve e = c;
+    e.x = x;
+    return proximity(e, d, false).energy;
+  }, c.x, r.gradient, 1e-7);
+  EXPECT_EQ(fd.compared, c.x.size());
+  EXPECT_LT(fd.max_error, 1e-6);
+}
+
+}  // namespace
+}  // namespace taut::fem
