@@ -42,6 +42,10 @@ add_library(taut
   fem/bending.cpp
   fem/constraints.cpp
   fem/proximity.cpp
+  fem/global_curvature.cpp
+  sqp/banded_lu.cpp
+  sqp/adsorb.cpp
+  sqp/scenes.cpp
 )
 add_library(taut::taut ALIAS taut)
 
@@ -63,7 +67,7 @@ find_library(HOMFLY_LIBRARY homfly REQUIRED)
 find_library(GC_LIBRARY gc REQUIRED)
 find_path(HOMFLY_INCLUDE_DIR homfly.h REQUIRED)
 target_include_directories(taut PRIVATE ${HOMFLY_INCLUDE_DIR})
-target_link_libraries(taut PUBLIC Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK muparser::muparser fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(taut PUBLIC Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK muparser::muparser ${LAPACK_LIBRARIES} fmt::fmt nlohmann_json::nlohmann_json
                       ${HOMFLY_LIBRARY} ${GC_LIBRARY})
 target_compile_options(taut PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(taut PROPERTIES POSITION_INDEPENDENT_CODE ON)

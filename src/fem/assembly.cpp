@@ -47,15 +47,16 @@ SparseMatrix tangential_stiffness(const P2Curve& curve) {
   t.reserve(static_cast<size_t>(curve.element_count()) * 81);
   for (int e = 0; e < curve.element_count(); ++e) {
     const auto nodes = curve.element_nodes(e);
+    Eigen::Matrix<double, 9, 9> block = Eigen::Matrix<double, 9, 9>::Zero();
     for (const auto& q : element_quadrature(curve, e)) {
-      const double s = q.weight / (q.jacobian * q.jacobian);
+      const Eigen::Matrix3d tt = (q.weight / (q.jacobian * q.jacobian)) * q.tangent * q.tangent.transpose();
       for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b)
-          for (int c = 0; c < 3; ++c)
-            for (int d = 0; d < 3; ++d)
-              t.emplace_back(3 * nodes[a] + c, 3 * nodes[b] + d,
-                             s * q.dphi[a] * q.dphi[b] * q.tangent[c] * q.tangent[d]);
+        for (int b = 0; b < 3; ++b) block.block<3, 3>(3 * a, 3 * b) += (q.dphi[a] * q.dphi[b]) * tt;
     }
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        for (int c = 0; c < 3; ++c)
+          for (int d = 0; d < 3; ++d) t.emplace_back(3 * nodes[a] + c, 3 * nodes[b] + d, block(3 * a + c, 3 * b + d));
   }
   SparseMatrix m(3 * n, 3 * n);
   m.setFromTriplets(t.begin(), t.end());

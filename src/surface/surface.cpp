@@ -140,20 +140,28 @@ bool LevelSetSurface::closest_point(const Vec3& x, Vec3& p) const {
 }
 
 DistanceSample LevelSetSurface::distance(const Vec3& x) const {
-  Vec3 p;
-  if (closest_point(x, p)) {
-    Vec3 n = grad_(p).normalized();
-    return {(x - p).dot(n), n};
-  }
+  // φ = F / |∇F|, ∇φ = ∇F / |∇F| − F H ∇F / |∇F|³ with H a central difference of ∇F.
   const Vec3 g = grad_(x);
   const double gn = g.norm();
-  if (!(gn > 0)) return {f_(x), Vec3::UnitZ()};
-  return {f_(x) / gn, g / gn};
+  if (!(gn > 0) || !std::isfinite(gn)) return {f_(x), Vec3::UnitZ()};
+  const double f = f_(x);
+  const double h = 1e-5 * (1 + x.norm());
+  Eigen::Matrix3d hessian;
+  for (int c = 0; c < 3; ++c) {
+    Vec3 a = x, b = x;
+    a[c] += h;
+    b[c] -= h;
+    hessian.col(c) = (grad_(a) - grad_(b)) / (2 * h);
+  }
+  const Eigen::Matrix3d sym = 0.5 * (hessian + hessian.transpose());
+  return {f / gn, g / gn - (f / (gn * gn * gn)) * (sym * g)};
 }
 
 Vec3 LevelSetSurface::project(const Vec3& x) const {
   Vec3 p;
   if (closest_point(x, p)) return p;
+  p = x;
+  if (onto_surface(p, 1 + x.norm())) return p;
   const DistanceSample s = distance(x);
   return x - s.value * s.gradient;
 }

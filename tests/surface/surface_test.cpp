@@ -28,7 +28,6 @@ int check_gradient(const Surface& s, const std::vector<Vec3>& points, double tol
       fd[c] = (s.value(a) - s.value(b)) / 2e-6;
     }
     EXPECT_NEAR((fd - d.gradient).norm(), 0, tol) << s.name() << " at " << x.transpose();
-    EXPECT_NEAR(d.gradient.norm(), 1, 1e-9);
     ++compared;
   }
   return compared;
@@ -40,6 +39,7 @@ TEST(Surface, SphereIsTheExactSignedDistance) {
   EXPECT_NEAR(s.value(Vec3(0.1, 0, -0.2 + 0.3)), -1.0, 1e-15);
   EXPECT_NEAR((s.project(Vec3(0.1, 5, -0.2)) - Vec3(0.1, 1.3, -0.2)).norm(), 0, 1e-15);
   EXPECT_EQ(check_gradient(s, random_points(50, 3, 1), 1e-7), 50);
+  EXPECT_NEAR(s.gradient(Vec3(1, 2, 3)).norm(), 1, 1e-15);
 }
 
 TEST(Surface, TorusIsTheExactSignedDistance) {
@@ -57,8 +57,9 @@ TEST(Surface, ExpressionSphereMatchesTheSphere) {
   int compared = 0;
   for (const Vec3& x : random_points(100, 2.5, 3)) {
     if (x.norm() < 0.2) continue;
-    EXPECT_NEAR(e->value(x), s.value(x), 1e-9) << x.transpose();
-    EXPECT_NEAR((e->gradient(x) - s.gradient(x)).norm(), 0, 1e-7);
+    // φ = F / |∇F| = (r² − R²) / (2r) for F = r² − R².
+    const double r = x.norm();
+    EXPECT_NEAR(e->value(x), (r * r - 1.69) / (2 * r), 1e-8) << x.transpose();
     EXPECT_NEAR((e->project(x) - s.project(x)).norm(), 0, 1e-9);
     ++compared;
   }
@@ -85,16 +86,23 @@ void check_level_set(const Surface& s, double box, unsigned seed) {
     const Vec3 x = base + offset(rng) * ls->gradient(base);
     const DistanceSample d = s.distance(x);
     const Vec3 p = s.project(x);
+    const double distance = (x - p).norm();
     EXPECT_NEAR(ls->level_set(p), 0, 1e-10) << x.transpose();
-    EXPECT_NEAR((x - p).norm(), std::abs(d.value), 1e-9);
-    EXPECT_LT(((x - p) - (x - p).dot(d.gradient) * d.gradient).norm(), 1e-7);
+    // x − p is normal to Γ at p.
+    const Vec3 n = ls->gradient(p);
+    EXPECT_LT(((x - p) - (x - p).dot(n) * n).norm(), 1e-7);
+    // φ is the distance to first order, with the sign of F.
+    EXPECT_NEAR(std::abs(d.value), distance, 12 * distance * distance + 1e-12) << s.name() << " at " << x.transpose();
+    if (distance > 1e-6) {
+      EXPECT_EQ(d.value > 0, ls->level_set(x) > 0);
+    }
     double nearest = 1e300;
     for (const Vec3& q : samples) nearest = std::min(nearest, (x - q).norm());
     // The closest point is found by local search: rarely (inside sharply curved parts) a nearby
     // local minimum of the distance wins; count those, and bound how much they miss by.
-    if (nearest < std::abs(d.value) - 1e-9) ++local_minima;
-    EXPECT_GE(nearest, std::abs(d.value) - 2e-3) << s.name() << " at " << x.transpose();
-    EXPECT_LT(nearest, std::abs(d.value) + 0.08) << s.name() << " at " << x.transpose();
+    if (nearest < distance - 1e-9) ++local_minima;
+    EXPECT_GE(nearest, distance - 2e-3) << s.name() << " at " << x.transpose();
+    EXPECT_LT(nearest, distance + 0.08) << s.name() << " at " << x.transpose();
     ++compared;
   }
   EXPECT_EQ(compared, 200);
@@ -103,8 +111,11 @@ void check_level_set(const Surface& s, double box, unsigned seed) {
   for (int k = 0; k < 40; ++k) {
     const Vec3& base = samples[(k * 104729) % samples.size()];
     near.push_back(base + offset(rng) * ls->gradient(base));
+    // On Γ, φ vanishes and its gradient is the unit normal.
+    EXPECT_NEAR(s.value(base), 0, 1e-10);
+    EXPECT_NEAR(s.gradient(base).norm(), 1, 1e-6);
   }
-  EXPECT_GT(check_gradient(s, near, 1e-5), 10);
+  EXPECT_EQ(check_gradient(s, near, 1e-5), 40);
 }
 
 TEST(Surface, RoundedCube) { check_level_set(*rounded_cube(), 1.3, 10); }

@@ -1,9 +1,11 @@
 #pragma once
 // Implicit surfaces Γ = {φ = 0} for the surface-attachment constraint (Walker (46)-(48)).
-// Walker assumes φ is the signed distance to Γ; taut gives every surface a signed distance:
-// closed forms for the sphere and torus, and for a surface given by a level-set function F
-// (any F with F = 0 on Γ and ∇F ≠ 0 there) the distance to the closest point, found by
-// projecting onto Γ along ∇F and sliding tangentially (see docs/adsorb.md).
+// Walker assumes φ is the signed distance to Γ. The sphere and torus have it in closed form. For
+// a surface given by a level-set function F (F = 0 on Γ, ∇F ≠ 0 there) taut uses the first-order
+// signed distance φ = F / |∇F|: it vanishes exactly on Γ, |∇φ| = 1 there, it agrees with the
+// distance to second order, and it is smooth, unlike the true distance, which has kinks on the
+// medial axis (inside the handles of the genus-2 surface a curve would sit on such a kink and
+// stall). The closest point itself (project) is found by Newton's method (docs/adsorb.md).
 
 #include <Eigen/Core>
 #include <functional>
@@ -26,8 +28,8 @@ class Surface {
   virtual ~Surface() = default;
   /// A short description (the spec it was made from, when there is one).
   virtual std::string name() const = 0;
-  /// The signed distance φ (negative on the side where the level-set function is negative) and
-  /// its gradient (the unit normal at the closest point).
+  /// The signed distance φ (negative on the side where the level-set function is negative), or
+  /// for level-set surfaces its first-order version, and its gradient (the unit normal on Γ).
   virtual DistanceSample distance(const Vec3& x) const = 0;
   /// The closest point of Γ to x.
   virtual Vec3 project(const Vec3& x) const = 0;
@@ -60,9 +62,8 @@ class Torus final : public Surface {
   double major_, minor_;
 };
 
-/// A surface F(x) = 0 given by a level-set function and its gradient. φ is the signed distance
-/// to the closest point; where the closest-point iteration does not converge (far from Γ, near
-/// its medial axis) φ falls back to the first-order distance F / |∇F| with gradient ∇F / |∇F|.
+/// A surface F(x) = 0 given by a level-set function and its gradient. φ = F / |∇F| (its gradient
+/// uses a central difference of ∇F for the Hessian); project() finds the closest point.
 class LevelSetSurface final : public Surface {
  public:
   using Function = std::function<double(const Vec3&)>;

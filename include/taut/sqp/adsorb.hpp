@@ -1,0 +1,98 @@
+#pragma once
+// Walker's SQP method for elastic, self-avoiding curves bound to a surface (Algorithms 1 and 2,
+// system (66), the schedule of §4.6):
+//  step (1) pre-adsorption: descent on J_b + η₁ J_p + η_φ J_φ (68) under local inextensibility,
+//           with a backtracking line search on that energy (and, for open curves, optionally
+//           the far end pulled toward Γ with unit speed, §5.1.1);
+//  step (2) the merit-function SQP on J_b + η₂ J_p under local inextensibility and surface
+//           attachment, merit θ = A + ζ (‖B‖₁ + ‖C‖₁) (57), ζ raised to the multipliers' size
+//           and reset every `zeta_reset` iterations, first trial step twice the last (capped).
+// Every trial step solves (66) with a sparse LU factorization (UMFPACK). The inner product a(·,·)
+// is the L² one, m(V, Y).
+
+#include <functional>
+#include <string>
+
+#include "taut/fem/p2_curve.hpp"
+#include "taut/surface/surface.hpp"
+
+namespace taut::sqp {
+
+struct AdsorbOptions {
+  /// Tube radius d of the proximity penalty (Walker §5.1: 0.2).
+  double thickness = 0.2;
+  /// Proximity weight η in step (1) and step (2) (Table 1: 10 / 100).
+  double eta_pre = 10.0;
+  double eta = 100.0;
+  /// Weight η_φ and regularization ε₀ of the attraction J_φ in step (1) (Table 1).
+  double eta_phi = 1.0;
+  double eps0 = 0.01;
+  /// Armijo parameter ξ of the line searches (Table 1: 0.2).
+  double xi = 0.2;
+  /// Largest and smallest step size β (Table 1: 0.03 / 1e-6 … 1e-10).
+  double beta_max = 0.03;
+  double beta_min = 1e-6;
+  /// Step bound: a trial step may move no node farther than this fraction of the shortest
+  /// reference element (larger trials are halved like rejected ones). Keeps the linearized
+  /// constraints meaningful when η_φ or η make the velocity large.
+  double max_displacement = 10;
+  /// Linearized constraints of (66): true solves b(q, V) = −B/β, c(μ, V) = −C/β, so each step
+  /// removes the whole constraint error to first order (a Newton correction); false is Walker's
+  /// b(q, V) = −B, c(μ, V) = −C, which removes the fraction β per step.
+  bool newton_constraints = true;
+  /// Step (1) ends once every node is within this distance of Γ.
+  double pre_tolerance = 0.05;
+  /// Pull the far end of an open curve toward Γ during step (1) (§5.1.1).
+  bool pull_far_end = false;
+  /// Iteration limits of the two steps.
+  int max_pre_iterations = 3000;
+  int max_iterations = 3000;
+  /// ζ is reset to 0 every this many iterations of step (2).
+  int zeta_reset = 100;
+  /// Step (2) also ends when, over the last `stall_window` iterations, the merit fell by less
+  /// than this fraction of its value and the constraints are below `constraint_tolerance`
+  /// (0 disables; Walker stops only on β < β_min).
+  double stall_tolerance = 1e-7;
+  int stall_window = 20;
+  double constraint_tolerance = 1e-6;
+  /// After step (2), Newton steps onto B = 0, C = 0 (minimum-norm corrections), so the reported
+  /// constraint errors are those of the computed minimizer rather than of the last SQP iterate.
+  bool final_projection = true;
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
+  std::string to_string() const;
+};
+
+/// One accepted iteration, for progress lines and log.csv.
+struct AdsorbIteration {
+  int stage = 1;  ///< 1 or 2 (step of the schedule)
+  int iteration = 0;
+  double bending = 0, proximity = 0, attraction = 0;
+  double b_inf = 0, c_inf = 0;
+  double step = 0, zeta = 0;
+};
+
+enum class AdsorbTermination { converged, step_too_small, max_iterations, interrupted, solver_failed };
+const char* termination_name(AdsorbTermination t);
+
+struct AdsorbSummary {
+  AdsorbTermination termination = AdsorbTermination::max_iterations;
+  AdsorbTermination pre_termination = AdsorbTermination::max_iterations;
+  int iterations_step1 = 0, iterations_step2 = 0;
+  double bending_energy = 0, proximity_energy = 0;
+  double b_inf = 0, c_inf = 0;          ///< (74) at the end
+  double b_inf_sqp = 0, c_inf_sqp = 0;  ///< at the last SQP iterate (before the projection)
+  double pre_phi_max = 0;               ///< max node |φ| when step (1) ended
+  long factorizations = 0;
+};
+
+/// Called after every accepted iteration; return false to stop (Ctrl-C).
+using AdsorbProgress = std::function<bool(const AdsorbIteration&)>;
+
+/// Runs the schedule on `curve` (changed in place). The reference lengths of the local
+/// inextensibility constraint are those of the curve as given.
+AdsorbSummary adsorb(fem::P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& options,
+                     const AdsorbProgress& progress = {});
+
+}  // namespace taut::sqp

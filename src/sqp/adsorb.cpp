@@ -1,0 +1,459 @@
+#include "taut/sqp/adsorb.hpp"
+
+#include <Eigen/UmfPackSupport>
+
+#include <cmath>
+#include <deque>
+#include <fmt/format.h>
+#include <optional>
+#include <stdexcept>
+
+#include "taut/fem/bending.hpp"
+#include "taut/fem/constraints.hpp"
+#include "taut/fem/proximity.hpp"
+#include "taut/sqp/banded_lu.hpp"
+
+namespace taut::sqp {
+
+using fem::P2Curve;
+using fem::SparseMatrix;
+using Eigen::VectorXd;
+
+void AdsorbOptions::validate() const {
+  auto positive = [](double v, const char* name) {
+    if (!(v > 0) || !std::isfinite(v)) throw std::invalid_argument(fmt::format("AdsorbOptions.{} must be positive and finite", name));
+  };
+  auto non_negative = [](double v, const char* name) {
+    if (!(v >= 0) || !std::isfinite(v)) throw std::invalid_argument(fmt::format("AdsorbOptions.{} must be non-negative and finite", name));
+  };
+  positive(thickness, "thickness");
+  non_negative(eta_pre, "eta_pre");
+  non_negative(eta, "eta");
+  non_negative(eta_phi, "eta_phi");
+  positive(eps0, "eps0");
+  positive(beta_max, "beta_max");
+  positive(beta_min, "beta_min");
+  positive(pre_tolerance, "pre_tolerance");
+  positive(max_displacement, "max_displacement");
+  non_negative(stall_tolerance, "stall_tolerance");
+  positive(constraint_tolerance, "constraint_tolerance");
+  if (!(xi > 0 && xi < 1)) throw std::invalid_argument("AdsorbOptions.xi must lie in (0, 1)");
+  if (beta_min > beta_max) throw std::invalid_argument("AdsorbOptions.beta_min must not exceed beta_max");
+  if (max_pre_iterations < 0) throw std::invalid_argument("AdsorbOptions.max_pre_iterations must be >= 0");
+  if (max_iterations < 0) throw std::invalid_argument("AdsorbOptions.max_iterations must be >= 0");
+  if (zeta_reset < 1) throw std::invalid_argument("AdsorbOptions.zeta_reset must be >= 1");
+  if (stall_window < 1) throw std::invalid_argument("AdsorbOptions.stall_window must be >= 1");
+}
+
+std::string AdsorbOptions::to_string() const {
+  return fmt::format(
+      "thickness={} eta_pre={} eta={} eta_phi={} eps0={} xi={} beta_max={} beta_min={} "
+      "max_displacement={} newton_constraints={} pre_tolerance={} pull_far_end={} max_pre_iterations={} max_iterations={} zeta_reset={} "
+      "stall_tolerance={} stall_window={} constraint_tolerance={} final_projection={}",
+      thickness, eta_pre, eta, eta_phi, eps0, xi, beta_max, beta_min, max_displacement, newton_constraints, pre_tolerance, pull_far_end,
+      max_pre_iterations, max_iterations, zeta_reset, stall_tolerance, stall_window,
+      constraint_tolerance, final_projection);
+}
+
+const char* termination_name(AdsorbTermination t) {
+  switch (t) {
+    case AdsorbTermination::converged: return "converged";
+    case AdsorbTermination::step_too_small: return "step_too_small";
+    case AdsorbTermination::max_iterations: return "max_iterations";
+    case AdsorbTermination::interrupted: return "interrupted";
+    case AdsorbTermination::solver_failed: return "solver_failed";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Triplets = std::vector<Eigen::Triplet<double>>;
+
+// The velocity prescribed at one node (the pulled far end of step (1)).
+struct Dirichlet {
+  int node = -1;
+  fem::Vec3 velocity = fem::Vec3::Zero();
+};
+
+// System (66) at the current curve, split as base + β · beta_block. Unknowns: V (3n), κ at the
+// curvature nodes (3 nk), p (N), and λ (N) when the surface rows are present.
+struct Linearization {
+  int n = 0, nk = 0, ne = 0;
+  bool surface_rows = false;
+  SparseMatrix base, beta_block;
+  VectorXd rhs;
+  int kappa_offset() const { return 3 * n; }
+  int p_offset() const { return 3 * n + 3 * nk; }
+  int lambda_offset() const { return p_offset() + ne; }
+  int size() const { return lambda_offset() + (surface_rows ? ne : 0); }
+};
+
+Linearization linearize(const P2Curve& curve, const VectorXd& forcing, const SparseMatrix& length_rows,
+                        const VectorXd& length_residual, const SparseMatrix* surface_rows,
+                        const VectorXd* surface_residual, const Dirichlet& dirichlet) {
+  Linearization L;
+  L.n = curve.node_count();
+  L.nk = fem::curvature_node_count(curve);
+  L.ne = curve.element_count();
+  L.surface_rows = surface_rows != nullptr;
+  const int ok = L.kappa_offset(), op = L.p_offset(), ol = L.lambda_offset();
+  auto fixed_row = [&](int row) { return dirichlet.node >= 0 && row / 3 == dirichlet.node && row < 3 * L.n; };
+
+  const SparseMatrix mass = fem::scalar_mass(curve);
+  const SparseMatrix stiff = fem::scalar_stiffness(curve);
+  const SparseMatrix bend = fem::bending_operator(curve);
+  Triplets t, tb;
+  t.reserve(static_cast<size_t>(mass.nonZeros() * 6 + bend.nonZeros() + length_rows.nonZeros() * 4));
+  for (int k = 0; k < mass.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(mass, k); it; ++it) {
+      const int i = static_cast<int>(it.row()), j = static_cast<int>(it.col());
+      const int ci = fem::curvature_index(curve, i), cj = fem::curvature_index(curve, j);
+      for (int c = 0; c < 3; ++c) {
+        if (!fixed_row(3 * i + c)) t.emplace_back(3 * i + c, 3 * j + c, it.value());  // a(V, Y)
+        if (ci >= 0 && cj >= 0) t.emplace_back(ok + 3 * ci + c, ok + 3 * cj + c, it.value());  // m(κ, W)
+      }
+    }
+  for (int k = 0; k < stiff.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(stiff, k); it; ++it) {
+      const int ci = fem::curvature_index(curve, static_cast<int>(it.row()));
+      if (ci < 0) continue;
+      for (int c = 0; c < 3; ++c)  // −β m(∂s V, ∂s W)
+        tb.emplace_back(ok + 3 * ci + c, 3 * static_cast<int>(it.col()) + c, -it.value());
+    }
+  for (int k = 0; k < bend.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(bend, k); it; ++it) {
+      const int row = static_cast<int>(it.row()), col = static_cast<int>(it.col());
+      const int cj = fem::curvature_index(curve, col / 3);
+      if (cj >= 0 && !fixed_row(row)) t.emplace_back(row, ok + 3 * cj + col % 3, it.value());
+    }
+  auto multiplier_block = [&](const SparseMatrix& rows, int offset) {
+    for (int k = 0; k < rows.outerSize(); ++k)
+      for (SparseMatrix::InnerIterator it(rows, k); it; ++it) {
+        const int e = static_cast<int>(it.row()), col = static_cast<int>(it.col());
+        if (!fixed_row(col)) t.emplace_back(col, offset + e, it.value());
+        t.emplace_back(offset + e, col, it.value());
+      }
+  };
+  multiplier_block(length_rows, op);
+  if (surface_rows) multiplier_block(*surface_rows, ol);
+  if (dirichlet.node >= 0)
+    for (int c = 0; c < 3; ++c) t.emplace_back(3 * dirichlet.node + c, 3 * dirichlet.node + c, 1.0);
+
+  L.base.resize(L.size(), L.size());
+  L.base.setFromTriplets(t.begin(), t.end());
+  L.beta_block.resize(L.size(), L.size());
+  L.beta_block.setFromTriplets(tb.begin(), tb.end());
+
+  L.rhs = VectorXd::Zero(L.size());
+  L.rhs.head(3 * L.n) = forcing;
+  if (dirichlet.node >= 0) L.rhs.segment<3>(3 * dirichlet.node) = dirichlet.velocity;
+  const VectorXd load = fem::tangent_load(curve);
+  for (int i = 0; i < L.n; ++i) {
+    const int ci = fem::curvature_index(curve, i);
+    if (ci >= 0) L.rhs.segment<3>(ok + 3 * ci) = load.segment<3>(3 * i);
+  }
+  L.rhs.segment(op, L.ne) = -length_residual;
+  if (surface_rows) L.rhs.segment(ol, L.ne) = -*surface_residual;
+  return L;
+}
+
+// The solution of (66) for one trial step β, in two parts: the energy part (the right side of
+// the velocity and curvature rows, constraint rows zero) and the correction part (constraint rows
+// −B, −C only). Walker's step is V = V_e + V_c; a Newton step is V = V_e + V_c / β.
+struct Solution {
+  VectorXd energy_velocity, correction_velocity;
+  VectorXd p, lambda;  // multipliers of the energy part
+};
+
+// Solves (66) for one trial step. The unknowns are renumbered along the curve (each node's V
+// and κ, then each element's multipliers), which makes the matrix banded; on a closed curve
+// node 0 couples to both ends, so its unknowns go last, into the border of a bordered banded LU.
+class TrialSolver {
+ public:
+  TrialSolver(const Linearization& L, const P2Curve& curve, BorderedBandedLU& lu)
+      : L_(L), order_(L.size()), lu_(lu) {
+    int next = 0;
+    auto place = [&](int old_index) { order_[old_index] = next++; };
+    auto place_node = [&](int i) {
+      for (int c = 0; c < 3; ++c) place(3 * i + c);
+      const int ci = fem::curvature_index(curve, i);
+      if (ci >= 0)
+        for (int c = 0; c < 3; ++c) place(L.kappa_offset() + 3 * ci + c);
+    };
+    for (int e = 0; e < L.ne; ++e) {
+      if (e > 0 || !curve.closed) place_node(2 * e);
+      place_node(2 * e + 1);
+      if (!curve.closed && e == L.ne - 1) place_node(2 * e + 2);
+      place(L.p_offset() + e);
+      if (L.surface_rows) place(L.lambda_offset() + e);
+    }
+    border_ = 0;
+    if (curve.closed) {
+      const int before = next;
+      place_node(0);
+      border_ = next - before;
+    }
+  }
+
+  std::optional<Solution> solve(double beta, long& factorizations) {
+    ++factorizations;
+    if (!lu_.factorize(L_.base, L_.beta_block, beta, order_, border_)) return std::nullopt;
+    // Column 0: the energy part of the right side; column 1: the constraint part.
+    Eigen::MatrixXd permuted = Eigen::MatrixXd::Zero(L_.size(), 2);
+    for (int k = 0; k < L_.size(); ++k) permuted(order_[k], k < L_.p_offset() ? 0 : 1) = L_.rhs[k];
+    const Eigen::MatrixXd solved = lu_.solve(permuted);
+    Eigen::MatrixXd z(L_.size(), 2);
+    for (int k = 0; k < L_.size(); ++k) z.row(k) = solved.row(order_[k]);
+    if (!z.allFinite()) return std::nullopt;
+    Solution s;
+    s.energy_velocity = z.col(0).head(3 * L_.n);
+    s.correction_velocity = z.col(1).head(3 * L_.n);
+    s.p = z.col(0).segment(L_.p_offset(), L_.ne);
+    if (L_.surface_rows) s.lambda = z.col(0).segment(L_.lambda_offset(), L_.ne);
+    return s;
+  }
+
+ private:
+  const Linearization& L_;
+  std::vector<int> order_;  // new index of each unknown
+  int border_ = 0;
+  BorderedBandedLU& lu_;    // kept across iterations, so its storage is reused
+};
+
+// The energies and constraint residuals of one curve.
+struct State {
+  double bending = 0, proximity = 0, attraction = 0;
+  VectorXd kappa, proximity_gradient, attraction_gradient;
+  VectorXd b, c;  // residuals per element
+};
+
+State evaluate(const P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
+               const VectorXd& reference, int stage, bool gradients) {
+  State s;
+  s.kappa = fem::weak_curvature(curve);
+  s.bending = fem::bending_energy(curve, s.kappa);
+  fem::ProximityResult prox = fem::proximity(curve, o.thickness, gradients);
+  s.proximity = prox.energy;
+  if (gradients) s.proximity_gradient = std::move(prox.gradient);
+  if (stage == 1) {
+    if (gradients) s.attraction_gradient = VectorXd::Zero(curve.x.size());
+    s.attraction = fem::surface_attraction(curve, surface, o.eps0, gradients ? &s.attraction_gradient : nullptr);
+  } else {
+    s.c = fem::surface_constraint(curve, surface, false).values;
+  }
+  s.b = fem::element_lengths(curve) - reference;
+  return s;
+}
+
+double max_node_speed(const VectorXd& v) {
+  double m = 0;
+  for (int i = 0; i < v.size() / 3; ++i) m = std::max(m, v.segment<3>(3 * i).norm());
+  return m;
+}
+
+double max_node_distance(const P2Curve& curve, const surface::Surface& surface) {
+  double m = 0;
+  for (int i = 0; i < curve.node_count(); ++i) m = std::max(m, std::abs(surface.value(curve.node(i))));
+  return m;
+}
+
+AdsorbIteration report(int stage, int iteration, const State& s, double step, double zeta) {
+  AdsorbIteration r;
+  r.stage = stage;
+  r.iteration = iteration;
+  r.bending = s.bending;
+  r.proximity = s.proximity;
+  r.attraction = s.attraction;
+  r.b_inf = fem::linf_norm(s.b);
+  r.c_inf = s.c.size() ? fem::linf_norm(s.c) : 0.0;
+  r.step = step;
+  r.zeta = zeta;
+  return r;
+}
+
+// One iteration's merit line search (Algorithm 2), shared by both steps. The merit is
+// energy + ζ ‖residuals‖₁; the predicted change of a step with displacement β V_e + t V_c
+// (t = 1 for Newton steps, β for Walker's) is β δE(V_e) + t δE(V_c) − ζ ‖residuals‖₁ (60), and ζ
+// is raised to the multipliers' size (Algorithm 2, line 6) and, when needed, so that the
+// prediction is a decrease.
+struct LineSearch {
+  const AdsorbOptions& o;
+  int stage;
+  const surface::Surface& surface;
+  const VectorXd& reference;
+  double step_bound;
+  std::function<double(const State&)> energy;
+  double residual_l1(const State& s) const {
+    return fem::l1_norm(s.b) + (stage == 2 ? fem::l1_norm(s.c) : 0.0);
+  }
+};
+
+enum class SearchResult { accepted, step_too_small, solver_failed };
+
+SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver& solver,
+                    const VectorXd& gradient, double& beta, double& zeta, long& factorizations) {
+  const double e0 = ls.energy(s), l0 = ls.residual_l1(s);
+  for (;; beta /= 2) {
+    if (beta < ls.o.beta_min) return SearchResult::step_too_small;
+    const auto sol = solver.solve(beta, factorizations);
+    if (!sol) return SearchResult::solver_failed;
+    const double t = ls.o.newton_constraints ? 1.0 : beta;
+    const VectorXd displacement = beta * sol->energy_velocity + t * sol->correction_velocity;
+    if (max_node_speed(displacement) > ls.step_bound) continue;
+    const double predicted_energy = beta * gradient.dot(sol->energy_velocity) + t * gradient.dot(sol->correction_velocity);
+    double z = std::max({zeta, fem::linf_norm(sol->p), fem::linf_norm(sol->lambda)});
+    if (l0 > 0 && predicted_energy > 0) z = std::max(z, 2 * predicted_energy / l0);
+    const double predicted = predicted_energy - z * l0;
+    P2Curve trial = curve;
+    trial.x += displacement;
+    State ts = evaluate(trial, ls.surface, ls.o, ls.reference, ls.stage, true);
+    if (ls.energy(ts) + z * ls.residual_l1(ts) <= e0 + z * l0 + ls.o.xi * std::min(predicted, 0.0)) {
+      curve = std::move(trial);
+      s = std::move(ts);
+      zeta = z;
+      return SearchResult::accepted;
+    }
+  }
+}
+
+AdsorbTermination termination_of(SearchResult r) {
+  return r == SearchResult::solver_failed ? AdsorbTermination::solver_failed : AdsorbTermination::step_too_small;
+}
+
+// Step (1): descent on J_b + η₁ J_p + η_φ J_φ with the length constraint (and the pulled far
+// end). Its line search is the merit search with ‖B‖₁ only: an energy-only search accepts large
+// steps that wreck the element lengths when η_φ is large.
+AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
+                             const VectorXd& reference, const AdsorbProgress& progress, AdsorbSummary& sum) {
+  const LineSearch ls{o, 1, surface, reference, o.max_displacement * reference.minCoeff(),
+                      [&o](const State& s) { return s.bending + o.eta_pre * s.proximity + o.eta_phi * s.attraction; }};
+  State s = evaluate(curve, surface, o, reference, 1, true);
+  BorderedBandedLU lu;
+  double beta = o.beta_max / 2, zeta = 0;
+  for (int it = 0;; ++it) {
+    if (max_node_distance(curve, surface) <= o.pre_tolerance) return AdsorbTermination::converged;
+    if (it >= o.max_pre_iterations) return AdsorbTermination::max_iterations;
+    if (it % o.zeta_reset == 0) zeta = 0;
+    const VectorXd gradient = o.eta_pre * s.proximity_gradient + o.eta_phi * s.attraction_gradient;
+    Dirichlet dir;
+    if (o.pull_far_end && !curve.closed) {
+      const int last = curve.node_count() - 1;
+      const double d0 = surface.value(curve.node(0)), d1 = surface.value(curve.node(last));
+      const int far = std::abs(d0) >= std::abs(d1) ? 0 : last;
+      const double d = far == 0 ? d0 : d1;
+      if (std::abs(d) > o.pre_tolerance) {
+        dir.node = far;
+        dir.velocity = -(d > 0 ? 1.0 : -1.0) * surface.gradient(curve.node(far));
+      }
+    }
+    const Linearization L = linearize(curve, -gradient, fem::length_jacobian(curve), s.b, nullptr, nullptr, dir);
+    TrialSolver solver(L, curve, lu);
+    const VectorXd full_gradient = fem::bending_operator(curve) * s.kappa + gradient;
+    beta = std::min(2 * beta, o.beta_max);
+    const SearchResult r = search(ls, curve, s, solver, full_gradient, beta, zeta, sum.factorizations);
+    if (r != SearchResult::accepted) return termination_of(r);
+    sum.iterations_step1 = it + 1;
+    if (progress && !progress(report(1, it + 1, s, beta, zeta))) return AdsorbTermination::interrupted;
+  }
+}
+
+// Step (2): Algorithm 1 with the merit line search of Algorithm 2.
+AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
+                            const VectorXd& reference, const AdsorbProgress& progress, AdsorbSummary& sum) {
+  const LineSearch ls{o, 2, surface, reference, o.max_displacement * reference.minCoeff(),
+                      [&o](const State& s) { return s.bending + o.eta * s.proximity; }};
+  State s = evaluate(curve, surface, o, reference, 2, true);
+  BorderedBandedLU lu;
+  double beta = o.beta_max / 2, zeta = 0;
+  std::deque<double> merits;
+  for (int it = 0;; ++it) {
+    if (it >= o.max_iterations) return AdsorbTermination::max_iterations;
+    if (it % o.zeta_reset == 0) zeta = 0;
+    const VectorXd gradient = o.eta * s.proximity_gradient;
+    const fem::ElementConstraint sc = fem::surface_constraint(curve, surface, true);
+    const Linearization L = linearize(curve, -gradient, fem::length_jacobian(curve), s.b, &sc.jacobian, &sc.values, Dirichlet{});
+    TrialSolver solver(L, curve, lu);
+    const VectorXd full_gradient = fem::bending_operator(curve) * s.kappa + gradient;
+    beta = std::min(2 * beta, o.beta_max);
+    const SearchResult r = search(ls, curve, s, solver, full_gradient, beta, zeta, sum.factorizations);
+    if (r != SearchResult::accepted) return termination_of(r);
+    sum.iterations_step2 = it + 1;
+    if (progress && !progress(report(2, it + 1, s, beta, zeta))) return AdsorbTermination::interrupted;
+    // Stalled: the merit (at this iteration's ζ) no longer moves and the constraints hold.
+    merits.push_back(ls.energy(s) + zeta * ls.residual_l1(s));
+    if (static_cast<int>(merits.size()) > o.stall_window) merits.pop_front();
+    if (o.stall_tolerance > 0 && static_cast<int>(merits.size()) == o.stall_window &&
+        merits.front() - merits.back() <= o.stall_tolerance * std::abs(merits.back()) &&
+        std::max(fem::linf_norm(s.b), fem::linf_norm(s.c)) <= o.constraint_tolerance)
+      return AdsorbTermination::converged;
+  }
+}
+
+// Minimum-norm Newton corrections onto B = 0, C = 0.
+void project_onto_constraints(P2Curve& curve, const surface::Surface& surface, const VectorXd& reference,
+                              AdsorbSummary& sum) {
+  for (int k = 0; k < 8; ++k) {
+    const VectorXd b = fem::element_lengths(curve) - reference;
+    const fem::ElementConstraint sc = fem::surface_constraint(curve, surface, true);
+    if (std::max(fem::linf_norm(b), fem::linf_norm(sc.values)) < 1e-14) return;
+    const SparseMatrix lrows = fem::length_jacobian(curve);
+    const int n3 = static_cast<int>(curve.x.size()), ne = curve.element_count();
+    Triplets t;
+    const SparseMatrix mass = fem::vector_form(fem::scalar_mass(curve));
+    for (int j = 0; j < mass.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(mass, j); it; ++it) t.emplace_back(it.row(), it.col(), it.value());
+    auto rows = [&](const SparseMatrix& g, int offset) {
+      for (int j = 0; j < g.outerSize(); ++j)
+        for (SparseMatrix::InnerIterator it(g, j); it; ++it) {
+          t.emplace_back(offset + it.row(), it.col(), it.value());
+          t.emplace_back(it.col(), offset + it.row(), it.value());
+        }
+    };
+    rows(lrows, n3);
+    rows(sc.jacobian, n3 + ne);
+    SparseMatrix kkt(n3 + 2 * ne, n3 + 2 * ne);
+    kkt.setFromTriplets(t.begin(), t.end());
+    VectorXd rhs = VectorXd::Zero(n3 + 2 * ne);
+    rhs.segment(n3, ne) = -b;
+    rhs.segment(n3 + ne, ne) = -sc.values;
+    Eigen::UmfPackLU<SparseMatrix> lu(kkt);
+    ++sum.factorizations;
+    if (lu.info() != Eigen::Success) return;
+    const VectorXd z = lu.solve(rhs);
+    if (!z.allFinite()) return;
+    curve.x += z.head(n3);
+  }
+}
+
+}  // namespace
+
+AdsorbSummary adsorb(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& options,
+                     const AdsorbProgress& progress) {
+  options.validate();
+  if (!curve.x.allFinite()) throw std::invalid_argument("adsorb: the curve has non-finite coordinates");
+  AdsorbSummary sum;
+  const VectorXd reference = fem::element_lengths(curve);
+  sum.pre_termination = pre_adsorb(curve, surface, options, reference, progress, sum);
+  sum.pre_phi_max = max_node_distance(curve, surface);
+  if (sum.pre_termination == AdsorbTermination::interrupted || sum.pre_termination == AdsorbTermination::solver_failed) {
+    sum.termination = sum.pre_termination;
+  } else {
+    sum.termination = merit_sqp(curve, surface, options, reference, progress, sum);
+  }
+  State s = evaluate(curve, surface, options, reference, 2, false);
+  sum.b_inf_sqp = fem::linf_norm(s.b);
+  sum.c_inf_sqp = fem::linf_norm(s.c);
+  if (options.final_projection && sum.termination != AdsorbTermination::interrupted &&
+      sum.termination != AdsorbTermination::solver_failed) {
+    project_onto_constraints(curve, surface, reference, sum);
+    s = evaluate(curve, surface, options, reference, 2, false);
+  }
+  sum.b_inf = fem::linf_norm(s.b);
+  sum.c_inf = fem::linf_norm(s.c);
+  sum.bending_energy = s.bending;
+  sum.proximity_energy = s.proximity;
+  return sum;
+}
+
+}  // namespace taut::sqp

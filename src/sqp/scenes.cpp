@@ -1,0 +1,103 @@
+#include "taut/sqp/scenes.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace taut::sqp {
+
+using fem::Vec3;
+
+std::vector<std::string> adsorb_scene_names() {
+  return {"sphere-coil", "tennis-ball", "rounded-cube", "equipotential", "genus2"};
+}
+
+namespace {
+
+AdsorbOptions table1(double beta_min, double eta_pre, double eta, double eta_phi, double eps0, double xi) {
+  AdsorbOptions o;
+  o.thickness = 0.2;
+  o.beta_max = 0.03;
+  o.beta_min = beta_min;
+  o.eta_pre = eta_pre;
+  o.eta = eta;
+  o.eta_phi = eta_phi;
+  o.eps0 = eps0;
+  o.xi = xi;
+  return o;
+}
+
+}  // namespace
+
+AdsorbScene adsorb_scene(const std::string& name, int elements) {
+  AdsorbScene s;
+  s.name = name;
+  const double pi = M_PI;
+  if (name == "sphere-coil") {
+    s.description = "open curve coiling onto a sphere of radius 1.3 (Walker §5.1.1)";
+    s.curve = fem::interpolate([pi](double t) { return Vec3(2, 0.1 * std::sin(10 * pi * t), 45 * t - 2); },
+                               elements ? elements : 200, false);
+    s.surface = std::make_unique<surface::Sphere>(Vec3::Zero(), 1.3);
+    s.options = table1(1e-6, 10, 100, 1, 0.01, 0.2);
+    s.options.pull_far_end = true;
+    s.paper_length = 45.055;
+    s.paper_iterations_step1 = 434;
+    s.paper_iterations_step2 = 587;
+    s.paper_b_inf = 2.756e-7;
+    s.paper_c_inf = 6.711e-6;
+  } else if (name == "tennis-ball") {
+    s.description = "closed curve on a sphere of radius 1.3: the tennis-ball pattern (Walker §5.1.2, eq. (75))";
+    s.curve = fem::interpolate([pi](double t) {
+      return Vec3(1.2 * std::cos(2 * pi * t), 1.2 * std::sin(2 * pi * t), 1.8 * std::sin(6 * pi * t));
+    }, elements ? elements : 200, true);
+    s.surface = std::make_unique<surface::Sphere>(Vec3::Zero(), 1.3);
+    s.options = table1(1e-10, 100, 200, 1, 0.01, 0.2);
+    s.paper_length = 23.401;
+    s.paper_iterations_step1 = 21;
+    s.paper_iterations_step2 = 356;
+    s.paper_b_inf = 3.549e-8;
+    s.paper_c_inf = 5.722e-7;
+  } else if (name == "rounded-cube") {
+    s.description = "closed curve on the rounded cube x^8 + y^8 + z^8 = 0.8^8 (Walker §5.1.3, eqs. (76), (77))";
+    s.curve = fem::interpolate([pi](double t) {
+      return Vec3(std::cos(2 * pi * t), std::sin(2 * pi * t), 1.2 * std::sin(8 * pi * t));
+    }, elements ? elements : 400, true);
+    s.surface = surface::rounded_cube();
+    s.options = table1(1e-8, 10, 100, 20, 0.01, 0.02);
+    s.paper_length = 20.635;
+    s.paper_iterations_step1 = 61;
+    s.paper_iterations_step2 = 266;
+    s.paper_b_inf = 3.351e-5;
+    s.paper_c_inf = 5.055e-4;
+  } else if (name == "equipotential") {
+    s.description = "closed curve on the equipotential surface of four charges (Walker §5.1.4, eqs. (78), (79))";
+    s.curve = fem::interpolate([pi](double t) {
+      return Vec3(1.8 * std::cos(2 * pi * t), 1.8 * std::sin(2 * pi * t), 1.5 * std::sin(8 * pi * t));
+    }, elements ? elements : 200, true);
+    s.surface = surface::equipotential();
+    s.options = table1(1e-8, 10, 100, 10, 0.05, 0.2);
+    s.paper_length = 27.316;
+    s.paper_iterations_step1 = 28;
+    s.paper_iterations_step2 = 348;
+    s.paper_b_inf = 2.232e-6;
+    s.paper_c_inf = 1.416e-4;
+  } else if (name == "genus2") {
+    s.description = "open curve on a genus-2 surface (Walker §5.1.5, eqs. (80), (81))";
+    s.curve = fem::interpolate([pi](double t) {
+      return Vec3(1.5 * std::cos(1.9 * pi * t), 1.5 * std::sin(1.9 * pi * t), 1.2 * std::sin(8 * pi * t));
+    }, elements ? elements : 200, false);
+    s.surface = surface::genus2();
+    s.options = table1(1e-6, 10, 100, 50, 0.05, 0.2);
+    s.paper_length = 21.807;
+    s.paper_iterations_step1 = 38;
+    s.paper_iterations_step2 = 342;
+    s.paper_b_inf = 1.426e-4;
+    s.paper_c_inf = 1.090e-3;
+  } else {
+    throw std::invalid_argument(fmt::format(
+        "unknown scene '{}' (expected sphere-coil, tennis-ball, rounded-cube, equipotential or genus2)", name));
+  }
+  return s;
+}
+
+}  // namespace taut::sqp
