@@ -3,7 +3,9 @@
 #include <Eigen/UmfPackSupport>
 
 #include <cmath>
+#include <algorithm>
 #include <deque>
+#include <limits>
 #include <fmt/format.h>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +14,7 @@
 #include "taut/fem/constraints.hpp"
 #include "taut/fem/proximity.hpp"
 #include "taut/sqp/banded_lu.hpp"
+#include "taut/thickness/critical_pairs.hpp"
 
 namespace taut::sqp {
 
@@ -35,6 +38,9 @@ void AdsorbOptions::validate() const {
   positive(beta_min, "beta_min");
   positive(pre_tolerance, "pre_tolerance");
   positive(max_displacement, "max_displacement");
+  positive(max_start_distance, "max_start_distance");
+  if (!(max_overlap >= 0 && max_overlap < 1)) throw std::invalid_argument("AdsorbOptions.max_overlap must lie in [0, 1)");
+  non_negative(max_margin, "max_margin");
   non_negative(stall_tolerance, "stall_tolerance");
   positive(constraint_tolerance, "constraint_tolerance");
   if (!(xi > 0 && xi < 1)) throw std::invalid_argument("AdsorbOptions.xi must lie in (0, 1)");
@@ -49,10 +55,11 @@ std::string AdsorbOptions::to_string() const {
   return fmt::format(
       "thickness={} eta_pre={} eta={} eta_phi={} eps0={} xi={} beta_max={} beta_min={} "
       "max_displacement={} newton_constraints={} pre_tolerance={} pull_far_end={} max_pre_iterations={} max_iterations={} zeta_reset={} "
-      "stall_tolerance={} stall_window={} constraint_tolerance={} final_projection={}",
+      "stall_tolerance={} stall_window={} constraint_tolerance={} max_overlap={} max_margin={} "
+      "final_projection={}",
       thickness, eta_pre, eta, eta_phi, eps0, xi, beta_max, beta_min, max_displacement, newton_constraints, pre_tolerance, pull_far_end,
       max_pre_iterations, max_iterations, zeta_reset, stall_tolerance, stall_window,
-      constraint_tolerance, final_projection);
+      constraint_tolerance, max_overlap, max_margin, final_projection);
 }
 
 const char* termination_name(AdsorbTermination t) {
@@ -62,6 +69,7 @@ const char* termination_name(AdsorbTermination t) {
     case AdsorbTermination::max_iterations: return "max_iterations";
     case AdsorbTermination::interrupted: return "interrupted";
     case AdsorbTermination::solver_failed: return "solver_failed";
+    case AdsorbTermination::not_near_surface: return "not_near_surface";
   }
   return "unknown";
 }
@@ -214,6 +222,20 @@ class TrialSolver {
     return s;
   }
 
+  /// The velocity of the correction part for other constraint residuals, with the last
+  /// factorization (a second-order correction).
+  VectorXd correction(const VectorXd& length_residual, const VectorXd* surface_residual) const {
+    Eigen::MatrixXd permuted = Eigen::MatrixXd::Zero(L_.size(), 1);
+    for (int e = 0; e < L_.ne; ++e) {
+      permuted(order_[L_.p_offset() + e], 0) = -length_residual[e];
+      if (L_.surface_rows) permuted(order_[L_.lambda_offset() + e], 0) = -(*surface_residual)[e];
+    }
+    const Eigen::MatrixXd solved = lu_.solve(permuted);
+    VectorXd v(3 * L_.n);
+    for (int k = 0; k < 3 * L_.n; ++k) v[k] = solved(order_[k], 0);
+    return v;
+  }
+
  private:
   const Linearization& L_;
   std::vector<int> order_;  // new index of each unknown
@@ -229,11 +251,11 @@ struct State {
 };
 
 State evaluate(const P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
-               const VectorXd& reference, int stage, bool gradients) {
+               const VectorXd& reference, int stage, bool gradients, double penalty_thickness = 0) {
   State s;
   s.kappa = fem::weak_curvature(curve);
   s.bending = fem::bending_energy(curve, s.kappa);
-  fem::ProximityResult prox = fem::proximity(curve, o.thickness, gradients);
+  fem::ProximityResult prox = fem::proximity(curve, penalty_thickness > 0 ? penalty_thickness : o.thickness, gradients);
   s.proximity = prox.energy;
   if (gradients) s.proximity_gradient = std::move(prox.gradient);
   if (stage == 1) {
@@ -275,8 +297,8 @@ AdsorbIteration report(int stage, int iteration, const State& s, double step, do
 // One iteration's merit line search (Algorithm 2), shared by both steps. The merit is
 // energy + ζ ‖residuals‖₁; the predicted change of a step with displacement β V_e + t V_c
 // (t = 1 for Newton steps, β for Walker's) is β δE(V_e) + t δE(V_c) − ζ ‖residuals‖₁ (60), and ζ
-// is raised to the multipliers' size (Algorithm 2, line 6) and, when needed, so that the
-// prediction is a decrease.
+// is raised to the multipliers' size (Algorithm 2, line 6). Where the prediction is not a decrease
+// (δE uses the explicit curvature, the step the semi-implicit one), plain decrease is asked for.
 struct LineSearch {
   const AdsorbOptions& o;
   int stage;
@@ -284,12 +306,33 @@ struct LineSearch {
   const VectorXd& reference;
   double step_bound;
   std::function<double(const State&)> energy;
+  double penalty_thickness = 0;
   double residual_l1(const State& s) const {
     return fem::l1_norm(s.b) + (stage == 2 ? fem::l1_norm(s.c) : 0.0);
   }
 };
 
 enum class SearchResult { accepted, step_too_small, solver_failed };
+
+// "The energy no longer moves": over the last `window` accepted iterations it varied by at most
+// `tolerance` relative to its size.
+class StallDetector {
+ public:
+  StallDetector(double tolerance, int window) : tolerance_(tolerance), window_(window) {}
+  bool stalled(double energy) {
+    values_.push_back(energy);
+    if (static_cast<int>(values_.size()) > window_) values_.pop_front();
+    if (tolerance_ <= 0 || static_cast<int>(values_.size()) < window_) return false;
+    const auto [lo, hi] = std::minmax_element(values_.begin(), values_.end());
+    return *hi - *lo <= tolerance_ * std::abs(*hi);
+  }
+  void clear() { values_.clear(); }
+
+ private:
+  double tolerance_;
+  int window_;
+  std::deque<double> values_;
+};
 
 SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver& solver,
                     const VectorXd& gradient, double& beta, double& zeta, long& factorizations) {
@@ -298,16 +341,34 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
     if (beta < ls.o.beta_min) return SearchResult::step_too_small;
     const auto sol = solver.solve(beta, factorizations);
     if (!sol) return SearchResult::solver_failed;
-    const double t = ls.o.newton_constraints ? 1.0 : beta;
+    // Newton steps take the whole correction unless it alone would exceed the step bound (near
+    // dependent constraints make it large): then a fraction of it.
+    const double t = ls.o.newton_constraints
+                         ? std::min(1.0, 0.5 * ls.step_bound / std::max(max_node_speed(sol->correction_velocity), 1e-300))
+                         : beta;
     const VectorXd displacement = beta * sol->energy_velocity + t * sol->correction_velocity;
     if (max_node_speed(displacement) > ls.step_bound) continue;
     const double predicted_energy = beta * gradient.dot(sol->energy_velocity) + t * gradient.dot(sol->correction_velocity);
     double z = std::max({zeta, fem::linf_norm(sol->p), fem::linf_norm(sol->lambda)});
-    if (l0 > 0 && predicted_energy > 0) z = std::max(z, 2 * predicted_energy / l0);
+    // A Newton correction must pay for itself: ζ at least ten times the energy it costs per
+    // unit of constraint error removed (its linear prediction; the true cost is often twice).
+    const double correction_cost = t * gradient.dot(sol->correction_velocity);
+    if (l0 > 0 && correction_cost > 0) z = std::max(z, 10 * correction_cost / l0);
     const double predicted = predicted_energy - z * l0;
     P2Curve trial = curve;
     trial.x += displacement;
-    State ts = evaluate(trial, ls.surface, ls.o, ls.reference, ls.stage, true);
+    if (ls.o.newton_constraints) {
+      // Second-order correction: the constraint error the step left, removed with the same
+      // factorization (otherwise the merit rejects long steps across curved constraint sets).
+      const VectorXd b = fem::element_lengths(trial) - ls.reference;
+      if (ls.stage == 2) {
+        const VectorXd c = fem::surface_constraint(trial, ls.surface, false).values;
+        trial.x += solver.correction(b, &c);
+      } else {
+        trial.x += solver.correction(b, nullptr);
+      }
+    }
+    State ts = evaluate(trial, ls.surface, ls.o, ls.reference, ls.stage, true, ls.penalty_thickness);
     if (ls.energy(ts) + z * ls.residual_l1(ts) <= e0 + z * l0 + ls.o.xi * std::min(predicted, 0.0)) {
       curve = std::move(trial);
       s = std::move(ts);
@@ -330,9 +391,11 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
                       [&o](const State& s) { return s.bending + o.eta_pre * s.proximity + o.eta_phi * s.attraction; }};
   State s = evaluate(curve, surface, o, reference, 1, true);
   BorderedBandedLU lu;
+  StallDetector stall(o.stall_tolerance, o.stall_window);
   double beta = o.beta_max / 2, zeta = 0;
   for (int it = 0;; ++it) {
     if (max_node_distance(curve, surface) <= o.pre_tolerance) return AdsorbTermination::converged;
+    if (it > 0 && stall.stalled(ls.energy(s))) return AdsorbTermination::step_too_small;
     if (it >= o.max_pre_iterations) return AdsorbTermination::max_iterations;
     if (it % o.zeta_reset == 0) zeta = 0;
     const VectorXd gradient = o.eta_pre * s.proximity_gradient + o.eta_phi * s.attraction_gradient;
@@ -358,15 +421,17 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
   }
 }
 
-// Step (2): Algorithm 1 with the merit line search of Algorithm 2.
+// Step (2): Algorithm 1 with the merit line search of Algorithm 2, then overlap control.
 AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
                             const VectorXd& reference, const AdsorbProgress& progress, AdsorbSummary& sum) {
-  const LineSearch ls{o, 2, surface, reference, o.max_displacement * reference.minCoeff(),
-                      [&o](const State& s) { return s.bending + o.eta * s.proximity; }};
-  State s = evaluate(curve, surface, o, reference, 2, true);
+  LineSearch ls{o, 2, surface, reference, o.max_displacement * reference.minCoeff(),
+                [&o](const State& s) { return s.bending + o.eta * s.proximity; }, o.thickness};
+  sum.penalty_thickness = ls.penalty_thickness;
+  State s = evaluate(curve, surface, o, reference, 2, true, ls.penalty_thickness);
   BorderedBandedLU lu;
   double beta = o.beta_max / 2, zeta = 0;
-  std::deque<double> merits;
+  StallDetector stall(o.stall_tolerance, o.stall_window);
+  double previous_margin = -1, previous_distance = 0;
   for (int it = 0;; ++it) {
     if (it >= o.max_iterations) return AdsorbTermination::max_iterations;
     if (it % o.zeta_reset == 0) zeta = 0;
@@ -377,16 +442,35 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
     const VectorXd full_gradient = fem::bending_operator(curve) * s.kappa + gradient;
     beta = std::min(2 * beta, o.beta_max);
     const SearchResult r = search(ls, curve, s, solver, full_gradient, beta, zeta, sum.factorizations);
-    if (r != SearchResult::accepted) return termination_of(r);
-    sum.iterations_step2 = it + 1;
-    if (progress && !progress(report(2, it + 1, s, beta, zeta))) return AdsorbTermination::interrupted;
-    // Stalled: the merit (at this iteration's ζ) no longer moves and the constraints hold.
-    merits.push_back(ls.energy(s) + zeta * ls.residual_l1(s));
-    if (static_cast<int>(merits.size()) > o.stall_window) merits.pop_front();
-    if (o.stall_tolerance > 0 && static_cast<int>(merits.size()) == o.stall_window &&
-        merits.front() - merits.back() <= o.stall_tolerance * std::abs(merits.back()) &&
-        std::max(fem::linf_norm(s.b), fem::linf_norm(s.c)) <= o.constraint_tolerance)
-      return AdsorbTermination::converged;
+    if (r == SearchResult::solver_failed) return AdsorbTermination::solver_failed;
+    bool converged = r == SearchResult::step_too_small;
+    if (!converged) {
+      sum.iterations_step2 = it + 1;
+      if (progress && !progress(report(2, it + 1, s, beta, zeta))) return AdsorbTermination::interrupted;
+      // Stalled: the energy no longer moves and the constraints hold.
+      converged = stall.stalled(ls.energy(s)) &&
+                  std::max(fem::linf_norm(s.b), fem::linf_norm(s.c)) <= o.constraint_tolerance;
+    }
+    if (!converged) continue;
+    const double allowed = (1 - o.max_overlap) * 2 * o.thickness;
+    const double distance = min_self_distance(curve);
+    const double margin = ls.penalty_thickness - o.thickness;
+    if (o.max_overlap == 0 || distance >= allowed || margin >= o.max_margin * o.thickness)
+      return r == SearchResult::step_too_small ? AdsorbTermination::step_too_small : AdsorbTermination::converged;
+    // Aim at half the allowed overlap. The rest distance grows by about 1.2 x the margin (less
+    // than 2: the pressed tubes overlap more when thicker); after the first raise the measured
+    // slope (secant) is used.
+    const double aim = (1 - 0.5 * o.max_overlap) * 2 * o.thickness;
+    double slope = 1.2;
+    if (previous_margin >= 0 && margin > previous_margin && distance > previous_distance)
+      slope = std::clamp((distance - previous_distance) / (margin - previous_margin), 0.3, 2.0);
+    previous_margin = margin;
+    previous_distance = distance;
+    ls.penalty_thickness = o.thickness + std::min(o.max_margin * o.thickness, margin + (aim - distance) / slope);
+    sum.penalty_thickness = ls.penalty_thickness;
+    s = evaluate(curve, surface, o, reference, 2, true, ls.penalty_thickness);
+    stall.clear();
+    beta = o.beta_max / 2;
   }
 }
 
@@ -428,6 +512,15 @@ void project_onto_constraints(P2Curve& curve, const surface::Surface& surface, c
 
 }  // namespace
 
+double min_self_distance(const P2Curve& curve) {
+  geom::Link link;
+  link.components.push_back(fem::sample(curve, 8));
+  const geom::EdgeTree tree(link);
+  const thickness::ArcData arcs(link);
+  const auto pair = thickness::shortest_critical_pair(link, tree, arcs);
+  return pair ? pair->distance : std::numeric_limits<double>::infinity();
+}
+
 AdsorbSummary adsorb(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& options,
                      const AdsorbProgress& progress) {
   options.validate();
@@ -438,6 +531,9 @@ AdsorbSummary adsorb(P2Curve& curve, const surface::Surface& surface, const Adso
   sum.pre_phi_max = max_node_distance(curve, surface);
   if (sum.pre_termination == AdsorbTermination::interrupted || sum.pre_termination == AdsorbTermination::solver_failed) {
     sum.termination = sum.pre_termination;
+  } else if (!(sum.pre_phi_max <= options.max_start_distance)) {
+    sum.termination = AdsorbTermination::not_near_surface;
+    return sum;
   } else {
     sum.termination = merit_sqp(curve, surface, options, reference, progress, sum);
   }
@@ -451,6 +547,7 @@ AdsorbSummary adsorb(P2Curve& curve, const surface::Surface& surface, const Adso
   }
   sum.b_inf = fem::linf_norm(s.b);
   sum.c_inf = fem::linf_norm(s.c);
+  sum.min_self_distance = min_self_distance(curve);
   sum.bending_energy = s.bending;
   sum.proximity_energy = s.proximity;
   return sum;

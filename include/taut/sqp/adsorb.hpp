@@ -42,6 +42,9 @@ struct AdsorbOptions {
   bool newton_constraints = true;
   /// Step (1) ends once every node is within this distance of Γ.
   double pre_tolerance = 0.05;
+  /// Step (2) is not started (termination not_near_surface) when after step (1) a node is farther
+  /// than this from Γ: the linearized attachment constraint means nothing so far away.
+  double max_start_distance = 1.0;
   /// Pull the far end of an open curve toward Γ during step (1) (§5.1.1).
   bool pull_far_end = false;
   /// Iteration limits of the two steps.
@@ -52,9 +55,17 @@ struct AdsorbOptions {
   /// Step (2) also ends when, over the last `stall_window` iterations, the merit fell by less
   /// than this fraction of its value and the constraints are below `constraint_tolerance`
   /// (0 disables; Walker stops only on β < β_min).
-  double stall_tolerance = 1e-7;
+  double stall_tolerance = 1e-6;
   int stall_window = 20;
   double constraint_tolerance = 1e-6;
+  /// Overlap control (taut's addition). Walker's penalty is soft: with Table 1's η the tubes of
+  /// the converged scenes overlap by 10-20 %, and raising η enough to stop that makes the
+  /// (explicit) penalty force stiff. Instead, when step (2) has converged but the shortest
+  /// doubly-critical chord is below (1 − max_overlap) · 2d, the penalty is applied to a slightly
+  /// thicker tube, d_p = d + margin, the margin raised by the shortfall, and step (2) continues
+  /// (at most max_margin · d of margin). 0 disables.
+  double max_overlap = 0.03;
+  double max_margin = 0.5;
   /// After step (2), Newton steps onto B = 0, C = 0 (minimum-norm corrections), so the reported
   /// constraint errors are those of the computed minimizer rather than of the last SQP iterate.
   bool final_projection = true;
@@ -73,7 +84,14 @@ struct AdsorbIteration {
   double step = 0, zeta = 0;
 };
 
-enum class AdsorbTermination { converged, step_too_small, max_iterations, interrupted, solver_failed };
+enum class AdsorbTermination {
+  converged,         ///< the energy stalled with the constraints met (or step (1) got near Γ)
+  step_too_small,    ///< Walker's stop: the line search needed β < β_min
+  max_iterations,
+  interrupted,       ///< the progress callback asked to stop
+  solver_failed,     ///< a singular saddle-point system
+  not_near_surface,  ///< after step (1) some node is farther than max_start_distance from Γ
+};
 const char* termination_name(AdsorbTermination t);
 
 struct AdsorbSummary {
@@ -84,8 +102,14 @@ struct AdsorbSummary {
   double b_inf = 0, c_inf = 0;          ///< (74) at the end
   double b_inf_sqp = 0, c_inf_sqp = 0;  ///< at the last SQP iterate (before the projection)
   double pre_phi_max = 0;               ///< max node |φ| when step (1) ended
+  double penalty_thickness = 0;         ///< d_p of the penalty at the end (d + margin)
+  double min_self_distance = 0;         ///< shortest doubly-critical chord at the end
   long factorizations = 0;
 };
+
+/// The shortest doubly-critical chord of the curve (sampled finely as a polygon), or +inf when
+/// it has none.
+double min_self_distance(const fem::P2Curve& curve);
 
 /// Called after every accepted iteration; return false to stop (Ctrl-C).
 using AdsorbProgress = std::function<bool(const AdsorbIteration&)>;
