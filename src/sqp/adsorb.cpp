@@ -171,7 +171,8 @@ Linearization linearize(const P2Curve& curve, const VectorXd& forcing, const Spa
 // −B, −C only). Walker's step is V = V_e + V_c; a Newton step is V = V_e + V_c / β.
 struct Solution {
   VectorXd energy_velocity, correction_velocity;
-  VectorXd p, lambda;  // multipliers of the energy part
+  VectorXd p, lambda;                        // multipliers of the energy part
+  VectorXd correction_p, correction_lambda;  // and of the correction part
 };
 
 // Solves (66) for one trial step. The unknowns are renumbered along the curve (each node's V
@@ -218,7 +219,11 @@ class TrialSolver {
     s.energy_velocity = z.col(0).head(3 * L_.n);
     s.correction_velocity = z.col(1).head(3 * L_.n);
     s.p = z.col(0).segment(L_.p_offset(), L_.ne);
-    if (L_.surface_rows) s.lambda = z.col(0).segment(L_.lambda_offset(), L_.ne);
+    s.correction_p = z.col(1).segment(L_.p_offset(), L_.ne);
+    if (L_.surface_rows) {
+      s.lambda = z.col(0).segment(L_.lambda_offset(), L_.ne);
+      s.correction_lambda = z.col(1).segment(L_.lambda_offset(), L_.ne);
+    }
     return s;
   }
 
@@ -349,12 +354,17 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
     const VectorXd displacement = beta * sol->energy_velocity + t * sol->correction_velocity;
     if (max_node_speed(displacement) > ls.step_bound) continue;
     const double predicted_energy = beta * gradient.dot(sol->energy_velocity) + t * gradient.dot(sol->correction_velocity);
-    double z = std::max({zeta, fem::linf_norm(sol->p), fem::linf_norm(sol->lambda)});
+    // Walker's ζ: the multipliers of the solved system (66); for Newton steps those of its energy
+    // part (the correction part's grow like 1/β).
+    const VectorXd p = ls.o.newton_constraints ? sol->p : VectorXd(sol->p + sol->correction_p);
+    const VectorXd lambda = ls.o.newton_constraints || sol->lambda.size() == 0
+                                ? sol->lambda : VectorXd(sol->lambda + sol->correction_lambda);
+    double z = std::max({zeta, fem::linf_norm(p), fem::linf_norm(lambda)});
     // A Newton correction must pay for itself: ζ at least ten times the energy it costs per
     // unit of constraint error removed (its linear prediction; the true cost is often twice).
     const double correction_cost = t * gradient.dot(sol->correction_velocity);
     if (l0 > 0 && correction_cost > 0) z = std::max(z, 10 * correction_cost / l0);
-    const double predicted = predicted_energy - z * l0;
+    const double predicted = predicted_energy - z * t * l0;  // the correction removes t of the error
     P2Curve trial = curve;
     trial.x += displacement;
     if (ls.o.newton_constraints) {
@@ -542,8 +552,18 @@ AdsorbSummary adsorb(P2Curve& curve, const surface::Surface& surface, const Adso
   sum.c_inf_sqp = fem::linf_norm(s.c);
   if (options.final_projection && sum.termination != AdsorbTermination::interrupted &&
       sum.termination != AdsorbTermination::solver_failed) {
+    // Kept only when it lowers the constraint error (far from the constraint set Newton's
+    // method can diverge).
+    const P2Curve before = curve;
     project_onto_constraints(curve, surface, reference, sum);
-    s = evaluate(curve, surface, options, reference, 2, false);
+    State projected = evaluate(curve, surface, options, reference, 2, false);
+    const double error_before = std::max(sum.b_inf_sqp, sum.c_inf_sqp);
+    if (std::max(fem::linf_norm(projected.b), fem::linf_norm(projected.c)) < error_before &&
+        max_node_speed(curve.x - before.x) <= 0.5 * reference.minCoeff()) {
+      s = std::move(projected);
+    } else {
+      curve = before;
+    }
   }
   sum.b_inf = fem::linf_norm(s.b);
   sum.c_inf = fem::linf_norm(s.c);

@@ -1,0 +1,96 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "support/cli.hpp"
+
+namespace taut::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("taut-adsorb-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+TEST(AdsorbCli, SceneWritesTheRunDirectory) {
+  const fs::path dir = fresh_dir("scene");
+  const CliResult r = run_cli("adsorb --scene equipotential -o '" + dir.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"final.vect", "final.json", "log.csv", "summary.json"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  for (const char* key : {"B_inf", "C_inf", "iterations_step1", "iterations_step2", "bending_energy",
+                          "proximity_energy", "min_self_distance", "rho_g_min", "thickness", "wall_seconds",
+                          "termination"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  EXPECT_EQ(summary["termination"], "converged");
+  EXPECT_LE(summary["C_inf"].get<double>(), summary["paper"]["C_inf"].get<double>());
+  const auto p2 = nlohmann::json::parse(slurp(dir / "final.json"));
+  EXPECT_EQ(p2["format"], "taut-p2-curve");
+  EXPECT_EQ(p2["nodes"].size(), 400u);
+  const std::string log = slurp(dir / "log.csv");
+  EXPECT_EQ(log.rfind("stage,iteration,bending,proximity,attraction,B_inf,C_inf,step,zeta\n", 0), 0u);
+  // A second run into the same directory is refused and leaves it alone; --force replaces it.
+  const std::string before = slurp(dir / "summary.json");
+  const CliResult again = run_cli("adsorb --scene equipotential --elements 40 -o '" + dir.string() + "'");
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("not empty"), std::string::npos) << again.err;
+  EXPECT_EQ(slurp(dir / "summary.json"), before);
+  fs::remove_all(dir);
+}
+
+TEST(AdsorbCli, GeneralFormWithAnExpressionSurface) {
+  const fs::path dir = fresh_dir("expr");
+  const CliResult r = run_cli("adsorb --surface 'expr:x^2+y^2+z^2-1.69' --curve "
+                              "'param:1.2*cos(2*pi*t);1.2*sin(2*pi*t);0.6*sin(4*pi*t)' --elements 60 "
+                              "--thickness 0.2 --eta 100 -o '" + dir.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_EQ(summary["elements"], 60);
+  EXPECT_TRUE(summary["closed"].get<bool>());
+  EXPECT_LT(summary["C_inf"].get<double>(), 1e-8);
+  // The final P2 curve can start another run.
+  const fs::path dir2 = fresh_dir("expr2");
+  const CliResult again = run_cli("adsorb --surface sphere:1.3 --curve '" + (dir / "final.json").string() +
+                                  "' -o '" + dir2.string() + "'");
+  EXPECT_EQ(again.code, 0) << again.err;
+  fs::remove_all(dir);
+  fs::remove_all(dir2);
+}
+
+TEST(AdsorbCli, BadInputIsExitTwoAndWritesNothing) {
+  const fs::path dir = fresh_dir("bad");
+  struct Case {
+    std::string args, message;
+  };
+  const Case cases[] = {
+      {"--surface cylinder --curve builtin:trefoil", "unknown surface"},
+      {"--surface sphere:1 --curve builtin:trefoil --eta nan", "eta"},
+      {"--surface sphere:1 --curve builtin:trefoil --thickness inf", "thickness"},
+      {"--surface 'expr:x^^2' --curve builtin:trefoil", "expression"},
+      {"--surface sphere:0.2,60,0,0 --curve builtin:trefoil --elements 30", "not near the surface"},
+      {"--scene no-such-scene", "unknown scene"},
+      {"--surface sphere:1", "go together"},
+      {"--surface sphere:1 --curve 'param:cos(t);sin(t)'", "param:X;Y;Z"},
+  };
+  for (const Case& c : cases) {
+    const CliResult r = run_cli("adsorb " + c.args + " -o '" + dir.string() + "'");
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir)) << c.args;
+  }
+  // A malformed curve file: FILE:LINE.
+  const fs::path bad = fs::temp_directory_path() / ("taut-adsorb-bad-" + std::to_string(::getpid()) + ".vect");
+  { std::ofstream(bad) << "VECT\n1 3 0\n3\n0\n0 0 0\n1 0\n"; }
+  const CliResult r = run_cli("adsorb --surface sphere:1 --curve '" + bad.string() + "' -o '" + dir.string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(bad.string() + ":"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir));
+  fs::remove(bad);
+}
+
+}  // namespace
+}  // namespace taut::test

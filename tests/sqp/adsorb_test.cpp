@@ -1,0 +1,102 @@
+#include "taut/sqp/adsorb.hpp"
+
+#include <gtest/gtest.h>
+
+#include "taut/fem/constraints.hpp"
+#include "taut/sqp/scenes.hpp"
+
+namespace taut::sqp {
+namespace {
+
+TEST(AdsorbOptions, ValidateNamesTheBadField) {
+  EXPECT_NO_THROW(AdsorbOptions{}.validate());
+  auto expect_bad = [](auto change, const char* field) {
+    AdsorbOptions o;
+    change(o);
+    try {
+      o.validate();
+      ADD_FAILURE() << field << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  expect_bad([](AdsorbOptions& o) { o.thickness = -1; }, "thickness");
+  expect_bad([](AdsorbOptions& o) { o.eta = std::nan(""); }, "eta");
+  expect_bad([](AdsorbOptions& o) { o.xi = 1.5; }, "xi");
+  expect_bad([](AdsorbOptions& o) { o.beta_min = 1; }, "beta_min");
+  expect_bad([](AdsorbOptions& o) { o.max_overlap = 1; }, "max_overlap");
+  expect_bad([](AdsorbOptions& o) { o.eps0 = 0; }, "eps0");
+  EXPECT_NE(AdsorbOptions{}.to_string().find("beta_max=0.03"), std::string::npos);
+}
+
+TEST(AdsorbScenes, InitialCurvesHaveThePublishedLengths) {
+  for (const std::string& name : adsorb_scene_names()) {
+    const AdsorbScene s = adsorb_scene(name);
+    EXPECT_NEAR(fem::element_lengths(s.curve).sum(), s.paper_length, 1e-3) << name;
+    EXPECT_NO_THROW(s.options.validate());
+  }
+  EXPECT_EQ(adsorb_scene("rounded-cube").curve.element_count(), 400);
+  EXPECT_EQ(adsorb_scene("genus2", 50).curve.element_count(), 50);
+  EXPECT_THROW(adsorb_scene("torus-knot"), std::invalid_argument);
+}
+
+// Walker's figure captions and Table 1 for the scenes taut reproduces within them.
+void expect_reproduced(const std::string& name) {
+  AdsorbScene s = adsorb_scene(name);
+  const AdsorbSummary r = adsorb(s.curve, *s.surface, s.options);
+  EXPECT_EQ(r.termination, AdsorbTermination::converged) << name;
+  EXPECT_LE(r.b_inf, s.paper_b_inf) << name;
+  EXPECT_LE(r.c_inf, s.paper_c_inf) << name;
+  EXPECT_GE(r.min_self_distance, 0.97 * 2 * s.options.thickness) << name;
+  EXPECT_LE(r.iterations_step1 + r.iterations_step2, s.paper_iterations_step1 + s.paper_iterations_step2) << name;
+  // The constraints hold on the returned curve, not only in the summary.
+  const Eigen::VectorXd b = fem::element_lengths(s.curve) - fem::element_lengths(adsorb_scene(name).curve);
+  EXPECT_LE(fem::linf_norm(b), s.paper_b_inf);
+  EXPECT_LE(fem::linf_norm(fem::surface_constraint(s.curve, *s.surface, false).values), s.paper_c_inf);
+  ::testing::Test::RecordProperty("iterations", r.iterations_step1 + r.iterations_step2);
+  ::testing::Test::RecordProperty("min_self_distance", std::to_string(r.min_self_distance));
+}
+
+TEST(Adsorb, TennisBallScene) { expect_reproduced("tennis-ball"); }
+TEST(Adsorb, EquipotentialScene) { expect_reproduced("equipotential"); }
+
+TEST(Adsorb, ProgressCanStopTheRun) {
+  AdsorbScene s = adsorb_scene("tennis-ball", 60);
+  int calls = 0;
+  const AdsorbSummary r = adsorb(s.curve, *s.surface, s.options, [&](const AdsorbIteration& it) {
+    EXPECT_EQ(it.stage, 1);
+    return ++calls < 3;
+  });
+  EXPECT_EQ(r.termination, AdsorbTermination::interrupted);
+  EXPECT_EQ(calls, 3);
+  EXPECT_EQ(r.iterations_step1, 3);
+}
+
+TEST(Adsorb, RefusesCurvesFarFromTheSurface) {
+  AdsorbScene s = adsorb_scene("tennis-ball", 40);
+  const surface::Sphere far(fem::Vec3(50, 0, 0), 0.5);
+  s.options.max_pre_iterations = 5;
+  const AdsorbSummary r = adsorb(s.curve, far, s.options);
+  EXPECT_EQ(r.termination, AdsorbTermination::not_near_surface);
+  EXPECT_EQ(r.iterations_step2, 0);
+}
+
+TEST(Adsorb, WalkersDampedConstraintsAlsoConverge) {
+  // Walker's b(q, V) = -B removes the fraction β of the error per step; on a coarse tennis ball
+  // the schedule still ends on the sphere with the lengths kept.
+  AdsorbScene s = adsorb_scene("tennis-ball");
+  s.options.newton_constraints = false;
+  s.options.max_overlap = 0;
+  const AdsorbSummary r = adsorb(s.curve, *s.surface, s.options);
+  EXPECT_TRUE(r.termination == AdsorbTermination::converged || r.termination == AdsorbTermination::step_too_small)
+      << termination_name(r.termination);
+  ::testing::Test::RecordProperty("walker_b_inf_sqp", std::to_string(r.b_inf_sqp));
+  ::testing::Test::RecordProperty("walker_c_inf_sqp", std::to_string(r.c_inf_sqp));
+  EXPECT_LT(r.b_inf_sqp, 1e-4);
+  EXPECT_LT(r.c_inf_sqp, 1e-4);
+  EXPECT_LT(r.b_inf, 1e-12);
+  EXPECT_LT(r.c_inf, 1e-12);
+}
+
+}  // namespace
+}  // namespace taut::sqp
