@@ -367,7 +367,7 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
     const double predicted = predicted_energy - z * t * l0;  // the correction removes t of the error
     P2Curve trial = curve;
     trial.x += displacement;
-    if (ls.o.newton_constraints) {
+    if (ls.o.newton_constraints && t == 1.0) {
       // Second-order correction: the constraint error the step left, removed with the same
       // factorization (otherwise the merit rejects long steps across curved constraint sets).
       const VectorXd b = fem::element_lengths(trial) - ls.reference;
