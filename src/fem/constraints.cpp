@@ -31,7 +31,7 @@ ElementConstraint surface_constraint(const P2Curve& curve, const surface::Surfac
     const auto nodes = curve.element_nodes(e);
     Eigen::Matrix3d rows = Eigen::Matrix3d::Zero();
     for (const auto& q : element_quadrature(curve, e)) {
-      const surface::DistanceSample s = surface.distance(q.position);
+      const surface::DistanceSample s = surface.signed_distance(q.position);
       out.values[e] += q.weight * s.value;
       if (!with_jacobian) continue;
       for (int a = 0; a < 3; ++a)

@@ -42,6 +42,7 @@ void AdsorbOptions::validate() const {
   if (!(max_overlap >= 0 && max_overlap < 1)) throw std::invalid_argument("AdsorbOptions.max_overlap must lie in [0, 1)");
   non_negative(max_margin, "max_margin");
   non_negative(stall_tolerance, "stall_tolerance");
+  non_negative(pre_stall_tolerance, "pre_stall_tolerance");
   positive(constraint_tolerance, "constraint_tolerance");
   if (!(xi > 0 && xi < 1)) throw std::invalid_argument("AdsorbOptions.xi must lie in (0, 1)");
   if (beta_min > beta_max) throw std::invalid_argument("AdsorbOptions.beta_min must not exceed beta_max");
@@ -55,10 +56,10 @@ std::string AdsorbOptions::to_string() const {
   return fmt::format(
       "thickness={} eta_pre={} eta={} eta_phi={} eps0={} xi={} beta_max={} beta_min={} "
       "max_displacement={} newton_constraints={} pre_tolerance={} pull_far_end={} max_pre_iterations={} max_iterations={} zeta_reset={} "
-      "stall_tolerance={} stall_window={} constraint_tolerance={} max_overlap={} max_margin={} "
+      "stall_tolerance={} pre_stall_tolerance={} stall_window={} constraint_tolerance={} max_overlap={} max_margin={} "
       "final_projection={}",
       thickness, eta_pre, eta, eta_phi, eps0, xi, beta_max, beta_min, max_displacement, newton_constraints, pre_tolerance, pull_far_end,
-      max_pre_iterations, max_iterations, zeta_reset, stall_tolerance, stall_window,
+      max_pre_iterations, max_iterations, zeta_reset, stall_tolerance, pre_stall_tolerance, stall_window,
       constraint_tolerance, max_overlap, max_margin, final_projection);
 }
 
@@ -281,7 +282,7 @@ double max_node_speed(const VectorXd& v) {
 
 double max_node_distance(const P2Curve& curve, const surface::Surface& surface) {
   double m = 0;
-  for (int i = 0; i < curve.node_count(); ++i) m = std::max(m, std::abs(surface.value(curve.node(i))));
+  for (int i = 0; i < curve.node_count(); ++i) m = std::max(m, std::abs(surface.signed_distance(curve.node(i)).value));
   return m;
 }
 
@@ -401,7 +402,7 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
                       [&o](const State& s) { return s.bending + o.eta_pre * s.proximity + o.eta_phi * s.attraction; }};
   State s = evaluate(curve, surface, o, reference, 1, true);
   BorderedBandedLU lu;
-  StallDetector stall(o.stall_tolerance, o.stall_window);
+  StallDetector stall(o.pre_stall_tolerance, o.stall_window);
   double beta = o.beta_max / 2, zeta = 0;
   for (int it = 0;; ++it) {
     if (max_node_distance(curve, surface) <= o.pre_tolerance) return AdsorbTermination::converged;

@@ -89,32 +89,14 @@ bool LevelSetSurface::onto_surface(Vec3& p, double scale) const {
   return p.allFinite();
 }
 
-bool LevelSetSurface::closest_point(const Vec3& x, Vec3& p) const {
-  p = x;
+// Newton's method on the closest-point conditions p − x + λ ∇F(p) = 0, F(p) = 0, from p; the
+// Hessian is a central difference of ∇F. False when it does not settle in `iterations` steps.
+bool LevelSetSurface::newton_closest_point(const Vec3& x, Vec3& p, int iterations) const {
   const double scale = 1 + x.norm();
-  if (!onto_surface(p, scale)) return false;
-  // A few slides along the tangent plane toward the foot of the perpendicular from x (halved
-  // until the distance drops) bring p near the closest point ...
-  for (int outer = 0; outer < 20; ++outer) {
-    const Vec3 n = grad_(p).normalized();
-    const Vec3 a = x - p;
-    const Vec3 t = a - a.dot(n) * n;
-    if (t.norm() <= 1e-9 * scale) return true;
-    bool moved = false;
-    for (double step = 1; step > 1e-4 && !moved; step *= 0.5) {
-      Vec3 q = p + step * t;
-      if (onto_surface(q, scale) && (x - q).norm() < a.norm()) {
-        p = q;
-        moved = true;
-      }
-    }
-    if (!moved) break;
-  }
-  // ... and Newton's method on the conditions p − x + λ ∇F(p) = 0, F(p) = 0 finishes (the
-  // slides alone zig-zag where Γ is sharply curved). The Hessian is a central difference of ∇F.
   Vec3 g = grad_(p);
+  if (!(g.squaredNorm() > 0)) return false;
   double lambda = (x - p).dot(g) / g.squaredNorm();
-  for (int it = 0; it < 40; ++it) {
+  for (int it = 0; it < iterations; ++it) {
     g = grad_(p);
     Eigen::Vector4d residual;
     residual << p - x + lambda * g, f_(p);
@@ -137,6 +119,49 @@ bool LevelSetSurface::closest_point(const Vec3& x, Vec3& p) const {
     lambda += step[3];
   }
   return false;
+}
+
+bool LevelSetSurface::closest_point(const Vec3& x, Vec3& p) const {
+  // Very near Γ, Newton from the first-order foot point x − φ ∇φ converges in a few steps to
+  // the closest point (farther out it may find another critical point of the distance).
+  const Vec3 g0 = grad_(x);
+  if (g0.squaredNorm() > 0) {
+    const double first_order = std::abs(f_(x)) / g0.norm();
+    p = x - (f_(x) / g0.squaredNorm()) * g0;
+    if (first_order < 0.02 && newton_closest_point(x, p, 8) && (x - p).norm() <= 1.5 * first_order + 1e-12 * (1 + x.norm()))
+      return true;
+  }
+  // Otherwise: onto Γ along the gradient, a few slides along the tangent plane toward the foot of
+  // the perpendicular from x (halved until the distance drops), then Newton (the slides alone
+  // zig-zag where Γ is sharply curved).
+  p = x;
+  const double scale = 1 + x.norm();
+  if (!onto_surface(p, scale)) return false;
+  for (int outer = 0; outer < 20; ++outer) {
+    const Vec3 n = grad_(p).normalized();
+    const Vec3 a = x - p;
+    const Vec3 t = a - a.dot(n) * n;
+    if (t.norm() <= 1e-9 * scale) return true;
+    bool moved = false;
+    for (double step = 1; step > 1e-4 && !moved; step *= 0.5) {
+      Vec3 q = p + step * t;
+      if (onto_surface(q, scale) && (x - q).norm() < a.norm()) {
+        p = q;
+        moved = true;
+      }
+    }
+    if (!moved) break;
+  }
+  return newton_closest_point(x, p, 40);
+}
+
+DistanceSample LevelSetSurface::signed_distance(const Vec3& x) const {
+  Vec3 p;
+  if (closest_point(x, p)) {
+    const Vec3 n = grad_(p).normalized();
+    return {(x - p).dot(n), n};
+  }
+  return distance(x);
 }
 
 DistanceSample LevelSetSurface::distance(const Vec3& x) const {
@@ -170,9 +195,13 @@ std::unique_ptr<Surface> rounded_cube() {
   const double c = std::pow(0.8, 8);
   return std::make_unique<LevelSetSurface>(
       "rounded-cube",
-      [c](const Vec3& x) { return std::pow(x.x(), 8) + std::pow(x.y(), 8) + std::pow(x.z(), 8) - c; },
+      [c](const Vec3& x) {
+        const Vec3 x2 = x.cwiseProduct(x), x4 = x2.cwiseProduct(x2);
+        return x4.dot(x4) - c;
+      },
       [](const Vec3& x) {
-        return Vec3(8 * std::pow(x.x(), 7), 8 * std::pow(x.y(), 7), 8 * std::pow(x.z(), 7));
+        const Vec3 x2 = x.cwiseProduct(x), x4 = x2.cwiseProduct(x2);
+        return Vec3(8 * x4.cwiseProduct(x2).cwiseProduct(x));
       });
 }
 

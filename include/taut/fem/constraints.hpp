@@ -17,7 +17,8 @@ struct ElementConstraint {
   SparseMatrix jacobian;    ///< N x 3n (empty unless asked for)
 };
 
-/// C_j = ∫_{E_j} φ ds and, when asked, its derivative.
+/// C_j = ∫_{E_j} φ ds with φ the signed distance to the closest point (Surface::signed_distance)
+/// and, when asked, its derivative.
 ElementConstraint surface_constraint(const P2Curve& curve, const surface::Surface& surface,
                                      bool with_jacobian);
 

@@ -2,10 +2,11 @@
 // Implicit surfaces Γ = {φ = 0} for the surface-attachment constraint (Walker (46)-(48)).
 // Walker assumes φ is the signed distance to Γ. The sphere and torus have it in closed form. For
 // a surface given by a level-set function F (F = 0 on Γ, ∇F ≠ 0 there) taut uses the first-order
-// signed distance φ = F / |∇F|: it vanishes exactly on Γ, |∇φ| = 1 there, it agrees with the
-// distance to second order, and it is smooth, unlike the true distance, which has kinks on the
-// medial axis (inside the handles of the genus-2 surface a curve would sit on such a kink and
-// stall). The closest point itself (project) is found by Newton's method (docs/adsorb.md).
+// signed distance φ = F / |∇F| for the attraction of step (1): it vanishes exactly on Γ, |∇φ| = 1
+// there, it agrees with the distance to second order, and it is smooth, unlike the true distance,
+// which has kinks on the medial axis (inside the handles of the genus-2 surface a curve would sit
+// on such a kink and stall). The attachment constraint of step (2), where the curve is near Γ,
+// uses the true signed distance to the closest point, found by Newton's method (docs/adsorb.md).
 
 #include <Eigen/Core>
 #include <functional>
@@ -33,6 +34,10 @@ class Surface {
   virtual DistanceSample distance(const Vec3& x) const = 0;
   /// The closest point of Γ to x.
   virtual Vec3 project(const Vec3& x) const = 0;
+  /// The signed distance to the closest point and its gradient (the unit normal there): what
+  /// the attachment constraint C uses, so that its Newton corrections move nodes by their
+  /// distance. The same as distance() for the sphere and torus.
+  virtual DistanceSample signed_distance(const Vec3& x) const { return distance(x); }
 
   double value(const Vec3& x) const { return distance(x).value; }
   Vec3 gradient(const Vec3& x) const { return distance(x).gradient; }
@@ -72,9 +77,12 @@ class LevelSetSurface final : public Surface {
   std::string name() const override { return name_; }
   DistanceSample distance(const Vec3& x) const override;
   Vec3 project(const Vec3& x) const override;
+  /// The distance to the closest point (distance() where that is not found).
+  DistanceSample signed_distance(const Vec3& x) const override;
   double level_set(const Vec3& x) const { return f_(x); }
 
  private:
+  bool newton_closest_point(const Vec3& x, Vec3& p, int iterations) const;
   /// The closest point, or false when the iteration did not settle.
   bool closest_point(const Vec3& x, Vec3& p) const;
   /// Moves p onto F = 0 along the gradient direction; false when no sign change is found.
