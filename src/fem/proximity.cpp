@@ -34,6 +34,53 @@ geom::Aabb element_box(const P2Curve& curve, int e) {
   return box;
 }
 
+// Turning of the curve along its elements: within element e the tangent x'(ξ) moves on a line
+// segment (x' is linear for P2), so the element turns by the angle between x'(0) and x'(1); at
+// the node shared with the next element the tangent may jump. prefix[k] is the turning before
+// element k (with the jump into it), so arcs can be bounded in O(1).
+struct Turning {
+  std::vector<double> prefix;
+  bool closed;
+  double total() const { return prefix.back(); }
+  // The turning of the shorter-turning arc that contains every pair of points of elements
+  // [a0, a1] and [b0, b1] (a1 < b0).
+  double between(int a0, int a1, int b0, int b1) const {
+    const double inner = prefix[b1 + 1] - prefix[a0];
+    if (!closed) return inner;
+    const double outer = total() - (prefix[b0] - prefix[a1 + 1]);
+    return std::min(inner, outer);
+  }
+};
+
+Turning element_turning(const P2Curve& curve) {
+  const int ne = curve.element_count();
+  Turning t{std::vector<double>(ne + 1, 0.0), curve.closed};
+  auto derivative = [&](int e, double xi) {
+    const auto n = curve.element_nodes(e);
+    const auto d = shape_derivative(xi);
+    return Vec3(d[0] * curve.node(n[0]) + d[1] * curve.node(n[1]) + d[2] * curve.node(n[2]));
+  };
+  auto angle = [](const Vec3& u, const Vec3& v) { return std::atan2(u.cross(v).norm(), u.dot(v)); };
+  for (int e = 0; e < ne; ++e) {
+    const double jump = e > 0 ? angle(derivative(e - 1, 1), derivative(e, 0)) : 0.0;
+    t.prefix[e + 1] = t.prefix[e] + jump + angle(derivative(e, 0), derivative(e, 1));
+  }
+  if (curve.closed) t.prefix[ne] += angle(derivative(ne - 1, 1), derivative(0, 0));
+  return t;
+}
+
+// Whether points of elements [a0, a1] and [b0, b1] may have S_c < 0. On an arc that turns by
+// θ < π/2 the chord a makes an angle of at most θ with the tangent at its end, so N² ≤ sin²θ and
+// 2 R̃ = |a| / N² ≥ |a| / sin²θ: a pair can be in contact only when |a| < 2d sin²θ.
+bool may_contact(const Turning& t, int a0, int a1, int b0, int b1, double distance, double two_d) {
+  if (distance >= two_d) return false;
+  if (a1 >= b0) return true;  // overlapping ranges: no arc between them to bound
+  const double theta = t.between(a0, a1, b0, b1);
+  if (theta >= M_PI / 2) return true;
+  const double s = std::sin(theta);
+  return distance < two_d * s * s;
+}
+
 // The nodes element e is responsible for (each node belongs to exactly one element).
 int owned_nodes(const P2Curve& curve, int e, int out[3]) {
   out[0] = 2 * e;
@@ -111,12 +158,20 @@ ProximityResult proximity(const P2Curve& curve, double thickness, bool with_grad
     w.boxes[e] = element_box(curve, e);
   }
   const geom::ChainTree tree(w.boxes, std::vector<int>(ne, 0));
+  const Turning turning = element_turning(curve);
   auto sweep = [&] {
     for (int e = 0; e < ne; ++e) w.element_pair(e, e);
-    tree.for_each_pair([&](const geom::ChainNode&, const geom::ChainNode&, double dist) { return dist < w.two_d; },
-                       [&](int i, int j) {
-                         if (geom::box_distance(w.boxes[i], w.boxes[j]) < w.two_d) w.element_pair(i, j);
-                       });
+    tree.for_each_pair(
+        [&](const geom::ChainNode& a, const geom::ChainNode& b, double dist) {
+          const bool a_first = a.first <= b.first;
+          const geom::ChainNode& lo = a_first ? a : b;
+          const geom::ChainNode& hi = a_first ? b : a;
+          return may_contact(turning, lo.first, lo.last - 1, hi.first, hi.last - 1, dist, w.two_d);
+        },
+        [&](int i, int j) {
+          const double dist = geom::box_distance(w.boxes[i], w.boxes[j]);
+          if (may_contact(turning, i, i, j, j, dist, w.two_d)) w.element_pair(i, j);
+        });
   };
   sweep();
 

@@ -525,7 +525,8 @@ void project_onto_constraints(P2Curve& curve, const surface::Surface& surface, c
 
 double min_self_distance(const P2Curve& curve) {
   geom::Link link;
-  link.components.push_back(fem::sample(curve, 8));
+  // 8 samples per element on coarse meshes, fewer on fine ones (about 4000 points at least).
+  link.components.push_back(fem::sample(curve, std::clamp(4000 / std::max(curve.element_count(), 1), 2, 8)));
   const geom::EdgeTree tree(link);
   const thickness::ArcData arcs(link);
   const auto pair = thickness::shortest_critical_pair(link, tree, arcs);

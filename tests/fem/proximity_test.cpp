@@ -125,3 +125,48 @@ TEST(Proximity, OpenCurveGradient) {
 
 }  // namespace
 }  // namespace taut::fem
+
+namespace taut::fem {
+namespace {
+
+// Q_p at every node by summing over every quadrature point of every element: no tree, no pruning.
+Eigen::VectorXd brute_force_penalty(const P2Curve& c, double d) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(c.node_count());
+  for (int i = 0; i < c.node_count(); ++i)
+    for (int e = 0; e < c.element_count(); ++e)
+      for (const QuadraturePoint& p : element_quadrature(c, e)) {
+        const double s = contact_value(c.node(i) - p.position, p.tangent).radius_sum - 2 * d;
+        if (s < 0) q[i] += p.weight * 0.5 * s * s;
+      }
+  return q;
+}
+
+TEST(Proximity, PruningKeepsEveryContact) {
+  // A squashed loop (strand contacts), a helix of radius below d (contacts along its own arc,
+  // one turn away) and a tight open coil with random noise.
+  std::vector<P2Curve> curves = {squashed_loop(11)};
+  curves.push_back(interpolate([](double t) {
+    return Vec3(0.12 * std::cos(12 * M_PI * t), 0.12 * std::sin(12 * M_PI * t), 0.9 * t);
+  }, 180, false));
+  P2Curve coil = interpolate([](double t) {
+    return Vec3(0.3 * std::cos(6 * M_PI * t), 0.3 * std::sin(6 * M_PI * t), 0.5 * t);
+  }, 90, false);
+  std::mt19937 rng(2);
+  std::normal_distribution<double> n(0, 0.02);
+  for (int i = 0; i < coil.x.size(); ++i) coil.x[i] += n(rng);
+  curves.push_back(coil);
+  int compared = 0;
+  for (const P2Curve& c : curves) {
+    const Eigen::VectorXd reference = brute_force_penalty(c, 0.2);
+    ASSERT_GT(reference.maxCoeff(), 0);
+    const ProximityResult r = proximity(c, 0.2, false);
+    for (int i = 0; i < c.node_count(); ++i) {
+      EXPECT_NEAR(r.node_penalty[i], reference[i], 1e-13 + 1e-12 * reference[i]) << "node " << i;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 500);
+}
+
+}  // namespace
+}  // namespace taut::fem

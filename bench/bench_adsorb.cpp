@@ -1,0 +1,63 @@
+// Walker's adsorption scenes end to end, and the time of one SQP iteration as the number of P2
+// elements grows (issue 5: each scene <= 5 s on one core; near-linear growth per iteration).
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "taut/sqp/adsorb.hpp"
+#include "taut/sqp/scenes.hpp"
+
+namespace {
+
+using namespace taut;
+
+void BM_AdsorbScene(benchmark::State& state, const char* name) {
+  for (auto _ : state) {
+    sqp::AdsorbScene s = sqp::adsorb_scene(name);
+    const sqp::AdsorbSummary r = sqp::adsorb(s.curve, *s.surface, s.options);
+    state.counters["iterations"] = r.iterations_step1 + r.iterations_step2;
+    state.counters["min_self_distance"] = r.min_self_distance;
+    state.counters["C_inf"] = r.c_inf;
+  }
+  state.SetLabel(name);
+}
+BENCHMARK_CAPTURE(BM_AdsorbScene, tennis_ball, "tennis-ball")->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_AdsorbScene, equipotential, "equipotential")->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_AdsorbScene, rounded_cube, "rounded-cube")->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_AdsorbScene, genus2, "genus2")->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_AdsorbScene, sphere_coil, "sphere-coil")->Unit(benchmark::kSecond)->Iterations(1);
+
+// Step-(2) iterations on the tennis-ball sphere with N elements, from a gently waving curve
+// (curvature radius above d everywhere, as at equilibrium: Walker's start curves turn tighter
+// than d at their crests, where the proximity work grows with (d / h)²). The time is that of ten
+// iterations less that of none (the end-of-run summary, e.g. the shortest doubly-critical
+// chord, is not part of an iteration), divided by ten.
+double run_iterations(int elements, int iterations) {
+  sqp::AdsorbScene s = sqp::adsorb_scene("tennis-ball", 2);
+  s.curve = fem::interpolate([](double t) {
+    const double u = 2 * M_PI * t;
+    return fem::Vec3(1.2 * std::cos(u), 1.2 * std::sin(u), 0.5 * std::sin(3 * u));
+  }, elements, true);
+  s.options.max_pre_iterations = 0;
+  s.options.max_iterations = iterations;
+  s.options.max_overlap = 0;
+  s.options.final_projection = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  sqp::adsorb(s.curve, *s.surface, s.options);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void BM_AdsorbIteration(benchmark::State& state) {
+  const int elements = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    const double per_iteration = (run_iterations(elements, 10) - run_iterations(elements, 0)) / 10;
+    state.SetIterationTime(per_iteration);
+  }
+  state.SetComplexityN(elements);
+}
+BENCHMARK(BM_AdsorbIteration)->Arg(200)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond)->Iterations(1)
+    ->UseManualTime()->Complexity(benchmark::oN);
+
+}  // namespace
