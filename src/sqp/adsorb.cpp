@@ -398,15 +398,16 @@ AdsorbTermination termination_of(SearchResult r) {
 // steps that wreck the element lengths when η_φ is large.
 AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
                              const VectorXd& reference, const AdsorbProgress& progress, AdsorbSummary& sum) {
-  const LineSearch ls{o, 1, surface, reference, o.max_displacement * reference.minCoeff(),
+  const LineSearch ls{o, 1, surface, reference, o.max_displacement * o.thickness,
                       [&o](const State& s) { return s.bending + o.eta_pre * s.proximity + o.eta_phi * s.attraction; }};
   State s = evaluate(curve, surface, o, reference, 1, true);
   BorderedBandedLU lu;
   StallDetector stall(o.pre_stall_tolerance, o.stall_window);
   double beta = o.beta_max / 2, zeta = 0;
+  bool pulling = false;  // the far end is being pulled: the energy may stall while it travels
   for (int it = 0;; ++it) {
     if (max_node_distance(curve, surface) <= o.pre_tolerance) return AdsorbTermination::converged;
-    if (it > 0 && stall.stalled(ls.energy(s))) return AdsorbTermination::step_too_small;
+    if (it > 0 && !pulling && stall.stalled(ls.energy(s))) return AdsorbTermination::step_too_small;
     if (it >= o.max_pre_iterations) return AdsorbTermination::max_iterations;
     if (it % o.zeta_reset == 0) zeta = 0;
     const VectorXd gradient = o.eta_pre * s.proximity_gradient + o.eta_phi * s.attraction_gradient;
@@ -416,7 +417,8 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
       const double d0 = surface.value(curve.node(0)), d1 = surface.value(curve.node(last));
       const int far = std::abs(d0) >= std::abs(d1) ? 0 : last;
       const double d = far == 0 ? d0 : d1;
-      if (std::abs(d) > o.pre_tolerance) {
+      pulling = std::abs(d) > o.pre_tolerance;
+      if (pulling) {
         dir.node = far;
         dir.velocity = -(d > 0 ? 1.0 : -1.0) * surface.gradient(curve.node(far));
       }
@@ -435,7 +437,7 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
 // Step (2): Algorithm 1 with the merit line search of Algorithm 2, then overlap control.
 AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
                             const VectorXd& reference, const AdsorbProgress& progress, AdsorbSummary& sum) {
-  LineSearch ls{o, 2, surface, reference, o.max_displacement * reference.minCoeff(),
+  LineSearch ls{o, 2, surface, reference, o.max_displacement * o.thickness,
                 [&o](const State& s) { return s.bending + o.eta * s.proximity; }, o.thickness};
   sum.penalty_thickness = ls.penalty_thickness;
   State s = evaluate(curve, surface, o, reference, 2, true, ls.penalty_thickness);

@@ -32,10 +32,11 @@ struct AdsorbOptions {
   /// Largest and smallest step size β (Table 1: 0.03 / 1e-6 … 1e-10).
   double beta_max = 0.03;
   double beta_min = 1e-6;
-  /// Step bound: a trial step may move no node farther than this fraction of the shortest
-  /// reference element (larger trials are halved like rejected ones). Keeps the linearized
-  /// constraints meaningful when η_φ or η make the velocity large.
-  double max_displacement = 10;
+  /// Step bound: a trial step may move no node farther than this fraction of the tube radius d
+  /// (larger trials are halved like rejected ones), so no strand can pass through another
+  /// between two evaluations of the penalty, and the linearized constraints stay meaningful
+  /// when η_φ or η make the velocity large.
+  double max_displacement = 0.5;
   /// Linearized constraints of (66): true solves b(q, V) = −B/β, c(μ, V) = −C/β, so each step
   /// removes the whole constraint error to first order (a Newton correction); false is Walker's
   /// b(q, V) = −B, c(μ, V) = −C, which removes the fraction β per step.
