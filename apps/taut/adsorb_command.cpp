@@ -281,6 +281,13 @@ int run_adsorb(AdsorbArgs& a) {
                            sqp::termination_name(s.termination), s.b_inf, s.c_inf, s.bending_energy,
                            s.min_self_distance, 2 * options.thickness, wall);
   std::cout << "results in " << a.rundir << "/ (final.vect, final.json, log.csv, summary.json)\n";
+  if (std::max(s.b_inf, s.c_inf) > 1e-6) {
+    std::cerr << fmt::format("taut adsorb: the constraints are not met (|B| {:.2e}, |C| {:.2e}){}\n", s.b_inf, s.c_inf,
+                             s.iterations_step2 == 0 ? ": step (2) found no acceptable step from where step (1) ended "
+                                                       "(is the curve longer than fits its shape on the surface?)"
+                                                     : "");
+    return kExitRunFailed;
+  }
   return kExitOk;
 }
 

@@ -8,6 +8,7 @@ namespace taut::cli {
 
 /// Exit codes: 0 success, 1 failure of a run, 2 bad input or usage.
 constexpr int kExitOk = 0;
+constexpr int kExitRunFailed = 1;
 constexpr int kExitBadInput = 2;
 
 /// Adds `measure` to the app; the returned function runs it after parsing.

@@ -361,10 +361,10 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
     const VectorXd lambda = ls.o.newton_constraints || sol->lambda.size() == 0
                                 ? sol->lambda : VectorXd(sol->lambda + sol->correction_lambda);
     double z = std::max({zeta, fem::linf_norm(p), fem::linf_norm(lambda)});
-    // A Newton correction must pay for itself: ζ at least ten times the energy it costs per
-    // unit of constraint error removed (its linear prediction; the true cost is often twice).
+    // A Newton correction must pay for itself: ζ at least ten times the energy it costs per unit
+    // of constraint error it removes (t l0; its linear prediction, the true cost is often twice).
     const double correction_cost = t * gradient.dot(sol->correction_velocity);
-    if (l0 > 0 && correction_cost > 0) z = std::max(z, 10 * correction_cost / l0);
+    if (l0 > 0 && correction_cost > 0) z = std::max(z, 10 * correction_cost / (t * l0));
     const double predicted = predicted_energy - z * t * l0;  // the correction removes t of the error
     P2Curve trial = curve;
     trial.x += displacement;
