@@ -57,9 +57,10 @@ struct AdsorbOptions {
   /// than this fraction of its value and the constraints are below `constraint_tolerance`
   /// (0 disables; Walker stops only on β < β_min).
   double stall_tolerance = 1e-6;
-  /// The same for step (1), which only has to deliver a start near Γ (Walker stops it "once the
-  /// curve is sufficiently close to Γ, or the step-size is too small").
-  double pre_stall_tolerance = 1e-4;
+  /// The same for step (1) (Walker stops it "once the curve is sufficiently close to Γ, or the
+  /// step-size is too small"). Stopping it early, farther from Γ, makes step (2)'s first Newton
+  /// corrections large and poorly determined.
+  double pre_stall_tolerance = 1e-6;
   int stall_window = 20;
   double constraint_tolerance = 1e-6;
   /// Overlap control (taut's addition). Walker's penalty is soft: with Table 1's η the tubes of
