@@ -46,6 +46,7 @@ add_library(taut
   sqp/banded_lu.cpp
   sqp/adsorb.cpp
   sqp/scenes.cpp
+  sqp/inflate.cpp
 )
 add_library(taut::taut ALIAS taut)
 

@@ -22,6 +22,8 @@ std::function<int()> add_plot_command(CLI::App& app);
 std::function<int()> add_mesh_command(CLI::App& app);
 /// Adds `make`.
 std::function<int()> add_make_command(CLI::App& app);
+/// Adds `inflate`.
+std::function<int()> add_inflate_command(CLI::App& app);
 /// Adds `adsorb`.
 std::function<int()> add_adsorb_command(CLI::App& app);
 /// Adds `tighten`.

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   const auto run_measure = taut::cli::add_measure_command(app);
   const auto run_tighten = taut::cli::add_tighten_command(app);
   const auto run_adsorb = taut::cli::add_adsorb_command(app);
+  const auto run_inflate = taut::cli::add_inflate_command(app);
   const auto run_identify = taut::cli::add_identify_command(app);
   const auto run_make = taut::cli::add_make_command(app);
   const auto run_mesh = taut::cli::add_mesh_command(app);
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("measure")) return run_measure();
   if (app.got_subcommand("tighten")) return run_tighten();
   if (app.got_subcommand("adsorb")) return run_adsorb();
+  if (app.got_subcommand("inflate")) return run_inflate();
   if (app.got_subcommand("identify")) return run_identify();
   if (app.got_subcommand("make")) return run_make();
   if (app.got_subcommand("mesh")) return run_mesh();

@@ -96,6 +96,7 @@ struct Workspace {
   const P2Curve& curve;
   double two_d;
   bool with_gradient;
+  bool walker_only = false;  // Walker's (43): no terms through y, τ(y), ds(y)
   std::vector<std::array<QuadraturePoint, kQuadraturePoints>> quad;
   std::vector<geom::Aabb> boxes;
   Eigen::VectorXd q;              // Q_p at nodes
@@ -123,6 +124,7 @@ struct Workspace {
       }
       const double mu = node_weight[i];
       grad.segment<3>(3 * i) += (mu * p.weight * s) * cv.d_a;
+      if (walker_only) continue;
       const Vec3 d_tau = cv.d_tau - cv.d_tau.dot(p.tangent) * p.tangent;
       for (int b = 0; b < 3; ++b) {
         grad.segment<3>(3 * nodes[b]) +=
@@ -145,12 +147,12 @@ struct Workspace {
 }  // namespace
 
 ProximityResult proximity(const P2Curve& curve, double thickness, bool with_gradient,
-                          const Eigen::VectorXd* weights) {
+                          const Eigen::VectorXd* weights, ProximityGradient kind) {
   if (!(thickness > 0)) throw std::invalid_argument("proximity: thickness must be positive");
   const int ne = curve.element_count();
   const int n = curve.node_count();
   if (weights && weights->size() != n) throw std::invalid_argument("proximity: one weight per node");
-  Workspace w{curve, 2 * thickness, with_gradient, {}, {}, Eigen::VectorXd::Zero(n), {}, {}, 0, 1};
+  Workspace w{curve, 2 * thickness, with_gradient, kind == ProximityGradient::walker, {}, {}, Eigen::VectorXd::Zero(n), {}, {}, 0, 1};
   w.quad.resize(ne);
   w.boxes.resize(ne);
   for (int e = 0; e < ne; ++e) {

@@ -55,10 +55,10 @@ void AdsorbOptions::validate() const {
 std::string AdsorbOptions::to_string() const {
   return fmt::format(
       "thickness={} eta_pre={} eta={} eta_phi={} eps0={} xi={} beta_max={} beta_min={} "
-      "max_displacement={} newton_constraints={} pre_tolerance={} pull_far_end={} max_pre_iterations={} max_iterations={} zeta_reset={} "
+      "walker_sensitivity={} max_displacement={} newton_constraints={} pre_tolerance={} pull_far_end={} max_pre_iterations={} max_iterations={} zeta_reset={} "
       "stall_tolerance={} pre_stall_tolerance={} stall_window={} constraint_tolerance={} max_overlap={} max_margin={} "
       "final_projection={}",
-      thickness, eta_pre, eta, eta_phi, eps0, xi, beta_max, beta_min, max_displacement, newton_constraints, pre_tolerance, pull_far_end,
+      thickness, eta_pre, eta, eta_phi, eps0, xi, beta_max, beta_min, walker_sensitivity, max_displacement, newton_constraints, pre_tolerance, pull_far_end,
       max_pre_iterations, max_iterations, zeta_reset, stall_tolerance, pre_stall_tolerance, stall_window,
       constraint_tolerance, max_overlap, max_margin, final_projection);
 }
@@ -256,19 +256,23 @@ struct State {
   VectorXd b, c;  // residuals per element
 };
 
-State evaluate(const P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
-               const VectorXd& reference, int stage, bool gradients, double penalty_thickness = 0) {
+// Stage 0: no surface (knot inflation); 1: pre-adsorption with J_φ; 2: attached to Γ.
+State evaluate(const P2Curve& curve, const surface::Surface* surface, const AdsorbOptions& o,
+               const VectorXd& reference, int stage, bool gradients, double penalty_thickness = 0,
+               const VectorXd* weights = nullptr) {
   State s;
   s.kappa = fem::weak_curvature(curve);
   s.bending = fem::bending_energy(curve, s.kappa);
-  fem::ProximityResult prox = fem::proximity(curve, penalty_thickness > 0 ? penalty_thickness : o.thickness, gradients);
+  fem::ProximityResult prox =
+      fem::proximity(curve, penalty_thickness > 0 ? penalty_thickness : o.thickness, gradients, weights,
+                     o.walker_sensitivity ? fem::ProximityGradient::walker : fem::ProximityGradient::exact);
   s.proximity = prox.energy;
   if (gradients) s.proximity_gradient = std::move(prox.gradient);
   if (stage == 1) {
     if (gradients) s.attraction_gradient = VectorXd::Zero(curve.x.size());
-    s.attraction = fem::surface_attraction(curve, surface, o.eps0, gradients ? &s.attraction_gradient : nullptr);
-  } else {
-    s.c = fem::surface_constraint(curve, surface, false).values;
+    s.attraction = fem::surface_attraction(curve, *surface, o.eps0, gradients ? &s.attraction_gradient : nullptr);
+  } else if (stage == 2) {
+    s.c = fem::surface_constraint(curve, *surface, false).values;
   }
   s.b = fem::element_lengths(curve) - reference;
   return s;
@@ -308,11 +312,12 @@ AdsorbIteration report(int stage, int iteration, const State& s, double step, do
 struct LineSearch {
   const AdsorbOptions& o;
   int stage;
-  const surface::Surface& surface;
+  const surface::Surface* surface;
   const VectorXd& reference;
   double step_bound;
   std::function<double(const State&)> energy;
   double penalty_thickness = 0;
+  const VectorXd* weights = nullptr;
   double residual_l1(const State& s) const {
     return fem::l1_norm(s.b) + (stage == 2 ? fem::l1_norm(s.c) : 0.0);
   }
@@ -373,13 +378,13 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
       // factorization (otherwise the merit rejects long steps across curved constraint sets).
       const VectorXd b = fem::element_lengths(trial) - ls.reference;
       if (ls.stage == 2) {
-        const VectorXd c = fem::surface_constraint(trial, ls.surface, false).values;
+        const VectorXd c = fem::surface_constraint(trial, *ls.surface, false).values;
         trial.x += solver.correction(b, &c);
       } else {
         trial.x += solver.correction(b, nullptr);
       }
     }
-    State ts = evaluate(trial, ls.surface, ls.o, ls.reference, ls.stage, true, ls.penalty_thickness);
+    State ts = evaluate(trial, ls.surface, ls.o, ls.reference, ls.stage, true, ls.penalty_thickness, ls.weights);
     if (ls.energy(ts) + z * ls.residual_l1(ts) <= e0 + z * l0 + ls.o.xi * std::min(predicted, 0.0)) {
       curve = std::move(trial);
       s = std::move(ts);
@@ -398,9 +403,9 @@ AdsorbTermination termination_of(SearchResult r) {
 // steps that wreck the element lengths when η_φ is large.
 AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
                              const VectorXd& reference, const AdsorbProgress& progress, AdsorbSummary& sum) {
-  const LineSearch ls{o, 1, surface, reference, o.max_displacement * o.thickness,
+  const LineSearch ls{o, 1, &surface, reference, o.max_displacement * o.thickness,
                       [&o](const State& s) { return s.bending + o.eta_pre * s.proximity + o.eta_phi * s.attraction; }};
-  State s = evaluate(curve, surface, o, reference, 1, true);
+  State s = evaluate(curve, &surface, o, reference, 1, true);
   BorderedBandedLU lu;
   StallDetector stall(o.pre_stall_tolerance, o.stall_window);
   double beta = o.beta_max / 2, zeta = 0;
@@ -437,10 +442,10 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
 // Step (2): Algorithm 1 with the merit line search of Algorithm 2, then overlap control.
 AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
                             const VectorXd& reference, const AdsorbProgress& progress, AdsorbSummary& sum) {
-  LineSearch ls{o, 2, surface, reference, o.max_displacement * o.thickness,
+  LineSearch ls{o, 2, &surface, reference, o.max_displacement * o.thickness,
                 [&o](const State& s) { return s.bending + o.eta * s.proximity; }, o.thickness};
   sum.penalty_thickness = ls.penalty_thickness;
-  State s = evaluate(curve, surface, o, reference, 2, true, ls.penalty_thickness);
+  State s = evaluate(curve, &surface, o, reference, 2, true, ls.penalty_thickness);
   BorderedBandedLU lu;
   double beta = o.beta_max / 2, zeta = 0;
   StallDetector stall(o.stall_tolerance, o.stall_window);
@@ -481,7 +486,7 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
     previous_distance = distance;
     ls.penalty_thickness = o.thickness + std::min(o.max_margin * o.thickness, margin + (aim - distance) / slope);
     sum.penalty_thickness = ls.penalty_thickness;
-    s = evaluate(curve, surface, o, reference, 2, true, ls.penalty_thickness);
+    s = evaluate(curve, &surface, o, reference, 2, true, ls.penalty_thickness);
     stall.clear();
     beta = o.beta_max / 2;
   }
@@ -525,6 +530,50 @@ void project_onto_constraints(P2Curve& curve, const surface::Surface& surface, c
 
 }  // namespace
 
+RelaxSummary relax(P2Curve& curve, const VectorXd& reference, const AdsorbOptions& o, double eta,
+                   const VectorXd* weights, const AdsorbProgress& progress) {
+  o.validate();
+  if (reference.size() != curve.element_count())
+    throw std::invalid_argument("relax: one reference length per element");
+  RelaxSummary sum;
+  LineSearch ls{o, 0, nullptr, reference, o.max_displacement * o.thickness,
+                [eta](const State& s) { return s.bending + eta * s.proximity; }};
+  ls.weights = weights;
+  State s = evaluate(curve, nullptr, o, reference, 0, true, 0, weights);
+  BorderedBandedLU lu;
+  StallDetector stall(o.stall_tolerance, o.stall_window);
+  double beta = o.beta_max / 2, zeta = 0;
+  for (int it = 0;; ++it) {
+    if (it > 0 && stall.stalled(ls.energy(s))) {
+      sum.termination = AdsorbTermination::converged;
+      break;
+    }
+    if (it >= o.max_iterations) {
+      sum.termination = AdsorbTermination::max_iterations;
+      break;
+    }
+    if (it % o.zeta_reset == 0) zeta = 0;
+    const VectorXd gradient = eta * s.proximity_gradient;
+    const Linearization L = linearize(curve, -gradient, fem::length_jacobian(curve), s.b, nullptr, nullptr, Dirichlet{});
+    TrialSolver solver(L, curve, lu);
+    const VectorXd full_gradient = fem::bending_operator(curve) * s.kappa + gradient;
+    beta = std::min(2 * beta, o.beta_max);
+    const SearchResult r = search(ls, curve, s, solver, full_gradient, beta, zeta, sum.factorizations);
+    if (r != SearchResult::accepted) {
+      sum.termination = termination_of(r);
+      break;
+    }
+    sum.iterations = it + 1;
+    if (progress && !progress(report(0, it + 1, s, beta, zeta))) {
+      sum.termination = AdsorbTermination::interrupted;
+      break;
+    }
+  }
+  sum.energy = ls.energy(s);
+  sum.b_inf = fem::linf_norm(s.b);
+  return sum;
+}
+
 double min_self_distance(const P2Curve& curve) {
   geom::Link link;
   // 8 samples per element on coarse meshes, fewer on fine ones (about 4000 points at least).
@@ -551,7 +600,7 @@ AdsorbSummary adsorb(P2Curve& curve, const surface::Surface& surface, const Adso
   } else {
     sum.termination = merit_sqp(curve, surface, options, reference, progress, sum);
   }
-  State s = evaluate(curve, surface, options, reference, 2, false);
+  State s = evaluate(curve, &surface, options, reference, 2, false);
   sum.b_inf_sqp = fem::linf_norm(s.b);
   sum.c_inf_sqp = fem::linf_norm(s.c);
   if (options.final_projection && sum.termination != AdsorbTermination::interrupted &&
@@ -560,7 +609,7 @@ AdsorbSummary adsorb(P2Curve& curve, const surface::Surface& surface, const Adso
     // method can diverge).
     const P2Curve before = curve;
     project_onto_constraints(curve, surface, reference, sum);
-    State projected = evaluate(curve, surface, options, reference, 2, false);
+    State projected = evaluate(curve, &surface, options, reference, 2, false);
     const double error_before = std::max(sum.b_inf_sqp, sum.c_inf_sqp);
     if (std::max(fem::linf_norm(projected.b), fem::linf_norm(projected.c)) < error_before &&
         max_node_speed(curve.x - before.x) <= 0.5 * reference.minCoeff()) {

@@ -31,8 +31,13 @@ struct ProximityResult {
   long active_pairs = 0;          ///< (node, quadrature point) pairs with S_c < 0
 };
 
+/// Which derivative `gradient` holds: the exact one of the discrete J_p, or Walker's sensitivity
+/// (43), which keeps only the terms through x and ds(x) (Q_p(x) differentiated in x alone).
+enum class ProximityGradient { exact, walker };
+
 /// J_p for tube radius d. weights (optional, one per node) is the f of (69).
 ProximityResult proximity(const P2Curve& curve, double thickness, bool with_gradient,
-                          const Eigen::VectorXd* weights = nullptr);
+                          const Eigen::VectorXd* weights = nullptr,
+                          ProximityGradient kind = ProximityGradient::exact);
 
 }  // namespace taut::fem

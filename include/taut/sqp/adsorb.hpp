@@ -32,6 +32,10 @@ struct AdsorbOptions {
   /// Largest and smallest step size β (Table 1: 0.03 / 1e-6 … 1e-10).
   double beta_max = 0.03;
   double beta_min = 1e-6;
+  /// Use Walker's sensitivity (43) of J_p as its gradient (true) instead of the exact derivative
+  /// of the discrete J_p (false). The equilibria differ: (43) leaves out the terms through the
+  /// inner integral's points, about half the force, so the penalty acts like a weaker one.
+  bool walker_sensitivity = false;
   /// Step bound: a trial step may move no node farther than this fraction of the tube radius d
   /// (larger trials are halved like rejected ones), so no strand can pass through another
   /// between two evaluations of the penalty, and the linearized constraints stay meaningful
@@ -82,7 +86,7 @@ struct AdsorbOptions {
 
 /// One accepted iteration, for progress lines and log.csv.
 struct AdsorbIteration {
-  int stage = 1;  ///< 1 or 2 (step of the schedule)
+  int stage = 1;  ///< 1 or 2 (step of the schedule); 0 for relax()
   int iteration = 0;
   double bending = 0, proximity = 0, attraction = 0;
   double b_inf = 0, c_inf = 0;
@@ -123,5 +127,19 @@ using AdsorbProgress = std::function<bool(const AdsorbIteration&)>;
 /// inextensibility constraint are those of the curve as given.
 AdsorbSummary adsorb(fem::P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& options,
                      const AdsorbProgress& progress = {});
+
+/// Walker's step-(1) descent without a surface (§4.6 step (1), §4.7): minimizes J_b + η J̃_p
+/// (69), (71), with `weights` the nodal f of J̃_p (nullptr: f = 1), under the local length
+/// constraint with the given reference lengths, until the energy stalls (options' stall rule),
+/// the line search fails, or options.max_iterations. Uses options' thickness, steps and limits.
+struct RelaxSummary {
+  AdsorbTermination termination = AdsorbTermination::max_iterations;
+  int iterations = 0;
+  double energy = 0;
+  double b_inf = 0;
+  long factorizations = 0;
+};
+RelaxSummary relax(fem::P2Curve& curve, const Eigen::VectorXd& reference, const AdsorbOptions& options,
+                   double eta, const Eigen::VectorXd* weights = nullptr, const AdsorbProgress& progress = {});
 
 }  // namespace taut::sqp
