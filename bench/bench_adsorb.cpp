@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "taut/sqp/adsorb.hpp"
+#include "taut/sqp/inflate.hpp"
 #include "taut/sqp/scenes.hpp"
 
 namespace {
@@ -59,5 +60,23 @@ void BM_AdsorbIteration(benchmark::State& state) {
 }
 BENCHMARK(BM_AdsorbIteration)->Arg(200)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond)->Iterations(1)
     ->UseManualTime()->Complexity(benchmark::oN);
+
+}  // namespace
+
+namespace {
+
+// Walker's trefoil inflation (§5.2: 200 elements, d = 0.5, η = 10; issue 6: <= 30 s on one core).
+void BM_InflateTrefoil(benchmark::State& state) {
+  for (auto _ : state) {
+    taut::fem::P2Curve c = taut::sqp::walker_trefoil(200);
+    taut::sqp::InflateOptions o;
+    o.inner.walker_sensitivity = true;
+    const taut::sqp::InflateSummary s = taut::sqp::inflate(c, o);
+    state.counters["ropelength_initial"] = s.ropelength_initial;
+    state.counters["ropelength_final"] = s.ropelength_final;
+    state.counters["outer"] = s.outer_iterations;
+  }
+}
+BENCHMARK(BM_InflateTrefoil)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

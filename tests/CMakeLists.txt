@@ -50,7 +50,9 @@ add_executable(taut_tests
   fem/global_curvature_test.cpp
   sqp/banded_lu_test.cpp
   sqp/adsorb_test.cpp
+  sqp/inflate_test.cpp
   cli/adsorb_cli_test.cpp
+  cli/inflate_cli_test.cpp
 )
 target_include_directories(taut_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/apps/taut)
 target_link_libraries(taut_tests PRIVATE taut GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)

@@ -74,10 +74,12 @@ nlohmann::json p2_json(const fem::P2Curve& c, double thickness) {
 }
 
 // Runs `taut tighten` (this executable) on the inflated polygon; its summary, or null.
-nlohmann::json run_tighten(const fs::path& dir) {
+// The coarse start of `tighten --coarsen K` keeps about 30 vertices (5 for the 150-gon).
+nlohmann::json run_tighten(const fs::path& dir, int vertices) {
   const std::string self = fs::read_symlink("/proc/self/exe").string();
-  const std::string cmd = fmt::format("'{}' tighten '{}' --coarsen 5 -o '{}' > '{}' 2>&1", self,
-                                      (dir / "inflated.vect").string(), (dir / "tighten").string(),
+  const int coarsen = std::max(1, vertices / 30);
+  const std::string cmd = fmt::format("'{}' tighten '{}' --coarsen {} -o '{}' > '{}' 2>&1", self,
+                                      (dir / "inflated.vect").string(), coarsen, (dir / "tighten").string(),
                                       (dir / "tighten.log").string());
   const int status = std::system(cmd.c_str());
   std::ifstream in(dir / "tighten" / "summary.json");
@@ -166,7 +168,7 @@ int run_inflate(InflateArgs& a) {
     geom::Link polygon;
     polygon.components.push_back(geom::resample(fem::sample(curve, 8), a.tighten_vertices));
     io::write_curve_file((dir / "inflated.vect").string(), polygon, io::CurveFormat::vect, true);
-    const nlohmann::json t = run_tighten(dir);
+    const nlohmann::json t = run_tighten(dir, a.tighten_vertices);
     if (t.is_null() || t.is_discarded()) {
       std::cerr << "taut inflate: the tightening run in " << (dir / "tighten").string() << " failed\n";
       summary["tighten"] = nullptr;
@@ -203,7 +205,8 @@ std::function<int()> add_inflate_command(CLI::App& app) {
   cmd->add_flag("!--exact-gradient", a->walker_sensitivity,
                 "Minimize with the exact gradient of J_p instead of Walker's sensitivity (43)");
   cmd->add_flag("--then-tighten", a->then_tighten,
-                "Sample the inflated curve as a polygon and run `taut tighten --coarsen 5` on it in RUNDIR/tighten");
+                "Sample the inflated curve as a polygon and run `taut tighten --coarsen K` on it in RUNDIR/tighten "
+                "(K = vertices / 30)");
   cmd->add_option("--tighten-vertices", a->tighten_vertices, "Vertices of that polygon (default 150)");
   cmd->add_flag("--force", a->force, "Replace the results of an earlier run in RUNDIR");
   return [a] { return run_inflate(*a); };

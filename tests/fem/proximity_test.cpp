@@ -170,3 +170,25 @@ TEST(Proximity, PruningKeepsEveryContact) {
 
 }  // namespace
 }  // namespace taut::fem
+
+namespace taut::fem {
+namespace {
+
+TEST(Proximity, WalkersSensitivityIsAboutHalfTheForceBetweenParallelStrands) {
+  // (43) keeps the derivative through x only; between two parallel strands the terms through the
+  // other strand's points are as large, so the exact force is about twice Walker's.
+  Hairpin hp;
+  hp.h = 0.3;
+  const P2Curve c = interpolate(hp, 800, false);
+  const ProximityResult exact = proximity(c, 0.2, true);
+  const ProximityResult walker = proximity(c, 0.2, true, nullptr, ProximityGradient::walker);
+  const int node = 400 - 60;  // on the lower strand, away from the bend
+  ASSERT_NEAR(c.node(node).y(), 0, 1e-12);
+  const double fe = exact.gradient[3 * node + 1], fw = walker.gradient[3 * node + 1];
+  ASSERT_GT(std::abs(fe), 0);
+  EXPECT_NEAR(fw / fe, 0.5, 0.05);
+  EXPECT_EQ(exact.energy, walker.energy);
+}
+
+}  // namespace
+}  // namespace taut::fem

@@ -1,0 +1,65 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "support/cli.hpp"
+
+namespace taut::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("taut-inflate-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+TEST(InflateCli, TrefoilWritesTheRunDirectory) {
+  const fs::path dir = fresh("trefoil");
+  const CliResult r = run_cli("inflate trefoil --elements 80 --max-outer 4 -o '" + dir.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"final.vect", "final.json", "log.csv", "f.csv", "summary.json"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  const auto s = nlohmann::json::parse(slurp(dir / "summary.json"));
+  for (const char* key : {"ropelength_initial", "ropelength_final", "rho_g_min", "rho_g_spread", "outer_iterations",
+                          "inner_iterations", "wall_seconds", "termination"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  EXPECT_LT(s["ropelength_final"].get<double>(), s["ropelength_initial"].get<double>());
+  EXPECT_EQ(s["outer_iterations"], 4);
+  const std::string log = slurp(dir / "log.csv");
+  EXPECT_EQ(log.rfind("outer_iteration,inner_iterations,ropelength,rho_g_min,rho_g_spread,gamma\n", 0), 0u);
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 6);  // header, iteration 0, four outer iterations
+  const std::string f = slurp(dir / "f.csv");
+  EXPECT_EQ(std::count(f.begin(), f.end(), '\n'), 161);  // header and 160 nodes
+  fs::remove_all(dir);
+}
+
+TEST(InflateCli, ThenTightenHandsTheCurveToTheTightener) {
+  const fs::path dir = fresh("tighten");
+  const CliResult r = run_cli("inflate trefoil --elements 60 --max-outer 2 --then-tighten --tighten-vertices 60 -o '" +
+                              dir.string() + "'", "", 120);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "inflated.vect"));
+  EXPECT_TRUE(fs::exists(dir / "tighten" / "final.vect"));
+  const auto s = nlohmann::json::parse(slurp(dir / "summary.json"));
+  ASSERT_TRUE(s.contains("ropelength_tightened"));
+  // A 60-gon trefoil tightens to about 33 (the smooth ideal is 32.74).
+  EXPECT_LT(s["ropelength_tightened"].get<double>(), 33.6);
+  EXPECT_GT(s["ropelength_tightened"].get<double>(), 32.7);
+  fs::remove_all(dir);
+}
+
+TEST(InflateCli, BadInputIsExitTwo) {
+  const fs::path dir = fresh("bad");
+  for (const std::string& args : {std::string("builtin:no-such-knot"), std::string("trefoil --eta nan"),
+                                  std::string("trefoil --elements 2"), std::string("trefoil --tolerance 1")}) {
+    const CliResult r = run_cli("inflate " + args + " -o '" + dir.string() + "'");
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_FALSE(r.err.empty()) << args;
+    EXPECT_FALSE(fs::exists(dir)) << args;
+  }
+}
+
+}  // namespace
+}  // namespace taut::test
