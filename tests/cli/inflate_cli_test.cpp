@@ -32,6 +32,16 @@ TEST(InflateCli, TrefoilWritesTheRunDirectory) {
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 6);  // header, iteration 0, four outer iterations
   const std::string f = slurp(dir / "f.csv");
   EXPECT_EQ(std::count(f.begin(), f.end(), '\n'), 161);  // header and 160 nodes
+  // The run's plots: convergence from log.csv, rho_G and f along the curve from f.csv.
+  for (const char* kind : {"convergence", "rho", "f"}) {
+    const fs::path svg = dir / (std::string(kind) + ".svg");
+    const CliResult p = run_cli(std::string("plot ") + kind + " '" + dir.string() + "' -o '" + svg.string() + "'");
+    EXPECT_EQ(p.code, 0) << kind << ": " << p.err;
+    EXPECT_NE(slurp(svg).find("<path class=\"curve\""), std::string::npos) << kind;
+  }
+  const CliResult missing = run_cli("plot convergence '" + (dir / "nowhere").string() + "' -o '" + (dir / "x.svg").string() + "'");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_FALSE(fs::exists(dir / "x.svg"));
   fs::remove_all(dir);
 }
 
