@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   // on a 200-vertex Hopf link: page faults were a third of it).
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
-  CLI::App app{"taut: shapes of thick, self-avoiding curves (ropelength, thickness, tight knots)"};
+  CLI::App app{"taut: shapes of thick, self-avoiding curves (ropelength, thickness, tight knots, elastic curves on surfaces)"};
   app.set_version_flag("--version", "taut 0.1.0");
   app.require_subcommand(1);
   const auto run_measure = taut::cli::add_measure_command(app);
