@@ -327,6 +327,10 @@ nlohmann::json stage_record(const StagePlan& stage, const tighten::TightenSummar
 }
 
 int run(const TightenArgs& a) {
+  // From the start: a signal during the set-up (reading, the invariant check) stops the run at
+  // its first step, with the results written, instead of killing it.
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   auto loaded = load_curve_or_report(a.input, a.format);
   if (!loaded) return kExitBadInput;
   if (!options_valid_or_report("tighten", a.options)) return kExitBadInput;
@@ -390,8 +394,6 @@ int run(const TightenArgs& a) {
       write_checkpoint(a.rundir, p, log, stages);
     return !g_stop.load();
   };
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
   tighten::TightenSummary s;
   const int first = stages.current;
   for (; stages.current < static_cast<int>(plan.size()); ++stages.current) {
