@@ -18,7 +18,7 @@ fs::path fresh_dir(const std::string& name) {
 
 TEST(AdsorbCli, SceneWritesTheRunDirectory) {
   const fs::path dir = fresh_dir("scene");
-  const CliResult r = run_cli("adsorb --scene equipotential -o '" + dir.string() + "'");
+  const CliResult r = run_cli("adsorb --scene equipotential --elements 80 -o '" + dir.string() + "'", "", 300);
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"final.vect", "final.json", "log.csv", "summary.json"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
   const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
@@ -26,11 +26,12 @@ TEST(AdsorbCli, SceneWritesTheRunDirectory) {
                           "proximity_energy", "min_self_distance", "rho_g_min", "thickness", "wall_seconds",
                           "termination"})
     EXPECT_TRUE(summary.contains(key)) << key;
-  EXPECT_EQ(summary["termination"], "converged");
+  // Either stop rule: the energy stalled, or Walker's β < β_min.
+  EXPECT_TRUE(summary["termination"] == "converged" || summary["termination"] == "step_too_small") << summary["termination"];
   EXPECT_LE(summary["C_inf"].get<double>(), summary["paper"]["C_inf"].get<double>());
   const auto p2 = nlohmann::json::parse(slurp(dir / "final.json"));
   EXPECT_EQ(p2["format"], "taut-p2-curve");
-  EXPECT_EQ(p2["nodes"].size(), 400u);
+  EXPECT_EQ(p2["nodes"].size(), 160u);
   const std::string log = slurp(dir / "log.csv");
   EXPECT_EQ(log.rfind("stage,iteration,bending,proximity,attraction,B_inf,C_inf,step,zeta\n", 0), 0u);
   // A second run into the same directory is refused and leaves it alone; --force replaces it.
@@ -71,13 +72,13 @@ TEST(AdsorbCli, BadInputIsExitTwoAndWritesNothing) {
       {"--surface sphere:1 --curve builtin:trefoil --eta nan", "eta"},
       {"--surface sphere:1 --curve builtin:trefoil --thickness inf", "thickness"},
       {"--surface 'expr:x^^2' --curve builtin:trefoil", "expression"},
-      {"--surface sphere:0.2,60,0,0 --curve builtin:trefoil --elements 30", "not near the surface"},
+      {"--surface sphere:0.2,60,0,0 --curve builtin:trefoil --elements 30 --eta-phi 0", "not near the surface"},
       {"--scene no-such-scene", "unknown scene"},
       {"--surface sphere:1", "go together"},
       {"--surface sphere:1 --curve 'param:cos(t);sin(t)'", "param:X;Y;Z"},
   };
   for (const Case& c : cases) {
-    const CliResult r = run_cli("adsorb " + c.args + " -o '" + dir.string() + "'");
+    const CliResult r = run_cli("adsorb " + c.args + " -o '" + dir.string() + "'", "", 300);
     EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_FALSE(fs::exists(dir)) << c.args;

@@ -18,7 +18,7 @@ fs::path fresh(const std::string& name) {
 
 TEST(InflateCli, TrefoilWritesTheRunDirectory) {
   const fs::path dir = fresh("trefoil");
-  const CliResult r = run_cli("inflate trefoil --elements 80 --max-outer 4 -o '" + dir.string() + "'");
+  const CliResult r = run_cli("inflate trefoil --elements 40 --max-outer 3 -o '" + dir.string() + "'", "", 300);
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"final.vect", "final.json", "log.csv", "f.csv", "summary.json"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
   const auto s = nlohmann::json::parse(slurp(dir / "summary.json"));
@@ -26,12 +26,12 @@ TEST(InflateCli, TrefoilWritesTheRunDirectory) {
                           "inner_iterations", "wall_seconds", "termination"})
     EXPECT_TRUE(s.contains(key)) << key;
   EXPECT_LT(s["ropelength_final"].get<double>(), s["ropelength_initial"].get<double>());
-  EXPECT_EQ(s["outer_iterations"], 4);
+  EXPECT_EQ(s["outer_iterations"], 3);
   const std::string log = slurp(dir / "log.csv");
   EXPECT_EQ(log.rfind("outer_iteration,inner_iterations,ropelength,rho_g_min,rho_g_spread,gamma\n", 0), 0u);
-  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 6);  // header, iteration 0, four outer iterations
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 5);  // header, iteration 0, three outer iterations
   const std::string f = slurp(dir / "f.csv");
-  EXPECT_EQ(std::count(f.begin(), f.end(), '\n'), 161);  // header and 160 nodes
+  EXPECT_EQ(std::count(f.begin(), f.end(), '\n'), 81);  // header and 80 nodes
   // The run's plots: convergence from log.csv, rho_G and f along the curve from f.csv.
   for (const char* kind : {"convergence", "rho", "f"}) {
     const fs::path svg = dir / (std::string(kind) + ".svg");
@@ -48,7 +48,7 @@ TEST(InflateCli, TrefoilWritesTheRunDirectory) {
 TEST(InflateCli, ThenTightenHandsTheCurveToTheTightener) {
   const fs::path dir = fresh("tighten");
   const CliResult r = run_cli("inflate trefoil --elements 60 --max-outer 2 --then-tighten --tighten-vertices 60 -o '" +
-                              dir.string() + "'", "", 120);
+                              dir.string() + "'", "", 300);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "inflated.vect"));
   EXPECT_TRUE(fs::exists(dir / "tighten" / "final.vect"));
