@@ -17,8 +17,8 @@
 
 #include "commands.hpp"
 #include "curve_input.hpp"
+#include "run_dir.hpp"
 #include "taut/fem/global_curvature.hpp"
-#include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/sqp/adsorb.hpp"
 #include "taut/sqp/scenes.hpp"
@@ -42,20 +42,7 @@ struct AdsorbArgs {
   std::optional<int> max_iterations;
 };
 
-const char* const kOutputs[] = {"final.vect", "final.json", "log.csv", "summary.json"};
-
-std::string check_rundir(const AdsorbArgs& a) {
-  std::error_code ec;
-  if (!fs::exists(a.rundir, ec)) return "";
-  if (!fs::is_directory(a.rundir, ec)) return a.rundir + ": exists and is not a directory";
-  for (const auto& entry : fs::directory_iterator(a.rundir, ec)) {
-    const std::string name = entry.path().filename().string();
-    const bool ours = std::find(std::begin(kOutputs), std::end(kOutputs), name) != std::end(kOutputs);
-    if (!a.force) return a.rundir + ": not empty (use --force to replace a run's results)";
-    if (!ours) return a.rundir + ": holds " + name + ", which taut did not write; refusing to use it";
-  }
-  return "";
-}
+const std::vector<std::string> kOutputs = {"final.vect", "final.json", "log.csv", "summary.json"};
 
 // "param:X;Y;Z": a curve given by three expressions in t ∈ [0, 1] (muparser syntax); closed when
 // its ends meet.
@@ -117,15 +104,7 @@ fem::P2Curve load_p2_curve(const AdsorbArgs& a) {
   const geom::Link link = load_curve(a.curve, a.format);
   if (link.component_count() != 1)
     throw std::invalid_argument(fmt::format("expected one component, found {}", link.component_count()));
-  const geom::Component& c = link.components[0];
-  const int nodes = c.closed ? 2 * elements : 2 * elements + 1;
-  // Equal arc-length points of a spline through the vertices become the end and midpoint nodes.
-  const geom::Component sampled = geom::resample(c, nodes);
-  fem::P2Curve p;
-  p.closed = c.closed;
-  p.x.resize(3 * nodes);
-  for (int i = 0; i < nodes; ++i) p.x.segment<3>(3 * i) = sampled.vertex(i);
-  return p;
+  return fem::from_spline(link.components[0], elements);
 }
 
 void apply_overrides(const AdsorbArgs& a, sqp::AdsorbOptions& o) {
@@ -140,17 +119,6 @@ void apply_overrides(const AdsorbArgs& a, sqp::AdsorbOptions& o) {
   if (a.max_overlap) o.max_overlap = *a.max_overlap;
   if (a.max_iterations) o.max_iterations = *a.max_iterations;
   if (a.walker_constraints) o.newton_constraints = false;
-}
-
-nlohmann::json p2_json(const fem::P2Curve& c, const std::string& surface, double thickness) {
-  nlohmann::json nodes = nlohmann::json::array();
-  for (int i = 0; i < c.node_count(); ++i) {
-    const fem::Vec3 p = c.node(i);
-    nodes.push_back({p.x(), p.y(), p.z()});
-  }
-  return {{"format", "taut-p2-curve"}, {"closed", c.closed}, {"elements", c.element_count()},
-          {"surface", surface}, {"thickness", thickness}, {"nodes", nodes},
-          {"note", "P2 finite-element curve: element e has nodes 2e (start), 2e+1 (midpoint), 2e+2 (end; 0 for the last element of a closed curve)"}};
 }
 
 int run_adsorb(AdsorbArgs& a) {
@@ -199,7 +167,9 @@ int run_adsorb(AdsorbArgs& a) {
   const surface::Surface& surface = scene ? *scene->surface : *own_surface;
   apply_overrides(a, options);
   if (!options_valid_or_report("adsorb", options)) return kExitBadInput;
-  if (const std::string problem = check_rundir(a); !problem.empty()) {
+  if (const std::string problem =
+          check_run_directory(a.rundir, kOutputs, a.force, "use --force to replace a run's results");
+      !problem.empty()) {
     std::cerr << problem << "\n";
     return kExitBadInput;
   }
@@ -272,7 +242,8 @@ int run_adsorb(AdsorbArgs& a) {
   fs::create_directories(a.rundir);
   const fs::path dir(a.rundir);
   io::write_curve_file((dir / "final.vect").string(), out, io::CurveFormat::vect, true);
-  io::write_file_atomically((dir / "final.json").string(), p2_json(curve, surface_name, options.thickness).dump(1) + "\n", true);
+  io::write_file_atomically((dir / "final.json").string(), p2_curve_json(curve, {{"surface", surface_name}, {"thickness", options.thickness},
+                                                   {"note", "P2 finite-element curve: element e has nodes 2e (start), 2e+1 (midpoint), 2e+2 (end; 0 for the last element of a closed curve)"}}).dump(1) + "\n", true);
   io::write_file_atomically((dir / "log.csv").string(), log, true);
   io::write_file_atomically((dir / "summary.json").string(), summary.dump(2) + "\n", true);
   std::cout << fmt::format("{} on {}: {} + {} iterations ({}), |B| {:.2e}, |C| {:.2e}, bending {:.6f}, "

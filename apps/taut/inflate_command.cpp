@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "curve_input.hpp"
+#include "run_dir.hpp"
 #include "taut/fem/global_curvature.hpp"
 #include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
@@ -36,20 +37,8 @@ struct InflateArgs {
   sqp::InflateOptions options;
 };
 
-const char* const kOutputs[] = {"final.vect", "final.json", "log.csv", "f.csv", "summary.json", "inflated.vect", "tighten"};
-
-std::string check_rundir(const InflateArgs& a) {
-  std::error_code ec;
-  if (!fs::exists(a.rundir, ec)) return "";
-  if (!fs::is_directory(a.rundir, ec)) return a.rundir + ": exists and is not a directory";
-  for (const auto& entry : fs::directory_iterator(a.rundir, ec)) {
-    const std::string name = entry.path().filename().string();
-    const bool ours = std::find(std::begin(kOutputs), std::end(kOutputs), name) != std::end(kOutputs);
-    if (!a.force) return a.rundir + ": not empty (use --force to replace a run's results)";
-    if (!ours) return a.rundir + ": holds " + name + ", which taut did not write; refusing to use it";
-  }
-  return "";
-}
+const std::vector<std::string> kOutputs = {"final.vect", "final.json", "log.csv", "f.csv",
+                                           "summary.json", "inflated.vect", "tighten"};
 
 // The scene `trefoil` (Walker (82)) or a closed curve file resampled to P2 elements.
 fem::P2Curve load_knot(const InflateArgs& a) {
@@ -57,23 +46,9 @@ fem::P2Curve load_knot(const InflateArgs& a) {
   const geom::Link link = load_curve(a.input, a.format);
   if (link.component_count() != 1 || !link.components[0].closed)
     throw std::invalid_argument("expected one closed component (a knot)");
-  const int nodes = 2 * a.elements;
-  const geom::Component sampled = geom::resample(link.components[0], nodes);
-  fem::P2Curve c;
-  c.closed = true;
-  c.x.resize(3 * nodes);
-  for (int i = 0; i < nodes; ++i) c.x.segment<3>(3 * i) = sampled.vertex(i);
-  return c;
+  return fem::from_spline(link.components[0], a.elements);
 }
 
-nlohmann::json p2_json(const fem::P2Curve& c, double thickness) {
-  nlohmann::json nodes = nlohmann::json::array();
-  for (int i = 0; i < c.node_count(); ++i) nodes.push_back({c.node(i).x(), c.node(i).y(), c.node(i).z()});
-  return {{"format", "taut-p2-curve"}, {"closed", c.closed}, {"elements", c.element_count()},
-          {"thickness", thickness}, {"nodes", nodes}};
-}
-
-// Runs `taut tighten` (this executable) on the inflated polygon; its summary, or null.
 // The coarse start of `tighten --coarsen K` keeps about 30 vertices (5 for the 150-gon).
 nlohmann::json run_tighten(const fs::path& dir, int vertices) {
   const std::string self = fs::read_symlink("/proc/self/exe").string();
@@ -105,7 +80,9 @@ int run_inflate(InflateArgs& a) {
     std::cerr << a.input << ": " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (const std::string problem = check_rundir(a); !problem.empty()) {
+  if (const std::string problem =
+          check_run_directory(a.rundir, kOutputs, a.force, "use --force to replace a run's results");
+      !problem.empty()) {
     std::cerr << problem << "\n";
     return kExitBadInput;
   }
@@ -131,7 +108,7 @@ int run_inflate(InflateArgs& a) {
   geom::Link out;
   out.components.push_back(fem::sample(curve, 8));
   io::write_curve_file((dir / "final.vect").string(), out, io::CurveFormat::vect, true);
-  io::write_file_atomically((dir / "final.json").string(), p2_json(curve, a.options.thickness).dump(1) + "\n", true);
+  io::write_file_atomically((dir / "final.json").string(), p2_curve_json(curve, {{"thickness", a.options.thickness}}).dump(1) + "\n", true);
   io::write_file_atomically((dir / "log.csv").string(), log, true);
   std::string fcsv = "node,arclength,f,rho_g\n";
   {

@@ -18,6 +18,7 @@
 
 #include "commands.hpp"
 #include "curve_input.hpp"
+#include "run_dir.hpp"
 #include "eta.hpp"
 #include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
@@ -76,28 +77,11 @@ const char* stage_kind_name(StagePlan::Kind k) {
   return "plain";
 }
 
-const char* const kOutputs[] = {"final.vect",   "final.struts",    "log.csv",
+const std::vector<std::string> kOutputs = {"final.vect",   "final.struts",    "log.csv",
                                 "summary.json", "checkpoint.vect", "checkpoint.json"};
 const char* const kLogHeader =
     "step,wall_s,cpu_s,length,thickness,ropelength,residual,struts,kinks,step_size,corrections,"
     "failed_solves,stage\n";
-
-// A run directory must be new or empty, or every file in it one of ours (with --force).
-std::string check_rundir(const TightenArgs& a) {
-  std::error_code ec;
-  if (!fs::exists(a.rundir, ec)) return "";
-  if (!fs::is_directory(a.rundir, ec)) return a.rundir + ": exists and is not a directory";
-  for (const auto& entry : fs::directory_iterator(a.rundir, ec)) {
-    const std::string name = entry.path().filename().string();
-    const bool ours =
-        std::find(std::begin(kOutputs), std::end(kOutputs), name) != std::end(kOutputs);
-    if (!a.force && !a.resume)
-      return a.rundir + ": not empty (use --resume to continue the run, --force to replace it)";
-    if (!ours)
-      return a.rundir + ": holds " + name + ", which taut did not write; refusing to use it";
-  }
-  return "";
-}
 
 void write_text(const fs::path& path, const std::string& text) {
   io::write_file_atomically(path.string(), text, true);
@@ -348,7 +332,10 @@ int run(const TightenArgs& a) {
     return kExitBadInput;
   }
   const auto type_initial = identify_quietly(link);
-  if (const std::string problem = check_rundir(a); !problem.empty()) {
+  if (const std::string problem =
+          check_run_directory(a.rundir, kOutputs, a.force || a.resume,
+                              "use --resume to continue the run, --force to replace it");
+      !problem.empty()) {
     std::cerr << problem << "\n";
     return kExitBadInput;
   }

@@ -1,5 +1,7 @@
 #include "taut/fem/p2_curve.hpp"
 
+#include "taut/geom/resample.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -28,6 +30,16 @@ P2Curve from_polygon(const geom::Component& polygon) {
     c.x.segment<3>(6 * e + 3) = 0.5 * (a + b);
   }
   if (!c.closed) c.x.segment<3>(3 * (nodes - 1)) = polygon.vertex(nv - 1);
+  return c;
+}
+
+P2Curve from_spline(const geom::Component& polygon, int elements) {
+  const int nodes = polygon.closed ? 2 * elements : 2 * elements + 1;
+  const geom::Component sampled = geom::resample(polygon, nodes);
+  P2Curve c;
+  c.closed = polygon.closed;
+  c.x.resize(3 * nodes);
+  for (int i = 0; i < nodes; ++i) c.x.segment<3>(3 * i) = sampled.vertex(i);
   return c;
 }
 

@@ -62,3 +62,24 @@ TEST(P2Curve, FromPolygonAndSample) {
 
 }  // namespace
 }  // namespace taut::fem
+
+namespace taut::fem {
+namespace {
+
+TEST(P2Curve, FromSplineSamplesTheCurveAtEqualArcLength) {
+  const geom::Component polygon = geom::regular_polygon(64, 1.5);
+  const P2Curve c = from_spline(polygon, 20);
+  EXPECT_TRUE(c.closed);
+  EXPECT_EQ(c.element_count(), 20);
+  for (int i = 0; i < c.node_count(); ++i) EXPECT_NEAR(c.node(i).norm(), 1.5, 1e-3);
+  const Eigen::VectorXd len = element_lengths(c);
+  EXPECT_LT(len.maxCoeff() - len.minCoeff(), 1e-3);
+  geom::Component open = polygon;
+  open.closed = false;
+  const P2Curve o = from_spline(open, 10);
+  EXPECT_EQ(o.node_count(), 21);
+  EXPECT_NEAR((o.node(0) - polygon.vertex(0)).norm(), 0, 1e-12);
+}
+
+}  // namespace
+}  // namespace taut::fem

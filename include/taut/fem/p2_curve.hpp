@@ -39,6 +39,10 @@ P2Curve interpolate(const std::function<Vec3(double)>& alpha, int elements, bool
 /// midpoint node is the edge midpoint (a straight element). Used to start from a curve file.
 P2Curve from_polygon(const geom::Component& polygon);
 
+/// The P2 curve through equal arc-length points of a spline through the polygon's vertices
+/// (geom::resample): they become the end and midpoint nodes of `elements` elements.
+P2Curve from_spline(const geom::Component& polygon, int elements);
+
 /// The P2 curve with every element split in two at its parameter midpoint (exact: the new
 /// nodes lie on the old quadratic pieces).
 P2Curve refine(const P2Curve& curve);
