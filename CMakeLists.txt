@@ -12,6 +12,7 @@ endif()
 
 option(TAUT_BUILD_TESTS "Build the tests" ON)
 option(TAUT_BUILD_BENCH "Build the benchmarks" ON)
+option(TAUT_VIEWER "Bundle the 3D viewer of HTML reports (three.js; needs Node.js and npm at build time)" ON)
 option(TAUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

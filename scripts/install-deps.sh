@@ -15,7 +15,13 @@ packages=(
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev     # bench/
   libmuparser-dev      # surfaces given as expressions (taut adsorb --surface expr:...)
+  chromium             # the browser test of the HTML reports (headless)
 )
+# Node.js and npm bundle three.js into the report viewer at build time. A machine may already
+# have them from elsewhere (NodeSource's nodejs includes npm and conflicts with Debian's npm).
+if ! command -v npm > /dev/null 2>&1 || ! command -v node > /dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

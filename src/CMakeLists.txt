@@ -1,3 +1,5 @@
+# The report viewer's bundle (viewer/), compiled in as taut::report::kViewerScript.
+include(${PROJECT_SOURCE_DIR}/viewer/viewer.cmake)
 add_library(taut
   geom/link.cpp
   geom/segment_distance.cpp
@@ -37,6 +39,7 @@ add_library(taut
   ${CMAKE_CURRENT_BINARY_DIR}/invariant_table_data.cpp
   tighten/tighten.cpp
   surface/surface.cpp
+  surface/triangulate.cpp
   fem/p2_curve.cpp
   fem/assembly.cpp
   fem/bending.cpp
@@ -47,6 +50,10 @@ add_library(taut
   sqp/adsorb.cpp
   sqp/scenes.cpp
   sqp/inflate.cpp
+  report/plots.cpp
+  report/frames.cpp
+  report/report.cpp
+  ${VIEWER_CPP}
 )
 add_library(taut::taut ALIAS taut)
 
@@ -72,3 +79,5 @@ target_link_libraries(taut PUBLIC Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD Sui
                       ${HOMFLY_LIBRARY} ${GC_LIBRARY})
 target_compile_options(taut PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(taut PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The viewer is one long string literal.
+set_source_files_properties(${VIEWER_CPP} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)

@@ -42,6 +42,7 @@ add_executable(taut_tests
   tighten/tighten_test.cpp
   cli/tighten_cli_test.cpp
   surface/surface_test.cpp
+  surface/triangulate_test.cpp
   fem/p2_curve_test.cpp
   fem/assembly_test.cpp
   fem/bending_test.cpp
@@ -53,6 +54,10 @@ add_executable(taut_tests
   sqp/inflate_test.cpp
   cli/adsorb_cli_test.cpp
   cli/inflate_cli_test.cpp
+  report/plots_test.cpp
+  report/frames_test.cpp
+  report/report_test.cpp
+  cli/report_cli_test.cpp
 )
 target_include_directories(taut_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/apps/taut)
 target_link_libraries(taut_tests PRIVATE taut GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
@@ -68,3 +73,23 @@ add_test(NAME install.find_package_consumer
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
 set_tests_properties(install.find_package_consumer PROPERTIES LABELS slow)
+
+# The HTML report in a real browser (issue 7): Debian's chromium, headless, through playwright-core
+# (viewer/package.json). Two runs write their reports, then the page test opens both from disk.
+if(TAUT_VIEWER)
+  set(TAUT_REPORTS ${CMAKE_CURRENT_BINARY_DIR}/browser-reports)
+  add_test(NAME report.write_trefoil
+    COMMAND taut_cli tighten builtin:trefoil:150 --coarsen 5 --time-limit 10 --report --force -o ${TAUT_REPORTS}/trefoil)
+  add_test(NAME report.write_tennis_ball
+    COMMAND taut_cli adsorb --scene tennis-ball --report --force -o ${TAUT_REPORTS}/tennis-ball)
+  set_tests_properties(report.write_trefoil report.write_tennis_ball PROPERTIES
+    FIXTURES_SETUP browser_reports TIMEOUT 600)
+  configure_file(${PROJECT_SOURCE_DIR}/viewer/test/report_browser_test.mjs
+                 ${PROJECT_BINARY_DIR}/viewer/test/report_browser_test.mjs COPYONLY)
+  add_test(NAME report.headless_chromium
+    COMMAND ${TAUT_NODE_EXECUTABLE} ${PROJECT_BINARY_DIR}/viewer/test/report_browser_test.mjs
+            ${TAUT_REPORTS}/trefoil/report.html ${TAUT_REPORTS}/tennis-ball/report.html
+            --screenshots ${TAUT_REPORTS}/screenshots)
+  set_tests_properties(report.headless_chromium PROPERTIES
+    FIXTURES_REQUIRED browser_reports SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

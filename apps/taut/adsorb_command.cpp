@@ -18,6 +18,7 @@
 #include "commands.hpp"
 #include "curve_input.hpp"
 #include "run_dir.hpp"
+#include "taut/report/frames.hpp"
 #include "taut/fem/global_curvature.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/sqp/adsorb.hpp"
@@ -34,7 +35,7 @@ void request_stop(int) { g_stop.store(true); }
 struct AdsorbArgs {
   std::string scene, surface, curve, format, rundir;
   int elements = 0;
-  bool force = false;
+  bool force = false, report = false;
   bool walker_constraints = false;
   sqp::AdsorbOptions options;
   // Overrides, applied over the scene's Table 1 parameters when given.
@@ -42,7 +43,7 @@ struct AdsorbArgs {
   std::optional<int> max_iterations;
 };
 
-const std::vector<std::string> kOutputs = {"final.vect", "final.json", "log.csv", "summary.json"};
+const std::vector<std::string> kOutputs = {"final.vect", "final.json", "log.csv", "summary.json", "frames.json", "report.html"};
 
 // "param:X;Y;Z": a curve given by three expressions in t ∈ [0, 1] (muparser syntax); closed when
 // its ends meet.
@@ -177,7 +178,16 @@ int run_adsorb(AdsorbArgs& a) {
   const bool terminal = isatty(STDERR_FILENO);
   std::string log = "stage,iteration,bending,proximity,attraction,B_inf,C_inf,step,zeta\n";
   const auto t0 = std::chrono::steady_clock::now();
+  report::FrameRecorder frames(80);  // for the report's player, numbered by iterations of both steps
+  long iterations = 0;
+  auto frame = [&](long at, const fem::P2Curve& c) {
+    geom::Link l;
+    l.components.push_back(fem::sample(c, 1));
+    frames.record(at, l);
+  };
+  frame(0, curve);
   auto progress = [&](const sqp::AdsorbIteration& r) {
+    if (frames.wants(++iterations) && r.curve) frame(iterations, *r.curve);
     log += fmt::format("{},{},{:.12g},{:.12g},{:.12g},{:.6e},{:.6e},{:.6e},{:.6e}\n", r.stage, r.iteration,
                        r.bending, r.proximity, r.attraction, r.b_inf, r.c_inf, r.step, r.zeta);
     if (terminal && r.iteration % 10 == 0)
@@ -246,12 +256,15 @@ int run_adsorb(AdsorbArgs& a) {
                                                    {"note", "P2 finite-element curve: element e has nodes 2e (start), 2e+1 (midpoint), 2e+2 (end; 0 for the last element of a closed curve)"}}).dump(1) + "\n", true);
   io::write_file_atomically((dir / "log.csv").string(), log, true);
   io::write_file_atomically((dir / "summary.json").string(), summary.dump(2) + "\n", true);
+  frame(iterations, curve);
+  io::write_file_atomically((dir / "frames.json").string(), frames.to_json("iteration"), true);
   std::cout << fmt::format("{} on {}: {} + {} iterations ({}), |B| {:.2e}, |C| {:.2e}, bending {:.6f}, "
                            "closest approach {:.4f} (2d = {}), {:.2f} s\n",
                            input, surface_name, s.iterations_step1, s.iterations_step2,
                            sqp::termination_name(s.termination), s.b_inf, s.c_inf, s.bending_energy,
                            s.min_self_distance, 2 * options.thickness, wall);
-  std::cout << "results in " << a.rundir << "/ (final.vect, final.json, log.csv, summary.json)\n";
+  std::cout << "results in " << a.rundir << "/ (final.vect, final.json, log.csv, summary.json, frames.json)\n";
+  const int report_code = a.report ? write_report_file(a.rundir, "", true) : kExitOk;
   if (std::max(s.b_inf, s.c_inf) > 1e-6) {
     std::cerr << fmt::format("taut adsorb: the constraints are not met (|B| {:.2e}, |C| {:.2e}){}\n", s.b_inf, s.c_inf,
                              s.iterations_step2 == 0 ? ": step (2) found no acceptable step from where step (1) ended "
@@ -259,7 +272,7 @@ int run_adsorb(AdsorbArgs& a) {
                                                      : "");
     return kExitRunFailed;
   }
-  return kExitOk;
+  return report_code;
 }
 
 }  // namespace
@@ -292,6 +305,7 @@ std::function<int()> add_adsorb_command(CLI::App& app) {
   cmd->add_option("--max-overlap", args->max_overlap,
                   "Overlap control: allowed tube overlap as a fraction of 2d (default 0.03; 0: Walker's plain penalty)");
   cmd->add_option("--max-iterations", args->max_iterations, "Iteration limit of step (2) (default 3000)");
+  cmd->add_flag("--report", args->report, "Also write RUNDIR/report.html (as taut report)");
   cmd->add_flag("--walker-constraints", args->walker_constraints,
                 "Walker's damped constraint rows b(q,V) = -B instead of Newton corrections -B/beta");
   return [args] { return run_adsorb(*args); };

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
 
 namespace taut::cli {
 
@@ -26,6 +27,11 @@ std::function<int()> add_make_command(CLI::App& app);
 std::function<int()> add_inflate_command(CLI::App& app);
 /// Adds `adsorb`.
 std::function<int()> add_adsorb_command(CLI::App& app);
+/// Adds `report`.
+std::function<int()> add_report_command(CLI::App& app);
+/// The HTML report of RUNDIR written to output ("": RUNDIR/report.html); prints its path and size.
+/// Returns an exit code (kExitBadInput when the run directory cannot be read).
+int write_report_file(const std::string& rundir, const std::string& output, bool overwrite);
 /// Adds `tighten`.
 std::function<int()> add_tighten_command(CLI::App& app);
 

@@ -16,6 +16,7 @@
 #include "commands.hpp"
 #include "curve_input.hpp"
 #include "run_dir.hpp"
+#include "taut/report/frames.hpp"
 #include "taut/fem/global_curvature.hpp"
 #include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
@@ -33,12 +34,12 @@ struct InflateArgs {
   std::string input, format, rundir;
   int elements = 200;
   int tighten_vertices = 150;
-  bool then_tighten = false, force = false, walker_sensitivity = true;
+  bool then_tighten = false, force = false, walker_sensitivity = true, report = false;
   sqp::InflateOptions options;
 };
 
 const std::vector<std::string> kOutputs = {"final.vect", "final.json", "log.csv", "f.csv",
-                                           "summary.json", "inflated.vect", "tighten"};
+                                           "summary.json", "inflated.vect", "tighten", "frames.json", "report.html"};
 
 // The scene `trefoil` (Walker (82)) or a closed curve file resampled to P2 elements.
 fem::P2Curve load_knot(const InflateArgs& a) {
@@ -50,11 +51,12 @@ fem::P2Curve load_knot(const InflateArgs& a) {
 }
 
 // The coarse start of `tighten --coarsen K` keeps about 30 vertices (5 for the 150-gon).
-nlohmann::json run_tighten(const fs::path& dir, int vertices) {
+nlohmann::json run_tighten(const fs::path& dir, int vertices, bool report) {
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   const int coarsen = std::max(1, vertices / 30);
-  const std::string cmd = fmt::format("'{}' tighten '{}' --coarsen {} -o '{}' > '{}' 2>&1", self,
+  const std::string cmd = fmt::format("'{}' tighten '{}' --coarsen {} -o '{}'{} > '{}' 2>&1", self,
                                       (dir / "inflated.vect").string(), coarsen, (dir / "tighten").string(),
+                                      report ? " --report" : "",
                                       (dir / "tighten.log").string());
   const int status = std::system(cmd.c_str());
   std::ifstream in(dir / "tighten" / "summary.json");
@@ -88,7 +90,17 @@ int run_inflate(InflateArgs& a) {
   }
   const bool terminal = isatty(STDERR_FILENO);
   std::string log = "outer_iteration,inner_iterations,ropelength,rho_g_min,rho_g_spread,gamma\n";
+  report::FrameRecorder frames(100);  // for the report's player, one per accepted outer iteration
+  auto frame = [&](long at, const fem::P2Curve& c) {
+    geom::Link l;
+    l.components.push_back(fem::sample(c, 1));
+    frames.record(at, l);
+  };
+  frame(-1, curve);  // the start, before the first minimization (outer iteration 0)
+  long last_outer = 0;
   auto progress = [&](const sqp::InflateIteration& it) {
+    last_outer = it.outer;
+    if (frames.wants(it.outer) && it.curve) frame(it.outer, *it.curve);
     log += fmt::format("{},{},{:.12g},{:.12g},{:.6e},{:.6e}\n", it.outer, it.inner_iterations, it.ropelength,
                        it.rho_min, it.rho_spread, it.gamma);
     if (terminal)
@@ -145,7 +157,7 @@ int run_inflate(InflateArgs& a) {
     geom::Link polygon;
     polygon.components.push_back(geom::resample(fem::sample(curve, 8), a.tighten_vertices));
     io::write_curve_file((dir / "inflated.vect").string(), polygon, io::CurveFormat::vect, true);
-    const nlohmann::json t = run_tighten(dir, a.tighten_vertices);
+    const nlohmann::json t = run_tighten(dir, a.tighten_vertices, a.report);
     if (t.is_null() || t.is_discarded()) {
       std::cerr << "taut inflate: the tightening run in " << (dir / "tighten").string() << " failed\n";
       summary["tighten"] = nullptr;
@@ -155,13 +167,18 @@ int run_inflate(InflateArgs& a) {
     }
   }
   io::write_file_atomically((dir / "summary.json").string(), summary.dump(2) + "\n", true);
+  frame(last_outer, curve);
+  io::write_file_atomically((dir / "frames.json").string(), frames.to_json("outer iteration"), true);
   std::cout << fmt::format("{}: rope-length {:.6f} -> {:.6f} (|Σ| / min ρ_G), {} outer / {} inner iterations ({}), {:.1f} s\n",
                            a.input, s.ropelength_initial, s.ropelength_final, s.outer_iterations, s.inner_iterations,
                            sqp::termination_name(s.termination), wall);
   if (summary.contains("ropelength_tightened"))
     std::cout << fmt::format("tightened: Rop_p {:.6f} ({} vertices, {}/tighten/)\n",
                              summary["ropelength_tightened"].get<double>(), a.tighten_vertices, a.rundir);
-  std::cout << "results in " << a.rundir << "/ (final.vect, final.json, log.csv, f.csv, summary.json)\n";
+  std::cout << "results in " << a.rundir << "/ (final.vect, final.json, log.csv, f.csv, summary.json, frames.json)\n";
+  if (a.report) {
+    if (const int code = write_report_file(a.rundir, "", true); code != kExitOk) return code;
+  }
   return summary.contains("tighten") && summary["tighten"].is_null() ? kExitRunFailed : kExitOk;
 }
 
@@ -186,6 +203,8 @@ std::function<int()> add_inflate_command(CLI::App& app) {
                 "(K = vertices / 30)");
   cmd->add_option("--tighten-vertices", a->tighten_vertices, "Vertices of that polygon (default 150)");
   cmd->add_flag("--force", a->force, "Replace the results of an earlier run in RUNDIR");
+  cmd->add_flag("--report", a->report, "Also write RUNDIR/report.html (as taut report; with --then-tighten also "
+                                       "RUNDIR/tighten/report.html)");
   return [a] { return run_inflate(*a); };
 }
 

@@ -23,6 +23,7 @@
 #include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
+#include "taut/report/frames.hpp"
 #include "taut/tighten/tighten.hpp"
 #include "taut/tighten/vertex_constraints.hpp"
 #include "taut/topology/identify.hpp"
@@ -42,7 +43,7 @@ constexpr double kOutputRadius = 0.5;
 
 struct TightenArgs {
   std::string input, format, rundir;
-  bool force = false, resume = false;
+  bool force = false, resume = false, report = false;
   long checkpoint_every = 1000;
   std::vector<double> refine;  ///< vertices per unit ropelength of each stage (empty: one stage)
   int coarsen = 1;             ///< first stage on every K-th vertex of the input
@@ -78,7 +79,8 @@ const char* stage_kind_name(StagePlan::Kind k) {
 }
 
 const std::vector<std::string> kOutputs = {"final.vect",   "final.struts",    "log.csv",
-                                "summary.json", "checkpoint.vect", "checkpoint.json"};
+                                "summary.json", "checkpoint.vect", "checkpoint.json",
+                                "frames.json", "report.html"};
 const char* const kLogHeader =
     "step,wall_s,cpu_s,length,thickness,ropelength,residual,struts,kinks,step_size,corrections,"
     "failed_solves,stage\n";
@@ -365,7 +367,16 @@ int run(const TightenArgs& a) {
   }
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   StopRuleEta eta(a.options.stop_residual, a.options.max_steps, a.options.time_limit);
+  report::FrameRecorder frames;  // for the report's player, at the output radius
+  auto frame = [&](long step, const geom::Link& curve, double thickness) {
+    if (!(thickness > 0)) return;
+    geom::Link scaled = curve;
+    tighten::scale_link(scaled, kOutputRadius / thickness);
+    frames.record(step, scaled);
+  };
+  frame(start.steps, link, thickness::stiff_thickness(measure_plain(link, a.options.tau), a.options.tau));
   auto progress = [&](const tighten::TightenProgress& p) {
+    if (frames.wants(p.step)) frame(p.step, *p.link, p.thickness);
     log += fmt::format("{},{:.6f},{:.6f},{:.12g},{:.12g},{:.12g},{:.6g},{},{},{:.6g},{},{},{}\n",
                        p.step, p.wall_seconds, p.cpu_seconds, p.length, p.thickness, p.ropelength,
                        p.residual, p.struts, p.kinks, p.step_size, p.corrections,
@@ -429,6 +440,8 @@ int run(const TightenArgs& a) {
   write_text(fs::path(a.rundir) / "final.struts", struts_text(s));
   write_text(fs::path(a.rundir) / "log.csv", log);
   write_text(fs::path(a.rundir) / "summary.json", summary.dump(2) + "\n");
+  frames.record(s.steps, link);
+  write_text(fs::path(a.rundir) / "frames.json", frames.to_json("step"));
   std::cout << fmt::format(
       "{}: Rop_p {:.6f} -> {:.6f}, residual {:.2e}, {} steps, {:.1f} CPU s ({})\n", a.input,
       s.ropelength_initial, s.ropelength, s.residual, s.steps, s.cpu_seconds,
@@ -440,8 +453,8 @@ int run(const TightenArgs& a) {
                              : topology::same_type(*type_initial, *type_final)
                                  ? " (invariants preserved)"
                                  : " (INVARIANTS CHANGED)");
-  std::cout << "results in " << a.rundir << "/ (final.vect, final.struts, log.csv, summary.json)\n";
-  return kExitOk;
+  std::cout << "results in " << a.rundir << "/ (final.vect, final.struts, log.csv, summary.json, frames.json)\n";
+  return a.report ? write_report_file(a.rundir, "", true) : kExitOk;
 }
 
 }  // namespace
@@ -503,6 +516,7 @@ std::function<int()> add_tighten_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_flag("--force", args->force, "Replace the files of a previous run in the run directory");
+  cmd->add_flag("--report", args->report, "Also write RUNDIR/report.html (as taut report)");
   cmd->add_flag("--resume", args->resume, "Continue the run in RUNDIR from its last checkpoint");
   cmd->add_option("--checkpoint-every", args->checkpoint_every,
                   "Write checkpoint.vect/.json and log.csv every this many steps (0: never)")

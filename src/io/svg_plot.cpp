@@ -9,15 +9,20 @@
 namespace taut::io {
 namespace {
 
-constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c",
+                                    "#9467bd", "#ff7f0e", "#8c564b"};
 
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
   }
   return out;
 }
@@ -36,17 +41,20 @@ std::string contact_map_svg(const ContactMap& m) {
   constexpr double size = 480, margin = 40;
   auto px = [&](double f) { return margin + f * size; };
   auto py = [&](double f) { return margin + (1 - f) * size; };
-  std::string out = header(static_cast<int>(size + 2 * margin), static_cast<int>(size + 2 * margin + 20));
-  out += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\">{}</text>\n", margin + size / 2,
-                     escape(m.title));
-  out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n",
-                     margin, margin, size, size);
+  std::string out =
+      header(static_cast<int>(size + 2 * margin), static_cast<int>(size + 2 * margin + 20));
+  out += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\">{}</text>\n",
+                     margin + size / 2, escape(m.title));
+  out += fmt::format(
+      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n",
+      margin, margin, size, size);
   // Components as coloured bands along the diagonal.
   out += "<g class=\"components\" fill-opacity=\"0.25\">\n";
   for (std::size_t k = 0; k < m.components.size(); ++k) {
     const auto [a, b] = m.components[k];
-    out += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\"/>\n", px(a),
-                       py(b), (b - a) * size, (b - a) * size, kColours[k % 6]);
+    out += fmt::format(
+        "<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\"/>\n", px(a),
+        py(b), (b - a) * size, (b - a) * size, kColours[k % 6]);
   }
   out += "</g>\n<g class=\"struts\" fill=\"black\">\n";
   for (const auto& s : m.struts) {
@@ -55,54 +63,119 @@ std::string contact_map_svg(const ContactMap& m) {
   }
   out += "</g>\n<g class=\"kinks\" fill=\"#d62728\">\n";
   for (double k : m.kinks)
-    out += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"4\" height=\"4\"/>\n", px(k) - 2, py(k) - 2);
+    out += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"4\" height=\"4\"/>\n", px(k) - 2,
+                       py(k) - 2);
   out += "</g>\n";
-  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">arc length s (fraction of the length)</text>\n",
-                     margin + size / 2, size + 2 * margin + 8);
+  out += fmt::format(
+      "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">arc length s (fraction of the "
+      "length)</text>\n",
+      margin + size / 2, size + 2 * margin + 8);
   return out + "</svg>\n";
 }
 
+namespace {
+
+// The y range of all curves of a plot (log10 of it for a log axis).
+std::pair<double, double> y_range(const LinePlot& p) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  auto take = [&](const std::vector<double>& ys) {
+    for (double y : ys) {
+      if (!std::isfinite(y) || (p.log_y && !(y > 0))) continue;
+      const double v = p.log_y ? std::log10(y) : y;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  };
+  take(p.y);
+  for (const Series& s : p.more) take(s.y);
+  if (!std::isfinite(lo)) return {0, 1};
+  if (!p.log_y && p.from_zero) lo = std::min(lo, 0.0);
+  if (p.log_y) return {std::floor(lo), std::max(std::ceil(hi), std::floor(lo) + 1)};
+  if (!(hi > lo)) hi = lo + 1;
+  const double pad = 0.05 * (hi - lo);
+  return {lo == 0 ? 0 : lo - pad, hi + pad};
+}
+
+std::string polyline(const std::vector<double>& x, const std::vector<double>& y, bool log_y,
+                     auto px, auto py) {
+  std::string path;
+  bool pen_down = false;
+  for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
+    if (!std::isfinite(y[i]) || (log_y && !(y[i] > 0))) {
+      pen_down = false;
+      continue;
+    }
+    path += fmt::format("{}{:.2f},{:.2f} ", pen_down ? "L" : "M", px(x[i]),
+                        py(log_y ? std::log10(y[i]) : y[i]));
+    pen_down = true;
+  }
+  return path;
+}
+
+}  // namespace
+
 std::string line_plot_svg(const LinePlot& p) {
   constexpr double w = 640, h = 320, left = 60, right = 20, top = 40, bottom = 50;
-  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymax = 0;
-  for (std::size_t i = 0; i < p.x.size(); ++i) {
-    xmin = std::min(xmin, p.x[i]);
-    xmax = std::max(xmax, p.x[i]);
-    if (std::isfinite(p.y[i])) ymax = std::max(ymax, p.y[i]);
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
+  for (double x : p.x) {
+    xmin = std::min(xmin, x);
+    xmax = std::max(xmax, x);
   }
+  if (!std::isfinite(xmin)) xmin = 0;
   if (!(xmax > xmin)) xmax = xmin + 1;
-  if (!(ymax > 0)) ymax = 1;
-  ymax *= 1.05;
+  const auto [ymin, ymax] = y_range(p);
   auto px = [&](double x) { return left + (x - xmin) / (xmax - xmin) * (w - left - right); };
-  auto py = [&](double y) { return top + (1 - y / ymax) * (h - top - bottom); };
+  auto py = [&](double y) { return top + (1 - (y - ymin) / (ymax - ymin)) * (h - top - bottom); };
   std::string out = header(static_cast<int>(w), static_cast<int>(h));
-  out += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\">{}</text>\n", w / 2, escape(p.title));
+  out += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\">{}</text>\n", w / 2,
+                     escape(p.title));
   out += "<g class=\"highlights\" fill=\"#d62728\" fill-opacity=\"0.2\">\n";
   for (const auto& [a, b] : p.highlights)
     out += fmt::format("<rect x=\"{:.2f}\" y=\"{}\" width=\"{:.2f}\" height=\"{}\"/>\n", px(a), top,
                        std::max(px(b) - px(a), 1.0), h - top - bottom);
   out += "</g>\n";
-  out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n", left, top,
-                     w - left - right, h - top - bottom);
-  // Axis ticks: 0 and the top value on y, the ends on x.
-  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">0</text>\n", left - 6, py(0) + 4);
-  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{:.3g}</text>\n", left - 6, py(ymax) + 4, ymax);
-  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{:.3g}</text>\n", px(xmin), h - bottom + 16, xmin);
-  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{:.3g}</text>\n", px(xmax), h - bottom + 16, xmax);
-  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", w / 2, h - 12, escape(p.x_label));
-  out += fmt::format("<text x=\"16\" y=\"{}\" transform=\"rotate(-90 16 {})\" text-anchor=\"middle\">{}</text>\n",
-                     h / 2, h / 2, escape(p.y_label));
-  std::string path;
-  bool pen_down = false;
-  for (std::size_t i = 0; i < p.x.size(); ++i) {
-    if (!std::isfinite(p.y[i])) {
-      pen_down = false;
-      continue;
-    }
-    path += fmt::format("{}{:.2f},{:.2f} ", pen_down ? "L" : "M", px(p.x[i]), py(p.y[i]));
-    pen_down = true;
+  out += fmt::format(
+      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n", left,
+      top, w - left - right, h - top - bottom);
+  // Axis ticks: the ends of both axes (every decade of a log axis).
+  auto y_tick = [&](double v) {
+    const std::string label =
+        p.log_y ? fmt::format("1e{}", static_cast<int>(v)) : fmt::format("{:.4g}", v);
+    out += fmt::format("<text x=\"{}\" y=\"{:.2f}\" text-anchor=\"end\">{}</text>\n", left - 6,
+                       py(v) + 4, label);
+  };
+  if (p.log_y) {
+    const int step = std::max(1, static_cast<int>((ymax - ymin) / 6));
+    for (double v = ymin; v <= ymax + 1e-9; v += step) y_tick(v);
+  } else {
+    y_tick(ymin);
+    y_tick(ymax);
   }
-  out += fmt::format("<path class=\"curve\" d=\"{}\" fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\"/>\n", path);
+  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{:.3g}</text>\n", px(xmin),
+                     h - bottom + 16, xmin);
+  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{:.3g}</text>\n", px(xmax),
+                     h - bottom + 16, xmax);
+  out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", w / 2, h - 12,
+                     escape(p.x_label));
+  out += fmt::format(
+      "<text x=\"16\" y=\"{}\" transform=\"rotate(-90 16 {})\" text-anchor=\"middle\">{}</text>\n",
+      h / 2, h / 2, escape(p.y_label));
+  out += fmt::format(
+      "<path class=\"curve\" d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"/>\n",
+      polyline(p.x, p.y, p.log_y, px, py), kColours[0]);
+  for (std::size_t k = 0; k < p.more.size(); ++k)
+    out += fmt::format(
+        "<path class=\"curve\" d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"/>\n",
+        polyline(p.x, p.more[k].y, p.log_y, px, py), kColours[(k + 1) % 6]);
+  if (!p.more.empty()) {  // legend, top right inside the frame
+    for (std::size_t k = 0; k <= p.more.size(); ++k) {
+      const double y = top + 16 + 16 * static_cast<double>(k);
+      out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"14\" height=\"3\" fill=\"{}\"/>\n",
+                         w - right - 150, y - 4, kColours[k % 6]);
+      out += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", w - right - 130, y,
+                         escape(k == 0 ? p.y_name : p.more[k - 1].name));
+    }
+  }
   return out + "</svg>\n";
 }
 

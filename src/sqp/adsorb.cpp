@@ -290,8 +290,9 @@ double max_node_distance(const P2Curve& curve, const surface::Surface& surface) 
   return m;
 }
 
-AdsorbIteration report(int stage, int iteration, const State& s, double step, double zeta) {
+AdsorbIteration report(int stage, int iteration, const State& s, double step, double zeta, const P2Curve& curve) {
   AdsorbIteration r;
+  r.curve = &curve;
   r.stage = stage;
   r.iteration = iteration;
   r.bending = s.bending;
@@ -435,7 +436,7 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
     const SearchResult r = search(ls, curve, s, solver, full_gradient, beta, zeta, sum.factorizations);
     if (r != SearchResult::accepted) return termination_of(r);
     sum.iterations_step1 = it + 1;
-    if (progress && !progress(report(1, it + 1, s, beta, zeta))) return AdsorbTermination::interrupted;
+    if (progress && !progress(report(1, it + 1, s, beta, zeta, curve))) return AdsorbTermination::interrupted;
   }
 }
 
@@ -464,7 +465,7 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
     bool converged = r == SearchResult::step_too_small;
     if (!converged) {
       sum.iterations_step2 = it + 1;
-      if (progress && !progress(report(2, it + 1, s, beta, zeta))) return AdsorbTermination::interrupted;
+      if (progress && !progress(report(2, it + 1, s, beta, zeta, curve))) return AdsorbTermination::interrupted;
       // Stalled: the energy no longer moves and the constraints hold.
       converged = stall.stalled(ls.energy(s)) &&
                   std::max(fem::linf_norm(s.b), fem::linf_norm(s.c)) <= o.constraint_tolerance;
@@ -564,7 +565,7 @@ RelaxSummary relax(P2Curve& curve, const VectorXd& reference, const AdsorbOption
       break;
     }
     sum.iterations = it + 1;
-    if (progress && !progress(report(0, it + 1, s, beta, zeta))) {
+    if (progress && !progress(report(0, it + 1, s, beta, zeta, curve))) {
       sum.termination = AdsorbTermination::interrupted;
       break;
     }

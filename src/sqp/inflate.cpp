@@ -88,7 +88,8 @@ InflateSummary inflate(fem::P2Curve& curve, const InflateOptions& options, const
   current.rho = fem::global_radius_of_curvature(current.curve);
   sum.ropelength_initial = length / current.min();
   auto report = [&](int outer, int inner_its, double gamma) {
-    const InflateIteration it{outer, inner_its, length / current.min(), current.min(), current.spread(), gamma};
+    const InflateIteration it{outer,          inner_its, length / current.min(), current.min(), current.spread(),
+                              gamma,          &current.curve};
     return !progress || progress(it);
   };
   bool stop = !report(0, inner_iterations, 0);

@@ -18,9 +18,15 @@ fs::path fresh(const std::string& name) {
 
 TEST(InflateCli, TrefoilWritesTheRunDirectory) {
   const fs::path dir = fresh("trefoil");
-  const CliResult r = run_cli("inflate trefoil --elements 40 --max-outer 3 -o '" + dir.string() + "'", "", 300);
+  const CliResult r = run_cli("inflate trefoil --elements 40 --max-outer 3 --report -o '" + dir.string() + "'", "", 300);
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"final.vect", "final.json", "log.csv", "f.csv", "summary.json"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  for (const char* f : {"final.vect", "final.json", "log.csv", "f.csv", "summary.json", "frames.json", "report.html"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  // The report has the player's frames (the start and outer iterations 0-3) and the rho_G and f plots.
+  const std::string html = slurp(dir / "report.html");
+  EXPECT_NE(html.find("rho_G along the curve"), std::string::npos);
+  EXPECT_NE(html.find("the penalty weight f along the curve"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "frames.json"))["frames"].size(), 5u);
   const auto s = nlohmann::json::parse(slurp(dir / "summary.json"));
   for (const char* key : {"ropelength_initial", "ropelength_final", "rho_g_min", "rho_g_spread", "outer_iterations",
                           "inner_iterations", "wall_seconds", "termination"})

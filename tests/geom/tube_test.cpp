@@ -5,25 +5,13 @@
 #include <cmath>
 #include <map>
 
+#include "../support/mesh_checks.hpp"
 #include "taut/catalog/builtin.hpp"
 
 namespace taut::geom {
 namespace {
 
-// Every undirected edge in exactly two triangles (watertight), every directed edge in exactly
-// one (consistent orientation); returns the number of edges checked.
-int check_closed_manifold(const TriangleMesh& m) {
-  std::map<std::pair<int, int>, int> directed;
-  for (const auto& t : m.triangles)
-    for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
-  int edges = 0;
-  for (const auto& [e, count] : directed) {
-    EXPECT_EQ(count, 1) << "directed edge " << e.first << "-" << e.second;
-    EXPECT_EQ(directed.count({e.second, e.first}), 1u) << "edge " << e.first << "-" << e.second << " is a border";
-    ++edges;
-  }
-  return edges;
-}
+using taut::testing::check_closed_manifold;
 
 double polygon_area_factor(int sides) { return sides / (2 * M_PI) * std::sin(2 * M_PI / sides); }
 

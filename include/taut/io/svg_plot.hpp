@@ -22,11 +22,21 @@ struct ContactMap {
 
 std::string contact_map_svg(const ContactMap& map);
 
+/// A further curve of a LinePlot, over the same x.
+struct Series {
+  std::string name;
+  std::vector<double> y;
+};
+
 struct LinePlot {
   std::string title, x_label, y_label;
   std::vector<double> x, y;  ///< one polyline; NaN or inf values break it
   /// x intervals shaded behind the curve (e.g. kinked regions).
   std::vector<std::pair<double, double>> highlights;
+  std::vector<Series> more;  ///< further curves over x, with a legend
+  std::string y_name;        ///< the first curve's name in the legend (when there are more)
+  bool log_y = false;        ///< logarithmic y axis (values <= 0 are left out)
+  bool from_zero = true;     ///< linear y axis from 0 (else from the smallest value)
 };
 
 std::string line_plot_svg(const LinePlot& plot);

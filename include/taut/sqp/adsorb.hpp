@@ -91,6 +91,7 @@ struct AdsorbIteration {
   double bending = 0, proximity = 0, attraction = 0;
   double b_inf = 0, c_inf = 0;
   double step = 0, zeta = 0;
+  const fem::P2Curve* curve = nullptr;  ///< the curve after this iteration
 };
 
 enum class AdsorbTermination {

@@ -36,6 +36,7 @@ struct InflateIteration {
   double ropelength = 0;     ///< |Σ| / min ρ_G
   double rho_min = 0, rho_spread = 0;  ///< min ρ_G and max − min ρ_G
   double gamma = 0;          ///< the accepted step of f
+  const fem::P2Curve* curve = nullptr;  ///< the accepted curve
 };
 
 enum class InflateTermination { converged, max_iterations, interrupted };

@@ -1,0 +1,319 @@
+#include "taut/report/report.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "taut/io/curve_file.hpp"
+#include "taut/report/frames.hpp"
+#include "taut/surface/triangulate.hpp"
+#include "taut/thickness/minrad.hpp"
+
+namespace taut::report {
+
+extern const char* const kViewerScript;  // viewer/src/viewer.js with three.js (build time)
+
+namespace {
+
+namespace fs = std::filesystem;
+using geom::Vec3;
+using nlohmann::json;
+
+std::string escape_html(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// Text placed inside a <script> element must not close it.
+std::string inside_script(std::string text) {
+  for (size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3)
+    text.replace(at, 2, "<\\/");
+  return text;
+}
+
+double round_to(double x, double quantum) { return std::round(x / quantum) * quantum; }
+
+json summary_of(const fs::path& dir) {
+  const fs::path path = dir / "summary.json";
+  std::ifstream in(path);
+  if (!in)
+    throw std::invalid_argument(path.string() + ": cannot be read (the run wrote no summary)");
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument(fmt::format("{}: expected JSON ({})", path.string(), e.what()));
+  }
+}
+
+std::string scalar_text(const json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number_float()) return fmt::format("{:.10g}", v.get<double>());
+  return v.dump();
+}
+
+// The summary as a table: scalars as rows, objects as dotted rows, arrays of objects as tables.
+std::string summary_table(const json& summary) {
+  std::string rows, tables;
+  std::function<void(const std::string&, const json&)> add = [&](const std::string& key,
+                                                                 const json& v) {
+    if (v.is_object()) {
+      for (const auto& [k, w] : v.items()) add(key + "." + k, w);
+    } else if (v.is_array() && !v.empty() && v.front().is_object()) {
+      std::vector<std::string> columns;
+      for (const auto& [k, w] : v.front().items()) columns.push_back(k);
+      tables += fmt::format("<h3>{}</h3>\n<table class=\"rows\"><tr>", escape_html(key));
+      for (const auto& c : columns) tables += "<th>" + escape_html(c) + "</th>";
+      tables += "</tr>\n";
+      for (const auto& row : v) {
+        tables += "<tr>";
+        for (const auto& c : columns)
+          tables += "<td>" + escape_html(row.contains(c) ? scalar_text(row[c]) : "") + "</td>";
+        tables += "</tr>\n";
+      }
+      tables += "</table>\n";
+    } else {
+      const std::string text = v.is_array() ? v.dump() : scalar_text(v);
+      const bool code = key == "options" || text.size() > 60;
+      rows += fmt::format("<tr><th>{}</th><td>{}{}{}</td></tr>\n", escape_html(key),
+                          code ? "<code>" : "", escape_html(text), code ? "</code>" : "");
+    }
+  };
+  for (const auto& [k, v] : summary.items()) add(k, v);
+  return "<table class=\"summary\">\n" + rows + "</table>\n" + tables;
+}
+
+json points_json(const geom::Component& c, double quantum) {
+  std::vector<double> points;
+  for (int i = 0; i < c.vertex_count(); ++i)
+    for (int a = 0; a < 3; ++a) points.push_back(round_to(c.vertices(i, a), quantum));
+  return {{"closed", c.closed}, {"points", points}};
+}
+
+double quantum_of(const geom::Link& link) {
+  double size = 0;
+  for (const auto& c : link.components)
+    if (c.vertex_count() > 0) size = std::max(size, c.vertices.cwiseAbs().maxCoeff());
+  return size > 0 ? std::pow(10.0, std::floor(std::log10(size)) - 5) : 1e-6;
+}
+
+// radius / MinRad per vertex: the curvature of the polygon at the scale of the tube; averaged over
+// `window` vertices either side (a sampled P2 curve's curvature jumps at element ends).
+json curvature_json(const geom::Link& link, double radius, int window) {
+  json out = json::array();
+  const auto minrads = thickness::vertex_minrads(link);
+  for (const auto& component : minrads) {
+    std::vector<double> values;
+    for (const auto& m : component) {
+      const double v = m.value();
+      values.push_back(std::isfinite(v) && v > 0 ? radius / v : 0.0);
+    }
+    const int n = static_cast<int>(values.size());
+    std::vector<double> smooth(values.size());
+    for (int i = 0; i < n; ++i) {
+      double sum = 0;
+      int count = 0;
+      for (int j = i - window; j <= i + window; ++j) {
+        if (j < 0 || j >= n) continue;
+        sum += values[static_cast<size_t>(j)];
+        ++count;
+      }
+      smooth[static_cast<size_t>(i)] = round_to(sum / count, 1e-4);
+    }
+    out.push_back(smooth);
+  }
+  return out;
+}
+
+json struts_json(const geom::Link& link, const thickness::ThicknessReport& r, double quantum) {
+  std::vector<double> flat;
+  for (const auto& s : r.struts)
+    for (const Vec3& p : {s.p, s.q})
+      for (int a = 0; a < 3; ++a) flat.push_back(round_to(p[a], quantum));
+  (void)link;
+  return flat;
+}
+
+geom::Link read_final_curve(const fs::path& dir) {
+  const fs::path path = dir / "final.vect";
+  if (!fs::exists(path))
+    throw std::invalid_argument(path.string() + ": missing (the run wrote no final curve)");
+  return io::read_curve_file(path.string());
+}
+
+// The triangulated surface of a Walker run, in a box around the curve.
+json surface_json(const std::string& spec, const geom::Link& curve, const ReportOptions& options,
+                  Report& report) {
+  std::unique_ptr<surface::Surface> s;
+  try {
+    s = surface::make_surface(spec);
+  } catch (const std::invalid_argument& e) {
+    report.notes.push_back(fmt::format("surface '{}' not shown: {}", spec, e.what()));
+    return nullptr;
+  }
+  surface::Box box{Vec3::Constant(std::numeric_limits<double>::infinity()),
+                   Vec3::Constant(-std::numeric_limits<double>::infinity())};
+  for (const auto& c : curve.components)
+    for (int i = 0; i < c.vertex_count(); ++i) {
+      box.lo = box.lo.cwiseMin(c.vertex(i));
+      box.hi = box.hi.cwiseMax(c.vertex(i));
+    }
+  const Vec3 pad = Vec3::Constant(0.15 * (box.hi - box.lo).maxCoeff() + 1e-3);
+  box.lo -= pad;
+  box.hi += pad;
+  const geom::TriangleMesh mesh = surface::triangulate(*s, box, {.cells = options.surface_cells});
+  report.surface_triangles = static_cast<int>(mesh.triangles.size());
+  std::vector<double> vertices;
+  std::vector<int> triangles;
+  for (const Vec3& v : mesh.vertices)
+    for (int a = 0; a < 3; ++a) vertices.push_back(round_to(v[a], 1e-4));
+  for (const auto& t : mesh.triangles) triangles.insert(triangles.end(), t.begin(), t.end());
+  return {{"spec", spec}, {"vertices", vertices}, {"triangles", triangles}};
+}
+
+json frames_json(const fs::path& dir, Report& report, std::string& unit) {
+  const fs::path path = dir / "frames.json";
+  json out = json::array();
+  if (!fs::exists(path)) {
+    report.notes.push_back("no frames.json: the player has only the final curve");
+    return out;
+  }
+  for (const Frame& f : read_frames(path.string(), &unit)) {
+    json components = json::array();
+    const double quantum = quantum_of(f.curve);
+    for (const auto& c : f.curve.components) components.push_back(points_json(c, quantum));
+    out.push_back({{"step", f.step}, {"components", components}});
+  }
+  report.frames = static_cast<int>(out.size());
+  return out;
+}
+
+std::string figure(const std::string& svg) {
+  const size_t start = svg.find("<svg");  // drop the XML declaration inside HTML
+  return "<figure>" + (start == std::string::npos ? svg : svg.substr(start)) + "</figure>\n";
+}
+
+constexpr const char* kStyle = R"(
+body { font-family: system-ui, sans-serif; margin: 0 auto; max-width: 1100px; padding: 0 16px 40px; color: #222; }
+h1 { font-size: 1.4em; margin: 18px 0 4px; } h2 { font-size: 1.15em; margin-top: 28px; } h3 { font-size: 1em; }
+#taut-view { width: 100%; height: 560px; border: 1px solid #ccc; background: #f7f7f4; }
+#taut-view canvas { width: 100%; height: 100%; display: block; }
+.controls { display: flex; flex-wrap: wrap; gap: 14px; align-items: center; margin: 8px 0; font-size: 0.95em; }
+.controls input[type=range] { width: 320px; }
+figure { display: inline-block; margin: 6px; } figure svg { max-width: 100%; height: auto; }
+table { border-collapse: collapse; font-size: 0.9em; } th, td { border: 1px solid #ddd; padding: 3px 8px; text-align: left; }
+table.summary th { background: #f3f3f0; font-weight: normal; white-space: nowrap; } code { font-size: 0.85em; word-break: break-all; }
+.notes { color: #8a5a00; }
+)";
+
+}  // namespace
+
+void ReportOptions::validate() const {
+  if (surface_cells < 8 || surface_cells > 400)
+    throw std::invalid_argument("ReportOptions::surface_cells: expected 8 to 400");
+}
+
+Report build_report(const std::string& rundir, const ReportOptions& options) {
+  options.validate();
+  const fs::path dir(rundir);
+  Report report;
+  report.kind = run_kind(rundir);
+  const json summary = summary_of(dir);
+  const geom::Link curve = read_final_curve(dir);
+  const double quantum = quantum_of(curve);
+
+  json data;
+  data["kind"] = run_kind_name(report.kind);
+  std::string plots;
+  if (report.kind == RunKind::tighten) {
+    const auto r = thickness::measure_thickness(curve);
+    if (!(r.thickness > 0))
+      throw std::invalid_argument(rundir + "/final.vect: the curve meets itself (thickness 0)");
+    data["radius"] = r.thickness;
+    data["struts"] = struts_json(curve, r, quantum);
+    report.struts = static_cast<int>(r.struts.size());
+    report.kinked_regions = kinked_regions(curve, r);
+    plots += figure(contact_map_plot("final curve", curve, r)) +
+             figure(curvature_plot("final curve", curve, r));
+  } else {
+    data["radius"] = summary.value("thickness", 0.0);
+    if (!(data["radius"].get<double>() > 0))
+      throw std::invalid_argument((dir / "summary.json").string() +
+                                  ": expected a positive \"thickness\"");
+    data["struts"] = json::array();
+  }
+  for (const std::string& svg : run_plots(rundir)) plots += figure(svg);
+  if (report.kind == RunKind::inflate && fs::exists(dir / "f.csv"))
+    plots += figure(along_curve_plot(rundir, false)) + figure(along_curve_plot(rundir, true));
+
+  json components = json::array();
+  for (const auto& c : curve.components) components.push_back(points_json(c, quantum));
+  data["curve"] = {{"components", components},
+                   {"curvature", curvature_json(curve, data["radius"].get<double>(), report.kind == RunKind::tighten ? 0 : 4)}};
+  data["surface"] = nullptr;
+  if (report.kind == RunKind::adsorb && summary.contains("surface") &&
+      summary["surface"].is_string())
+    data["surface"] = surface_json(summary["surface"].get<std::string>(), curve, options, report);
+  std::string unit = "step";
+  data["frames"] = frames_json(dir, report, unit);
+  data["frame_unit"] = unit;
+
+  const std::string input = summary.value("input", rundir);
+  const std::string title = fmt::format("taut {}: {}", run_kind_name(report.kind), input);
+  std::string notes;
+  for (const std::string& n : report.notes) notes += "<li>" + escape_html(n) + "</li>";
+  std::string& h = report.html;
+  h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  h += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src "
+       "'unsafe-inline'; "
+       "style-src 'unsafe-inline'; img-src data: blob:\">\n";
+  h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+  h += fmt::format("<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n", escape_html(title),
+                   kStyle);
+  h += fmt::format(
+      "<h1>{}</h1>\n<p>Run directory <code>{}</code>. Drag to rotate, scroll to zoom, right-drag "
+      "to "
+      "pan.</p>\n",
+      escape_html(title), escape_html(rundir));
+  h += "<div id=\"taut-view\"></div>\n<div class=\"controls\">\n"
+       "<label><input type=\"checkbox\" id=\"taut-struts\" checked> struts</label>\n"
+       "<label><input type=\"checkbox\" id=\"taut-see-through\"> see-through tube</label>\n"
+       "<label><input type=\"checkbox\" id=\"taut-colour\" checked> colour by curvature (radius / "
+       "MinRad)</label>\n"
+       "<label><input type=\"checkbox\" id=\"taut-surface\" checked> surface</label>\n"
+       "<button id=\"taut-play\" type=\"button\">play</button>\n"
+       "<input type=\"range\" id=\"taut-frame\" min=\"0\" max=\"0\" step=\"1\" value=\"0\">\n"
+       "<span id=\"taut-frame-label\"></span>\n</div>\n";
+  if (!notes.empty()) h += "<ul class=\"notes\">" + notes + "</ul>\n";
+  h += "<h2>Summary</h2>\n" + summary_table(summary);
+  h += "<h2>Plots</h2>\n" + plots;
+  h += "<script id=\"taut-data\" type=\"application/json\">" + inside_script(data.dump()) +
+       "</script>\n";
+  h += "<script>" + inside_script(kViewerScript) + "</script>\n</body>\n</html>\n";
+  return report;
+}
+
+}  // namespace taut::report

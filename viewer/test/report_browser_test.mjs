@@ -1,0 +1,105 @@
+// Opens taut HTML reports in a real browser (Debian's chromium, headless) from disk and fails on
+// any console error, page error or network request; checks from a screenshot that the 3D canvas
+// is not blank; drives the controls (struts, colour, surface, player).
+//   node report_browser_test.mjs REPORT.html... [--screenshots DIR]
+// Exit 0 pass, 1 fail, 77 skip (no chromium).
+
+import fs from 'node:fs';
+import path from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+
+const args = process.argv.slice(2);
+const shotsAt = args.indexOf('--screenshots');
+const shotsDir = shotsAt >= 0 ? args.splice(shotsAt, 2)[1] : null;
+const reports = args;
+const executable = process.env.TAUT_CHROMIUM || '/usr/bin/chromium';
+if (!fs.existsSync(executable)) {
+  console.log(`SKIP: no browser at ${executable} (scripts/install-deps.sh installs Debian's chromium)`);
+  process.exit(77);
+}
+if (reports.length === 0) {
+  console.error('usage: report_browser_test.mjs REPORT.html... [--screenshots DIR]');
+  process.exit(2);
+}
+
+// Pixel statistics of a PNG: the fraction of pixels away from the background colour, and the
+// number of distinct (quantised) colours.
+function pixelStatistics(buffer, background) {
+  const png = PNG.sync.read(buffer);
+  let away = 0;
+  const colours = new Set();
+  for (let i = 0; i < png.data.length; i += 4) {
+    const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
+    if (Math.abs(r - background[0]) + Math.abs(g - background[1]) + Math.abs(b - background[2]) > 24) ++away;
+    colours.add(((r >> 4) << 8) | ((g >> 4) << 4) | (b >> 4));
+  }
+  return { width: png.width, height: png.height, away: away / (png.width * png.height), colours: colours.size };
+}
+
+const browser = await chromium.launch({
+  executablePath: executable,
+  headless: true,
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
+});
+let failures = 0;
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) ++failures;
+}
+
+for (const report of reports) {
+  const file = path.resolve(report);
+  const url = pathToFileURL(file).href;
+  console.log(`# ${file} (${(fs.statSync(file).size / 1024).toFixed(0)} kB)`);
+  const context = await browser.newContext({ viewport: { width: 1200, height: 900 } });
+  const page = await context.newPage();
+  const errors = [];
+  const requests = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
+  page.on('request', (r) => { if (r.url() !== url && !r.url().startsWith('data:')) requests.push(r.url()); });
+  await page.goto(url, { waitUntil: 'load' });
+  const ready = await page.waitForFunction(() => document.body.dataset.viewer === 'ready', null, { timeout: 60000 })
+    .then(() => true, () => false);
+  check(ready, 'the viewer started');
+  await page.waitForTimeout(800);
+  const canvas = page.locator('#taut-view canvas');
+  check((await canvas.count()) === 1, 'one 3D canvas');
+  const shot = await canvas.screenshot();
+  const stats = pixelStatistics(shot, [0xf7, 0xf7, 0xf4]);
+  console.log(`     canvas ${stats.width}x${stats.height}: ${(100 * stats.away).toFixed(1)}% drawn, ${stats.colours} colours`);
+  check(stats.away > 0.03 && stats.colours > 20, 'the 3D canvas is not blank');
+  if (shotsDir) {
+    fs.mkdirSync(shotsDir, { recursive: true });
+    const name = path.basename(file) === 'report.html' ? path.basename(path.dirname(file)) : path.basename(file, '.html');
+    fs.writeFileSync(path.join(shotsDir, name + '.png'), shot);
+  }
+  // Drive the controls: every enabled checkbox off and on, the player to its first frame and back.
+  for (const id of ['#taut-struts', '#taut-colour', '#taut-surface']) {
+    const box = page.locator(id);
+    if (await box.isEnabled()) { await box.click(); await box.click(); }
+  }
+  const frames = Number(await page.locator('#taut-frame').getAttribute('max'));
+  if (frames > 0) {
+    await page.locator('#taut-frame').fill('0');
+    await page.waitForTimeout(200);
+    const first = pixelStatistics(await canvas.screenshot(), [0xf7, 0xf7, 0xf4]);
+    check(first.away > 0.01, `the player shows frame 0 of ${frames}`);
+    await page.locator('#taut-play').click();
+    await page.waitForTimeout(500);
+    await page.locator('#taut-play').click();
+  }
+  const svgs = await page.locator('figure svg').count();
+  check(svgs >= 2, `${svgs} plots`);
+  check((await page.locator('table.summary tr').count()) > 5, 'the summary table');
+  for (const e of errors) console.log(`     ${e}`);
+  check(errors.length === 0, 'no console or page errors');
+  for (const r of requests) console.log(`     request: ${r}`);
+  check(requests.length === 0, 'no network requests');
+  await context.close();
+}
+await browser.close();
+console.log(failures === 0 ? 'PASS' : `${failures} checks failed`);
+process.exit(failures === 0 ? 0 : 1);
