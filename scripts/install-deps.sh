@@ -16,6 +16,7 @@ packages=(
   libbenchmark-dev     # bench/
   libmuparser-dev      # surfaces given as expressions (taut adsorb --surface expr:...)
   chromium             # the browser test of the HTML reports (headless)
+  admesh               # the test that a standard tool reads taut's STL meshes
 )
 # Node.js and npm bundle three.js into the report viewer at build time. A machine may already
 # have them from elsewhere (NodeSource's nodejs includes npm and conflicts with Debian's npm).

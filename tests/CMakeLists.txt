@@ -93,3 +93,8 @@ if(TAUT_VIEWER)
   set_tests_properties(report.headless_chromium PROPERTIES
     FIXTURES_REQUIRED browser_reports SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# taut's STL read by a standard tool (ADMesh): one part, nothing to repair, the same volume.
+add_test(NAME mesh.stl_in_admesh
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stl_admesh_test.sh $<TARGET_FILE:taut_cli> ${CMAKE_CURRENT_BINARY_DIR}/admesh-test)
+set_tests_properties(mesh.stl_in_admesh PROPERTIES SKIP_RETURN_CODE 77)

@@ -184,7 +184,22 @@ json surface_json(const std::string& spec, const geom::Link& curve, const Report
   const Vec3 pad = Vec3::Constant(0.15 * (box.hi - box.lo).maxCoeff() + 1e-3);
   box.lo -= pad;
   box.hi += pad;
-  const geom::TriangleMesh mesh = surface::triangulate(*s, box, {.cells = options.surface_cells});
+  // The pieces of the level set near the curve, found in a box grown until it holds them, then
+  // meshed again at full resolution in their own box.
+  std::vector<Vec3> points;
+  for (const auto& c : curve.components)
+    for (int i = 0; i < c.vertex_count(); ++i) points.push_back(c.vertex(i));
+  const double near = 0.1 * (box.hi - box.lo).maxCoeff();
+  geom::TriangleMesh mesh =
+      surface::pieces_near(surface::triangulate(*s, box, {.cells = options.surface_cells}), points, near);
+  if (!mesh.triangles.empty()) {
+    surface::Box around = surface::bounding_box(mesh);
+    const Vec3 margin = Vec3::Constant(0.03 * (around.hi - around.lo).maxCoeff());
+    around.lo -= margin;
+    around.hi += margin;
+    mesh = surface::pieces_near(surface::triangulate(*s, around, {.cells = options.surface_cells, .max_growth = 0}),
+                                points, near);
+  }
   report.surface_triangles = static_cast<int>(mesh.triangles.size());
   std::vector<double> vertices;
   std::vector<int> triangles;

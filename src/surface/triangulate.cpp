@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -147,6 +148,51 @@ geom::TriangleMesh triangulate(const Surface& surface, Box box, const Triangulat
     for (int j = 0; j < g.n[1]; ++j)
       for (int i = 0; i < g.n[0]; ++i) mesher.cube(i, j, k);
   return mesher.take();
+}
+
+geom::TriangleMesh pieces_near(const geom::TriangleMesh& mesh, const std::vector<Vec3>& points, double distance) {
+  // Union-find over vertices joined by triangles.
+  std::vector<int> parent(mesh.vertices.size());
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto root = [&](int v) {
+    while (parent[static_cast<size_t>(v)] != v) v = parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[static_cast<size_t>(v)])];
+    return v;
+  };
+  for (const auto& t : mesh.triangles)
+    for (int k = 1; k < 3; ++k) parent[static_cast<size_t>(root(t[k]))] = root(t[0]);
+  std::vector<char> near(mesh.vertices.size(), 0);
+  const double d2 = distance * distance;
+  for (size_t v = 0; v < mesh.vertices.size(); ++v)
+    for (const Vec3& p : points)
+      if ((mesh.vertices[v] - p).squaredNorm() <= d2) {
+        near[static_cast<size_t>(root(static_cast<int>(v)))] = 1;
+        break;
+      }
+  geom::TriangleMesh out;
+  std::vector<int> renumbered(mesh.vertices.size(), -1);
+  for (const auto& t : mesh.triangles) {
+    if (!near[static_cast<size_t>(root(t[0]))]) continue;
+    std::array<int, 3> n{};
+    for (int k = 0; k < 3; ++k) {
+      int& r = renumbered[static_cast<size_t>(t[k])];
+      if (r < 0) {
+        r = static_cast<int>(out.vertices.size());
+        out.vertices.push_back(mesh.vertices[static_cast<size_t>(t[k])]);
+      }
+      n[k] = r;
+    }
+    out.triangles.push_back(n);
+  }
+  return out;
+}
+
+Box bounding_box(const geom::TriangleMesh& mesh) {
+  Box b{Vec3::Constant(std::numeric_limits<double>::infinity()), Vec3::Constant(-std::numeric_limits<double>::infinity())};
+  for (const Vec3& v : mesh.vertices) {
+    b.lo = b.lo.cwiseMin(v);
+    b.hi = b.hi.cwiseMax(v);
+  }
+  return b;
 }
 
 }  // namespace taut::surface

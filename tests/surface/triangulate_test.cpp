@@ -42,6 +42,23 @@ TEST(Triangulate, LevelSetSurfaceOfTheRoundedCube) {
   EXPECT_NEAR(geom::enclosed_volume(m) / exact, 1.0, 0.02);
 }
 
+TEST(Triangulate, PiecesNearKeepsOnlyWhatTouchesThePoints) {
+  // Two spheres as one level set: min of the two distances.
+  const LevelSetSurface two(
+      "two spheres", [](const Vec3& x) { return std::min((x - Vec3(-2, 0, 0)).norm(), (x - Vec3(2, 0, 0)).norm()) - 1; },
+      [](const Vec3& x) {
+        const Vec3 a = x - Vec3(-2, 0, 0), b = x - Vec3(2, 0, 0);
+        return Vec3(a.norm() < b.norm() ? a.normalized() : b.normalized());
+      });
+  const geom::TriangleMesh both = triangulate(two, {Vec3(-3.5, -1.5, -1.5), Vec3(3.5, 1.5, 1.5)}, {.cells = 40});
+  const geom::TriangleMesh left = pieces_near(both, {Vec3(-2, 0, 1.05)}, 0.2);
+  ASSERT_GT(left.triangles.size(), 100u);
+  EXPECT_NEAR(static_cast<double>(left.triangles.size()) / static_cast<double>(both.triangles.size()), 0.5, 0.05);
+  EXPECT_GT(taut::testing::check_closed_manifold(left), 100);
+  EXPECT_LT(bounding_box(left).hi.x(), -0.9);
+  EXPECT_TRUE(pieces_near(both, {Vec3(0, 0, 0)}, 0.2).triangles.empty());
+}
+
 TEST(Triangulate, RejectsBadOptions) {
   const Sphere sphere(Vec3::Zero(), 1);
   EXPECT_THROW(triangulate(sphere, {}, {.cells = 1}), std::invalid_argument);

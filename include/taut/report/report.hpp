@@ -14,7 +14,7 @@ namespace taut::report {
 
 struct ReportOptions {
   /// Grid cells along the longest side of the box of the surface mesh (Walker runs).
-  int surface_cells = 44;
+  int surface_cells = 36;
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
 };

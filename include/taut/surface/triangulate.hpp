@@ -4,6 +4,8 @@
 // surface's value changes sign (linear interpolation). Triangles are oriented with their normals
 // toward increasing value (outward for the built-in surfaces).
 
+#include <vector>
+
 #include "taut/geom/tube.hpp"
 #include "taut/surface/surface.hpp"
 
@@ -23,5 +25,13 @@ struct TriangulateOptions {
 
 geom::TriangleMesh triangulate(const Surface& surface, Box box,
                                const TriangulateOptions& options = {});
+
+/// The connected pieces of a mesh (triangles sharing vertices) that come within `distance` of one
+/// of the points, with their vertices renumbered: a level set may have pieces far from where a
+/// curve lies (Walker's genus-2 polynomial has unbounded sheets beyond |z| = 1).
+geom::TriangleMesh pieces_near(const geom::TriangleMesh& mesh, const std::vector<Vec3>& points, double distance);
+
+/// The smallest box around a mesh's vertices.
+Box bounding_box(const geom::TriangleMesh& mesh);
 
 }  // namespace taut::surface
