@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -11,6 +12,7 @@
 
 #include "taut/io/svg_plot.hpp"
 #include "taut/thickness/minrad.hpp"
+#include "taut/thickness/rho_g.hpp"
 
 namespace taut::report {
 namespace {
@@ -257,6 +259,24 @@ std::vector<std::string> run_plots(const std::string& rundir) {
   std::vector<std::string> svgs;
   for (const auto& p : plots) svgs.push_back(io::line_plot_svg(p));
   return svgs;
+}
+
+std::string rho_along_polygon_plot(const std::string& name, const geom::Link& link) {
+  const ArcLengths a = arc_lengths(link);
+  const auto rho = thickness::global_radius_of_curvature(link);
+  io::LinePlot p = make_plot("", "arc length", "rho_G", {}, {});
+  double smallest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < link.component_count(); ++k) {
+    for (int i = 0; i < link.components[k].vertex_count(); ++i) {
+      p.x.push_back(a.at_vertex(k, i));
+      p.y.push_back(rho[k][i]);
+      if (std::isfinite(rho[k][i])) smallest = std::min(smallest, rho[k][i]);
+    }
+    p.x.push_back(p.x.back());
+    p.y.push_back(std::numeric_limits<double>::quiet_NaN());
+  }
+  p.title = fmt::format("{}: rho_G along the curve (min {:.4g})", name, smallest);
+  return io::line_plot_svg(p);
 }
 
 std::string along_curve_plot(const std::string& rundir, bool weight) {

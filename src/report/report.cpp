@@ -281,6 +281,7 @@ Report build_report(const std::string& rundir, const ReportOptions& options) {
     data["struts"] = json::array();
   }
   for (const std::string& svg : run_plots(rundir)) plots += figure(svg);
+  if (report.kind == RunKind::adsorb) plots += figure(rho_along_polygon_plot("final curve", curve));
   if (report.kind == RunKind::inflate && fs::exists(dir / "f.csv"))
     plots += figure(along_curve_plot(rundir, false)) + figure(along_curve_plot(rundir, true));
 

@@ -102,6 +102,7 @@ TEST(Report, AdsorbRunShowsItsSurface) {
   Report r = build_report(dir.string());
   EXPECT_EQ(r.kind, RunKind::adsorb);
   EXPECT_GT(r.surface_triangles, 1000);
+  EXPECT_NE(r.html.find("rho_G along the curve (min"), std::string::npos);
   EXPECT_EQ(r.frames, 0);
   EXPECT_FALSE(r.notes.empty());  // no frames.json
   expect_self_contained(r.html);

@@ -43,6 +43,10 @@ std::string convergence_plot(const std::string& rundir);
 /// inflate min rho_G and its spread.
 std::vector<std::string> run_plots(const std::string& rundir);
 
+/// The global radius of curvature rho_G of a polygon at each vertex against arc length (Walker
+/// Remark 8 on the sampled curve; Gonzalez-Maddocks), with its minimum in the title.
+std::string rho_along_polygon_plot(const std::string& name, const geom::Link& link);
+
 /// rho_G (or the penalty weight f) along an inflated knot, from RUNDIR/f.csv (Walker Fig. 14).
 std::string along_curve_plot(const std::string& rundir, bool weight);
 
