@@ -15,8 +15,10 @@ packages=(
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev     # bench/
   libmuparser-dev      # surfaces given as expressions (taut adsorb --surface expr:...)
+  libsqlite3-dev       # the results store of taut atlas
   chromium             # the browser test of the HTML reports (headless)
   admesh               # the test that a standard tool reads taut's STL meshes
+  libopenmpi-dev openmpi-bin  # cluster runs of taut atlas --mpi (and its test under mpirun)
 )
 # Node.js and npm bundle three.js into the report viewer at build time. A machine may already
 # have them from elsewhere (NodeSource's nodejs includes npm and conflicts with Debian's npm).

@@ -50,6 +50,9 @@ add_library(taut
   sqp/adsorb.cpp
   sqp/scenes.cpp
   sqp/inflate.cpp
+  atlas/jobs.cpp
+  atlas/store.cpp
+  atlas/pool.cpp
   report/plots.cpp
   report/frames.cpp
   report/report.cpp
@@ -75,7 +78,9 @@ find_library(HOMFLY_LIBRARY homfly REQUIRED)
 find_library(GC_LIBRARY gc REQUIRED)
 find_path(HOMFLY_INCLUDE_DIR homfly.h REQUIRED)
 target_include_directories(taut PRIVATE ${HOMFLY_INCLUDE_DIR})
-target_link_libraries(taut PUBLIC Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD SuiteSparse::UMFPACK muparser::muparser ${LAPACK_LIBRARIES} fmt::fmt nlohmann_json::nlohmann_json
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+target_link_libraries(taut PUBLIC Eigen3::Eigen Threads::Threads PRIVATE SQLite::SQLite3 SuiteSparse::CHOLMOD SuiteSparse::UMFPACK muparser::muparser ${LAPACK_LIBRARIES} fmt::fmt nlohmann_json::nlohmann_json
                       ${HOMFLY_LIBRARY} ${GC_LIBRARY})
 target_compile_options(taut PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(taut PROPERTIES POSITION_INDEPENDENT_CODE ON)

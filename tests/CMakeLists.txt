@@ -54,6 +54,7 @@ add_executable(taut_tests
   sqp/inflate_test.cpp
   cli/adsorb_cli_test.cpp
   cli/inflate_cli_test.cpp
+  atlas/atlas_test.cpp
   report/plots_test.cpp
   report/frames_test.cpp
   report/report_test.cpp
@@ -98,3 +99,9 @@ endif()
 add_test(NAME mesh.stl_in_admesh
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stl_admesh_test.sh $<TARGET_FILE:taut_cli> ${CMAKE_CURRENT_BINARY_DIR}/admesh-test)
 set_tests_properties(mesh.stl_in_admesh PROPERTIES SKIP_RETURN_CODE 77)
+
+# taut atlas end to end: local pool, mpirun -np 3, kill -9 and resume, bad input, --against.
+add_test(NAME atlas.stick_knots_local_mpi_kill
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atlas/atlas_cli_test.sh $<TARGET_FILE:taut_cli> ${PROJECT_SOURCE_DIR}/../shared
+          ${CMAKE_CURRENT_BINARY_DIR}/atlas-test ${PROJECT_SOURCE_DIR}/data/published_ropelength.csv)
+set_tests_properties(atlas.stick_knots_local_mpi_kill PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)

@@ -27,6 +27,8 @@ std::function<int()> add_make_command(CLI::App& app);
 std::function<int()> add_inflate_command(CLI::App& app);
 /// Adds `adsorb`.
 std::function<int()> add_adsorb_command(CLI::App& app);
+/// Adds `atlas`.
+std::function<int()> add_atlas_command(CLI::App& app);
 /// Adds `report`.
 std::function<int()> add_report_command(CLI::App& app);
 /// The HTML report of RUNDIR written to output ("": RUNDIR/report.html); prints its path and size.

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   const auto run_mesh = taut::cli::add_mesh_command(app);
   const auto run_plot = taut::cli::add_plot_command(app);
   const auto run_report = taut::cli::add_report_command(app);
+  const auto run_atlas = taut::cli::add_atlas_command(app);
   const auto run_identify_table = taut::cli::add_identify_table_command(app);
   try {
     app.parse(argc, argv);
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("mesh")) return run_mesh();
   if (app.got_subcommand("plot")) return run_plot();
   if (app.got_subcommand("report")) return run_report();
+  if (app.got_subcommand("atlas")) return run_atlas();
   if (app.got_subcommand("identify-table")) return run_identify_table();
   return taut::cli::kExitBadInput;
 }

@@ -2,6 +2,7 @@
 
 #include <Eigen/SparseLU>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "taut/geom/segment_distance.hpp"
@@ -62,9 +63,9 @@ Component resample(const Component& c, int vertices) {
     const int j = c.edge_end(e);
     for (int k = 0; k < kPerSegment; ++k) {
       const double u = static_cast<double>(k) / kPerSegment, a = 1 - u;
-      const Eigen::RowVector3d q = a * c.vertices.row(e) + u * c.vertices.row(j) +
-                                   h[e] * h[e] / 6 *
-                                       ((a * a * a - a) * M.row(e) + (u * u * u - u) * M.row(j));
+      const Eigen::RowVector3d q =
+          a * c.vertices.row(e) + u * c.vertices.row(j) +
+          h[e] * h[e] / 6 * ((a * a * a - a) * M.row(e) + (u * u * u - u) * M.row(j));
       dense.push_back(q.transpose());
     }
   }
@@ -74,7 +75,8 @@ Component resample(const Component& c, int vertices) {
 
 Component resample_polygon(const Component& c, int vertices) {
   if (vertices < (c.closed ? 3 : 2)) throw std::invalid_argument("resample: too few vertices");
-  if (c.edge_count() < (c.closed ? 3 : 1)) throw std::invalid_argument("resample: too few input vertices");
+  if (c.edge_count() < (c.closed ? 3 : 1))
+    throw std::invalid_argument("resample: too few input vertices");
   std::vector<Vec3> points;
   for (int i = 0; i < c.vertex_count(); ++i) points.push_back(c.vertex(i));
   if (c.closed) points.push_back(c.vertex(0));
@@ -123,14 +125,59 @@ double hausdorff_distance(const Link& a, const Link& b) {
         double best = std::numeric_limits<double>::infinity();
         for (const auto& d : to.components)
           for (int e = 0; e < d.edge_count(); ++e)
-            best = std::min(best,
-                            closest_point(c.vertex(i), d.vertex(e), d.vertex(d.edge_end(e))).distance);
+            best = std::min(
+                best, closest_point(c.vertex(i), d.vertex(e), d.vertex(d.edge_end(e))).distance);
         worst = std::max(worst, best);
       }
     }
     return worst;
   };
   return std::max(one_way(a, b), one_way(b, a));
+}
+
+Component round_corners(const Component& c, double gap_fraction, int points_per_corner,
+                        bool fill_straight_parts) {
+  if (!c.closed) throw std::invalid_argument("round_corners: the component must be closed");
+  const int n = c.vertex_count();
+  if (n < 3) throw std::invalid_argument("round_corners: a closed polygon needs 3 vertices");
+  if (!(gap_fraction > 0 && gap_fraction < 1) || points_per_corner < 2)
+    throw std::invalid_argument(
+        "round_corners: expected 0 < gap_fraction < 1 and points_per_corner >= 2");
+  double gap = std::numeric_limits<double>::infinity(), shortest = gap;
+  for (int i = 0; i < n; ++i) {
+    shortest = std::min(shortest, (c.vertex((i + 1) % n) - c.vertex(i)).norm());
+    for (int j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent across the seam
+      gap = std::min(gap, closest_points(c.vertex(i), c.vertex((i + 1) % n), c.vertex(j),
+                                         c.vertex((j + 1) % n))
+                              .distance);
+    }
+  }
+  if (!(gap > 0)) throw std::invalid_argument("round_corners: the polygon meets itself");
+  const double cut = std::min(gap_fraction * gap, shortest / 3);
+  // The straight parts between the arcs get points at about the arcs' spacing (they stay on the
+  // old edges, so they change nothing but the vertex count).
+  const double spacing = 2 * cut / (points_per_corner - 1);
+  std::vector<Vec3> points;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 v = c.vertex(i), before = c.vertex((i + n - 1) % n), after = c.vertex((i + 1) % n);
+    const Vec3 p = v + cut * (before - v).normalized(), q = v + cut * (after - v).normalized();
+    for (int k = 0; k < points_per_corner; ++k) {
+      const double t = static_cast<double>(k) / (points_per_corner - 1);
+      points.push_back((1 - t) * (1 - t) * p + 2 * t * (1 - t) * v + t * t * q);
+    }
+    const Vec3 next_p = after + cut * (v - after).normalized();
+    const int inner =
+        fill_straight_parts ? static_cast<int>(std::ceil((next_p - q).norm() / spacing)) - 1 : 0;
+    for (int k = 1; k <= inner; ++k)
+      points.push_back(q + (next_p - q) * (static_cast<double>(k) / (inner + 1)));
+  }
+  Component out;
+  out.closed = true;
+  out.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (size_t k = 0; k < points.size(); ++k)
+    out.vertices.row(static_cast<Eigen::Index>(k)) = points[k].transpose();
+  return out;
 }
 
 }  // namespace taut::geom

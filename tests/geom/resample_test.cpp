@@ -3,9 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <numbers>
 
+#include "support/shared_data.hpp"
 #include "taut/catalog/builtin.hpp"
+#include "taut/io/curve_file.hpp"
+#include "taut/topology/identify.hpp"
 
 namespace taut::geom {
 namespace {
@@ -85,6 +90,53 @@ TEST(Resample, PolygonResamplingKeepsTheVerticesOnThePolygon) {
       EXPECT_LT((r.vertex(56) - c.vertex(19)).norm(), 1e-12);
     }
   }
+}
+
+}  // namespace
+}  // namespace taut::geom
+
+namespace taut::geom {
+namespace {
+
+TEST(RoundCorners, KeepsTheTypeOfEveryMinimalStickKnot) {
+  const std::filesystem::path dir = std::filesystem::path(test::shared_dir()) / "data/stick_knots_mit/mseq_knots_le10";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " is absent (set TAUT_SHARED to the shared folder)";
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".txt") continue;
+    const Link stick = io::read_curve_file(entry.path().string());
+    Link rounded = stick;
+    rounded.components[0] = round_corners(stick.components[0], 0.4, 3, false);
+    EXPECT_EQ(rounded.components[0].vertex_count(), 3 * stick.components[0].vertex_count());
+    // Every new vertex within the cut distance of the old polygon, and the knot type kept.
+    EXPECT_LT(hausdorff_distance(stick, rounded), 0.5);
+    EXPECT_TRUE(topology::same_type(topology::identify(stick), topology::identify(rounded))) << entry.path();
+    ++checked;
+  }
+  EXPECT_EQ(checked, 249);
+}
+
+TEST(RoundCorners, FilledStraightPartsLieOnTheOldEdges) {
+  Component square;
+  square.vertices.resize(4, 3);
+  square.vertices << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
+  const Component r = round_corners(square, 0.4, 5, true);
+  // The gap of a unit square (non-adjacent edges are opposite sides) is 1: the cut is
+  // min(0.4, 1/3). The arcs stay within the cut of the corners, the filled parts on the edges.
+  EXPECT_GT(r.vertex_count(), 4 * 5);
+  Link a, b;
+  a.components = {square};
+  b.components = {r};
+  EXPECT_LT(hausdorff_distance(a, b), 1.0 / 3);
+  int on_edges = 0;
+  for (int i = 0; i < r.vertex_count(); ++i) {
+    const Vec3 v = r.vertex(i);
+    on_edges += std::min({std::abs(v.x()), std::abs(v.y()), std::abs(1 - v.x()), std::abs(1 - v.y())}) < 1e-12;
+  }
+  EXPECT_GT(on_edges, 8);
+  Component open = square;
+  open.closed = false;
+  EXPECT_THROW(round_corners(open), std::invalid_argument);
 }
 
 }  // namespace

@@ -19,6 +19,19 @@ Component resample(const Component& c, int vertices);
 /// the corners the new edges cut. The fall-back when the spline moves a coarse polygon too far.
 Component resample_polygon(const Component& c, int vertices);
 
+/// A coarse polygon (a stick knot) with each corner replaced by a quadratic Bezier arc from the
+/// point at distance c before the corner to the point at distance c after it (`points_per_corner`
+/// points): c = `gap_fraction` x the smallest distance between non-adjacent edges, and at most a
+/// third of the shorter edge. Each arc lies in its corner's triangle, which no other edge meets
+/// (it is inside the ball of radius c < gap around the corner), so the curve keeps its knot type,
+/// and it moves by less than c. A spline through the corners of a stick knot does not: it
+/// overshoots across neighbouring strands and changes the type of most of the 249 minimal stick
+/// knots. With `fill_straight_parts` the straight parts between the arcs get points at about the
+/// arcs' spacing (many, for a thin stick knot); without, they stay single edges. Closed
+/// components only; throws std::invalid_argument otherwise.
+Component round_corners(const Component& c, double gap_fraction = 0.4, int points_per_corner = 5,
+                        bool fill_straight_parts = true);
+
 /// Every component resampled so that it has about `per_unit_length` vertices per unit of its
 /// length (at least `minimum`). Constraint lines are dropped (they name vertices by index).
 Link resample(const Link& link, double per_unit_length, int minimum = 12);

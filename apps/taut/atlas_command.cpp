@@ -1,0 +1,470 @@
+// `taut atlas INPUTS... --db atlas.sqlite`: many tightenings, one row each in SQLite, with a local
+// pool of worker processes or (with --mpi, under mpirun) a coordinator and worker ranks;
+// `taut atlas --db atlas.sqlite --summary [--against TABLE.csv]`: the results as a table.
+// Parsing, processes and printing only: jobs, store and pool are libtaut's (atlas/).
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "atlas_mpi.hpp"
+#include "commands.hpp"
+#include "curve_input.hpp"
+#include "taut/atlas/jobs.hpp"
+#include "taut/atlas/pool.hpp"
+#include "taut/atlas/store.hpp"
+#include "taut/geom/resample.hpp"
+#include "taut/io/curve_file.hpp"
+#include "taut/thickness/smooth_bound.hpp"
+#include "taut/thickness/thickness.hpp"
+#include "taut/topology/identify.hpp"
+
+namespace taut::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::atomic<bool> g_stop{false};
+void request_stop(int) { g_stop = true; }
+
+// Components with fewer vertices than this are stick polygons: their corners are rounded first.
+constexpr int kStickVertices = 20;
+
+struct AtlasArgs {
+  std::vector<std::string> inputs;
+  std::string db, runs, format = "text", against, output;
+  int jobs = 1;
+  std::vector<double> refine;
+  double stop_residual = 1e-3, time_limit = 60;
+  long max_steps = 0;
+  bool summary = false, mpi = false;
+  // One run in a process of its own (what the pool's workers start): its row goes to row_file.
+  std::string run_one_input, run_one_name, row_file;
+};
+
+std::string settings_of(const AtlasArgs& a) {
+  std::string refine;
+  for (double r : a.refine) refine += (refine.empty() ? "" : ",") + fmt::format("{:g}", r);
+  return fmt::format("refine={};stop_residual={:g};time_limit={:g};max_steps={};sticks=rounded",
+                     refine, a.stop_residual, a.time_limit, a.max_steps);
+}
+
+geom::Link load_input(const std::string& input) {
+  if (input.rfind("builtin:", 0) != 0 && atlas::is_catalog_name(input)) {
+    geom::Link link = catalog::builtin_curve(input);
+    geom::validate_link(link);
+    return link;
+  }
+  return load_curve(input, "");
+}
+
+std::string last_line(const fs::path& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+// Runs `taut ARGS` as a child that dies with us (so a killed atlas leaves no orphan writing into
+// its run directory), output to `log`; its exit code, or -1.
+int run_child(const std::vector<std::string>& args, const fs::path& log) {
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+      close(fd);
+    }
+    std::vector<char*> argv{const_cast<char*>(self.c_str())};
+    for (const auto& s : args) argv.push_back(const_cast<char*>(s.c_str()));
+    argv.push_back(nullptr);
+    execv(self.c_str(), argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<std::string> tighten_arguments(const AtlasArgs& a, const fs::path& start,
+                                           const fs::path& rundir) {
+  std::vector<std::string> args = {"tighten",
+                                   start.string(),
+                                   "-o",
+                                   rundir.string(),
+                                   "--stop-residual",
+                                   fmt::format("{:g}", a.stop_residual),
+                                   "--time-limit",
+                                   fmt::format("{:g}", a.time_limit)};
+  if (a.max_steps > 0) args.insert(args.end(), {"--max-steps", std::to_string(a.max_steps)});
+  if (!a.refine.empty()) {
+    std::string list;
+    for (double r : a.refine) list += (list.empty() ? "" : ",") + fmt::format("{:g}", r);
+    args.insert(args.end(), {"--refine", list});
+  }
+  return args;
+}
+
+// The arguments of `taut atlas` that run one job in a child process.
+std::vector<std::string> child_arguments(const AtlasArgs& a, const atlas::Job& job,
+                                         const fs::path& row_file) {
+  std::vector<std::string> args = {"atlas",
+                                   "--db",
+                                   a.db,
+                                   "--runs",
+                                   a.runs,
+                                   "--run-one",
+                                   job.input,
+                                   "--name",
+                                   job.name,
+                                   "--row-file",
+                                   row_file.string(),
+                                   "--stop-residual",
+                                   fmt::format("{:g}", a.stop_residual),
+                                   "--time-limit-per-run",
+                                   fmt::format("{:g}", a.time_limit),
+                                   "--max-steps-per-run",
+                                   std::to_string(a.max_steps)};
+  if (!a.refine.empty()) {
+    std::string list;
+    for (double r : a.refine) list += (list.empty() ? "" : ",") + fmt::format("{:g}", r);
+    args.insert(args.end(), {"--refine", list});
+  }
+  return args;
+}
+
+// One run: the input identified, stick polygons rounded, `taut tighten` in RUNS/NAME (resumed
+// from its checkpoint when an earlier atlas was killed during it), the final curve measured and
+// identified again.
+atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas::Job& job) {
+  atlas::Row row;
+  row.input = job.input;
+  row.name = job.name;
+  row.settings = settings;
+  const fs::path runs(a.runs);
+  const fs::path rundir = runs / job.name, start = runs / (job.name + ".start.vect"),
+                 log = runs / (job.name + ".log");
+  row.rundir = rundir.string();
+  auto failed = [&](const std::string& why) {
+    row.termination = "failed";
+    row.error = why;
+    return row;
+  };
+  geom::Link raw;
+  try {
+    raw = load_input(job.input);
+  } catch (const io::ParseError& e) {
+    return failed(e.what());
+  } catch (const std::exception& e) {
+    return failed(job.input + ": " + e.what());
+  }
+  std::optional<topology::Identification> type;
+  try {
+    type = topology::identify(raw);
+    row.knot_type = topology::describe(*type);
+  } catch (const std::exception&) {
+  }
+  geom::Link curve = raw;
+  for (auto& c : curve.components)
+    if (c.closed && c.vertex_count() < kStickVertices) c = geom::round_corners(c, 0.4, 3, false);
+  fs::create_directories(runs);
+  const bool finished_earlier = fs::exists(rundir / "summary.json");
+  if (!finished_earlier) {
+    io::write_curve_file(start.string(), curve, io::CurveFormat::vect, true);
+    std::vector<std::string> args = tighten_arguments(a, start, rundir);
+    args.push_back(fs::exists(rundir / "checkpoint.json") ? "--resume" : "--force");
+    const int code = run_child(args, log);
+    if (code != 0 && !fs::exists(rundir / "summary.json"))
+      return failed(fmt::format("taut tighten exited with {}: {}", code, last_line(log)));
+  }
+  nlohmann::json summary;
+  try {
+    summary = nlohmann::json::parse(std::ifstream(rundir / "summary.json"));
+    const geom::Link final_curve = io::read_curve_file((rundir / "final.vect").string());
+    row.components = final_curve.component_count();
+    row.vertices = final_curve.vertex_count();
+    row.ropelength = summary.at("ropelength").get<double>();
+    row.residual = summary.at("residual").get<double>();
+    row.steps = summary.at("steps").get<long>();
+    row.cpu_seconds = summary.at("cpu_seconds").get<double>();
+    row.termination = summary.at("termination").get<std::string>();
+    row.smooth_ropelength = thickness::smooth_ropelength_bound(final_curve).ropelength;
+    if (type) row.type_preserved = topology::same_type(*type, topology::identify(final_curve));
+  } catch (const std::exception& e) {
+    return failed((rundir / "summary.json").string() + ": " + e.what());
+  }
+  return row;
+}
+
+std::string row_line(const atlas::Row& r) {
+  if (!r.error.empty()) return fmt::format("{:<12} failed: {}", r.name, r.error);
+  return fmt::format(
+      "{:<12} {:<10} Rop_p {:>10.4f}  residual {:.2e}  {:>6} steps  {:>6.1f} CPU s  {}{}", r.name,
+      r.knot_type, r.ropelength, r.residual, r.steps, r.cpu_seconds, r.termination,
+      r.type_preserved ? "" : "  TYPE NOT PRESERVED");
+}
+
+// The published values of a CSV with columns knot, rop_p[, rop] (docs/atlas.md).
+std::map<std::string, double> published_values(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot be read");
+  std::map<std::string, double> out;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#' || line.rfind("knot,", 0) == 0) continue;
+    std::stringstream ss(line);
+    std::string knot, rop;
+    std::getline(ss, knot, ',');
+    std::getline(ss, rop, ',');
+    try {
+      out[knot] = std::stod(rop);
+    } catch (const std::exception&) {
+      throw std::invalid_argument(
+          fmt::format("{}:{}: expected knot,rop_p with a number", path, number));
+    }
+  }
+  return out;
+}
+
+std::string summary_table(const std::vector<atlas::Row>& rows, const std::string& format,
+                          const std::map<std::string, double>& published) {
+  const bool against = !published.empty();
+  std::vector<std::vector<std::string>> table;
+  std::vector<std::string> header = {"name",        "type",          "vertices", "Rop_p",
+                                     "smooth Rop",  "residual",      "steps",    "CPU s",
+                                     "termination", "type preserved"};
+  if (against) header.insert(header.end(), {"published Rop_p", "ours / published"});
+  int within1 = 0, within01 = 0, compared = 0;
+  for (const auto& r : rows) {
+    std::vector<std::string> cells = {r.name,
+                                      r.knot_type,
+                                      std::to_string(r.vertices),
+                                      fmt::format("{:.5f}", r.ropelength),
+                                      fmt::format("{:.5f}", r.smooth_ropelength),
+                                      fmt::format("{:.2e}", r.residual),
+                                      std::to_string(r.steps),
+                                      fmt::format("{:.1f}", r.cpu_seconds),
+                                      r.error.empty() ? r.termination : "failed: " + r.error,
+                                      r.type_preserved ? "yes" : "NO"};
+    if (against) {
+      const auto it =
+          published.find(r.knot_type.substr(0, r.knot_type.find(' ')));  // "8_19 (mirror)" is 8_19
+      if (it != published.end() && r.error.empty()) {
+        const double ratio = r.ropelength / it->second;
+        cells.push_back(fmt::format("{:.4f}", it->second));
+        cells.push_back(fmt::format("{:.5f}", ratio));
+        ++compared;
+        within1 += ratio <= 1.01;
+        within01 += ratio <= 1.001;
+      } else {
+        cells.insert(cells.end(), {"", ""});
+      }
+    }
+    table.push_back(cells);
+  }
+  std::string out;
+  if (format == "csv") {
+    auto csv = [](const std::vector<std::string>& cells) {
+      std::string line;
+      for (const auto& c : cells)
+        line +=
+            (line.empty() ? "" : ",") + (c.find(',') == std::string::npos ? c : "\"" + c + "\"");
+      return line + "\n";
+    };
+    out = csv(header);
+    for (const auto& r : table) out += csv(r);
+    return out;
+  }
+  if (format == "html") {
+    out = "<table>\n<tr>";
+    for (const auto& h : header) out += "<th>" + h + "</th>";
+    out += "</tr>\n";
+    for (const auto& r : table) {
+      out += "<tr>";
+      for (const auto& c : r) out += "<td>" + c + "</td>";
+      out += "</tr>\n";
+    }
+    out += "</table>\n";
+  } else {
+    std::vector<size_t> width(header.size());
+    for (size_t k = 0; k < header.size(); ++k) width[k] = header[k].size();
+    for (const auto& r : table)
+      for (size_t k = 0; k < r.size(); ++k) width[k] = std::max(width[k], r[k].size());
+    auto line = [&](const std::vector<std::string>& cells) {
+      std::string l;
+      for (size_t k = 0; k < cells.size(); ++k) l += fmt::format("{:<{}}  ", cells[k], width[k]);
+      return l + "\n";
+    };
+    out = line(header);
+    for (const auto& r : table) out += line(r);
+  }
+  out += fmt::format("{} runs", rows.size());
+  if (against)
+    out += fmt::format("; {} compared with the published table: {} within 1 %, {} within 0.1 %",
+                       compared, within1, within01);
+  return out + "\n";
+}
+
+int run_summary(const AtlasArgs& a) {
+  try {
+    if (!fs::exists(a.db)) throw std::invalid_argument(a.db + ": no such database");
+    const atlas::Store store(a.db);
+    const auto published =
+        a.against.empty() ? std::map<std::string, double>{} : published_values(a.against);
+    const std::string table = summary_table(store.rows(), a.format, published);
+    if (a.output.empty())
+      std::cout << table;
+    else
+      io::write_file_atomically(a.output, table, false);
+  } catch (const std::exception& e) {
+    std::cerr << "taut atlas: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
+int run_atlas(AtlasArgs& a) {
+  if (a.summary) return run_summary(a);
+  if (a.inputs.empty() && a.run_one_input.empty()) {
+    std::cerr << "taut atlas: give INPUTS (files, folders, catalog names), or --summary\n";
+    return kExitBadInput;
+  }
+  if (a.jobs < 1 || !(a.stop_residual > 0) || a.time_limit < 0 || a.max_steps < 0) {
+    std::cerr << "taut atlas: expected --jobs >= 1, --stop-residual > 0, --time-limit-per-run >= "
+                 "0, --max-steps-per-run >= 0\n";
+    return kExitBadInput;
+  }
+  if (a.runs.empty()) a.runs = fs::path(a.db).replace_extension(".runs").string();
+  const std::string settings = settings_of(a);
+  if (!a.run_one_input.empty()) {  // the child of a worker
+    const atlas::Row row = run_one(a, settings, {a.run_one_input, a.run_one_name});
+    io::write_file_atomically(a.row_file, row_to_json(row).dump() + "\n", true);
+    return kExitOk;
+  }
+  // Each run in a child process: a crash fails one row, and libhomfly's garbage collector (used
+  // by the identification) never sees more than one thread.
+  auto runner = [&](const atlas::Job& job) {
+    fs::create_directories(a.runs);
+    const fs::path row_file = fs::path(a.runs) / (job.name + ".row.json");
+    fs::remove(row_file);
+    const int code =
+        run_child(child_arguments(a, job, row_file), fs::path(a.runs) / (job.name + ".atlas.log"));
+    std::ifstream in(row_file);
+    if (code != 0 || !in) {
+      atlas::Row row;
+      row.input = job.input;
+      row.name = job.name;
+      row.settings = settings;
+      row.termination = "failed";
+      row.error = fmt::format("the run's process ended with {}: {}", code,
+                              last_line(fs::path(a.runs) / (job.name + ".atlas.log")));
+      return row;
+    }
+    atlas::Row row = row_from_json(nlohmann::json::parse(in));
+    in.close();
+    fs::remove(row_file);
+    return row;
+  };
+  if (a.mpi) return run_atlas_mpi(a.db, a.inputs, settings, runner, row_line);
+  std::vector<atlas::Job> jobs;
+  try {
+    jobs = atlas::expand_inputs(a.inputs);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "taut atlas: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  try {
+    atlas::Store store(a.db);
+    std::vector<atlas::Job> pending;
+    for (const auto& j : jobs)
+      if (!store.find(j.input, settings)) pending.push_back(j);
+    std::cout << fmt::format("{} inputs, {} done earlier, {} to run with {} workers; runs in {}/\n",
+                             jobs.size(), jobs.size() - pending.size(), pending.size(), a.jobs,
+                             a.runs);
+    std::signal(SIGINT, request_stop);
+    std::signal(SIGTERM, request_stop);
+    int failed = 0;
+    atlas::run_pool(
+        pending, a.jobs, runner,
+        [&](const atlas::Row& r) {
+          store.put(r);
+          failed += !r.error.empty();
+          std::cout << row_line(r) << std::endl;
+        },
+        [] { return !g_stop.load(); });
+    if (g_stop) {
+      std::cout
+          << "interrupted: the runs in flight finished; run the same command again to go on\n";
+      return kExitRunFailed;
+    }
+    std::cout << fmt::format(
+        "done: {} rows in {}{}\n", store.rows().size(), a.db,
+        failed ? fmt::format(", {} failed (see their error column)", failed) : "");
+    return failed ? kExitRunFailed : kExitOk;
+  } catch (const std::exception& e) {
+    std::cerr << "taut atlas: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+}
+
+}  // namespace
+
+std::function<int()> add_atlas_command(CLI::App& app) {
+  auto a = std::make_shared<AtlasArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "atlas",
+      "Many tightenings into one SQLite database (one row per input: type, Rop_p, smooth Rop, "
+      "residual, "
+      "steps, CPU s, type preserved), with a local pool of workers or MPI ranks; re-running skips "
+      "finished rows and resumes interrupted runs");
+  cmd->add_option("inputs", a->inputs,
+                  "Curve files, folders of curve files, catalog names (builtin:..., torus:P,Q)");
+  cmd->add_option("--db", a->db, "SQLite database of the results")->required();
+  cmd->add_option("--runs", a->runs, "Folder of the run directories (default: DB name with .runs)");
+  cmd->add_option("--jobs", a->jobs, "Worker processes run at once")->capture_default_str();
+  cmd->add_option("--refine", a->refine,
+                  "Refinement stages of each tightening (vertices per unit ropelength)")
+      ->delimiter(',');
+  cmd->add_option("--stop-residual", a->stop_residual, "Stop each run at this residual")
+      ->capture_default_str();
+  cmd->add_option("--time-limit-per-run", a->time_limit, "CPU seconds per run (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--max-steps-per-run", a->max_steps, "Steps per stage of each run (0: no limit)")
+      ->capture_default_str();
+  cmd->add_flag("--mpi", a->mpi,
+                "Under mpirun: rank 0 owns the database, the other ranks run the jobs");
+  cmd->add_flag("--summary", a->summary, "Print the table of results instead of running");
+  cmd->add_option("--format", a->format, "Summary format")
+      ->check(CLI::IsMember({"text", "csv", "html"}));
+  cmd->add_option("--against", a->against,
+                  "CSV of published values (knot,rop_p): adds ours / published");
+  cmd->add_option("-o,--output", a->output,
+                  "Write the summary to this file (refused if it exists)");
+  // Internal: what a worker starts for one job.
+  cmd->add_option("--run-one", a->run_one_input)->group("");
+  cmd->add_option("--name", a->run_one_name)->group("");
+  cmd->add_option("--row-file", a->row_file)->group("");
+  return [a] { return run_atlas(*a); };
+}
+
+}  // namespace taut::cli

@@ -1,0 +1,23 @@
+#pragma once
+// The inputs of an atlas run: curve files, folders of curve files, catalog names, each one job
+// with a name that is unique within the atlas (the file's stem, or the catalog spec).
+
+#include <string>
+#include <vector>
+
+namespace taut::atlas {
+
+struct Job {
+  std::string input;  ///< a curve file path or "builtin:..." / a catalog spec
+  std::string name;   ///< unique key: file stem (folder/stem when stems clash) or the spec
+};
+
+/// Expands files, folders (their curve files .vect .tsv .xyz .txt .json, sorted by name, not
+/// recursive) and catalog names ("builtin:NAME[:N]", "torus:P,Q[:N]", "lissajous:...") into jobs,
+/// in order, without duplicates. Throws std::invalid_argument for a path that does not exist.
+std::vector<Job> expand_inputs(const std::vector<std::string>& inputs);
+
+/// Whether a string names a catalog curve rather than a file.
+bool is_catalog_name(const std::string& input);
+
+}  // namespace taut::atlas

@@ -1,0 +1,50 @@
+#pragma once
+// The results of an atlas in SQLite: one row per run, keyed by (input, settings), so that a
+// re-run skips what is done and a run with other settings gets rows of its own. Every row is
+// written in its own transaction: killing the process loses at most the runs in flight, never a
+// row half written.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace taut::atlas {
+
+struct Row {
+  std::string input, name, settings;
+  std::string knot_type;  ///< of the input ("" when it could not be identified)
+  int components = 0, vertices = 0;
+  double ropelength = 0;         ///< Rop_p of the final polygon
+  double smooth_ropelength = 0;  ///< certified upper bound of the smoothed final curve
+  double residual = 0;
+  long steps = 0;
+  double cpu_seconds = 0;
+  std::string termination;      ///< the tightener's, or "failed" with `error` set
+  bool type_preserved = false;  ///< the final curve has the input's invariants
+  std::string rundir;
+  std::string error;  ///< why the run failed ("" when it did not)
+};
+
+class Store {
+ public:
+  /// Opens (creating when needed) the database; throws std::runtime_error naming the file.
+  explicit Store(const std::string& path);
+  ~Store();
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
+
+  /// The finished row of this input with these settings, if there is one.
+  std::optional<Row> find(const std::string& input, const std::string& settings) const;
+  /// Inserts or replaces the row of (input, settings).
+  void put(const Row& row);
+  /// All rows, ordered by name.
+  std::vector<Row> rows() const;
+
+  struct Impl;  ///< the SQLite handle (src/atlas/store.cpp)
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace taut::atlas

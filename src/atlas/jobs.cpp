@@ -1,0 +1,62 @@
+#include "taut/atlas/jobs.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+namespace taut::atlas {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool is_curve_file(const fs::path& p) {
+  static const std::set<std::string> kExtensions = {".vect", ".tsv", ".xyz", ".txt", ".json"};
+  return fs::is_regular_file(p) && kExtensions.count(p.extension().string()) > 0;
+}
+
+}  // namespace
+
+bool is_catalog_name(const std::string& input) {
+  for (const char* prefix : {"builtin:", "torus:", "lissajous:"})
+    if (input.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+std::vector<Job> expand_inputs(const std::vector<std::string>& inputs) {
+  std::vector<Job> jobs;
+  std::set<std::string> seen_inputs, names;
+  auto add = [&](const std::string& input, std::string name) {
+    if (!seen_inputs.insert(input).second) return;
+    for (const char c : std::string("/ \\")) std::replace(name.begin(), name.end(), c, '_');
+    std::string unique = name;
+    for (int k = 2; names.count(unique); ++k) unique = name + "-" + std::to_string(k);
+    names.insert(unique);
+    jobs.push_back({input, unique});
+  };
+  for (const std::string& input : inputs) {
+    if (is_catalog_name(input)) {
+      std::string name = input;
+      std::replace(name.begin(), name.end(), ':', '_');
+      std::replace(name.begin(), name.end(), ',', '-');
+      add(input, name);
+      continue;
+    }
+    const fs::path p(input);
+    if (fs::is_directory(p)) {
+      std::vector<fs::path> files;
+      for (const auto& e : fs::directory_iterator(p))
+        if (is_curve_file(e.path())) files.push_back(e.path());
+      std::sort(files.begin(), files.end());
+      for (const auto& f : files) add(f.string(), f.stem().string());
+    } else if (fs::exists(p)) {
+      add(p.string(), p.stem().string());
+    } else {
+      throw std::invalid_argument(
+          input + ": no such file or folder (nor a catalog name like builtin:trefoil)");
+    }
+  }
+  return jobs;
+}
+
+}  // namespace taut::atlas
