@@ -20,6 +20,7 @@ add_library(taut
   thickness/smooth_bound.cpp
   catalog/builtin.cpp
   catalog/generators.cpp
+  catalog/diagram_curve.cpp
   tighten/nnls.cpp
   tighten/rigidity.cpp
   tighten/correction.cpp

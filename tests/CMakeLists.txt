@@ -19,6 +19,7 @@ add_executable(taut_tests
   thickness/smooth_bound_test.cpp
   catalog/builtin_test.cpp
   catalog/generators_test.cpp
+  catalog/diagram_curve_test.cpp
   cli/make_cli_test.cpp
   cli/mesh_cli_test.cpp
   cli/measure_cli_test.cpp

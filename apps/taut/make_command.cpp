@@ -8,10 +8,13 @@
 
 #include "commands.hpp"
 #include "taut/catalog/builtin.hpp"
+#include "taut/catalog/diagram_curve.hpp"
 #include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
+#include "taut/io/parse_error.hpp"
 #include "taut/thickness/thickness.hpp"
 #include "taut/topology/identify.hpp"
+#include "taut/topology/pd_code.hpp"
 
 namespace taut::cli {
 namespace {
@@ -25,14 +28,17 @@ struct MakeArgs {
 
 int run_make(const MakeArgs& a) {
   std::string spec = a.spec.rfind("builtin:", 0) == 0 ? a.spec.substr(8) : a.spec;
-  if (spec.rfind("pd:", 0) == 0 || spec.rfind("dt:", 0) == 0) {
-    std::cerr << "taut make: curves from diagram codes (pd:, dt:) are not available yet; "
-                 "`taut identify` reads PD codes\n";
-    return kExitBadInput;
-  }
   geom::Link link;
   try {
-    link = catalog::builtin_curve(spec);
+    if (spec.rfind("pd:", 0) == 0) {
+      const topology::PdCode code = topology::parse_pd_code(spec, "pd");
+      topology::diagram_from_pd(code, "pd");  // the checks: labels, orientation, planarity
+      link = catalog::curve_from_pd(code);
+    } else if (spec.rfind("dt:", 0) == 0) {
+      link = catalog::curve_from_pd(catalog::pd_from_dt(catalog::parse_dt_code(spec.substr(3))));
+    } else {
+      link = catalog::builtin_curve(spec);
+    }
     if (a.vertices > 0)
       for (auto& c : link.components) c = geom::resample(c, a.vertices);
     if (a.per_unit_ropelength > 0) {
@@ -41,6 +47,9 @@ int run_make(const MakeArgs& a) {
       link = geom::resample(link, a.per_unit_ropelength / r.thickness);
     }
     geom::validate_link(link);
+  } catch (const io::ParseError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "taut make: " << e.what() << "\n";
     return kExitBadInput;
@@ -54,7 +63,8 @@ int run_make(const MakeArgs& a) {
     return kExitBadInput;
   }
   try {
-    const auto format = a.format.empty() ? io::format_from_path(a.output) : io::parse_format(a.format);
+    const auto format =
+        a.format.empty() ? io::format_from_path(a.output) : io::parse_format(a.format);
     io::write_curve_file(a.output, link, format, a.force);
   } catch (const std::exception& e) {
     std::cerr << "taut make: " << e.what() << "\n";
@@ -71,11 +81,13 @@ int run_make(const MakeArgs& a) {
 std::function<int()> add_make_command(CLI::App& app) {
   auto args = std::make_shared<MakeArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "make", "Write a start curve from the catalog: trefoil, figure-eight, unknot, hopf, "
-              "borromean, torus:P,Q (torus knots and links), lissajous:NX,NY,NZ[,PX,PY,PZ]");
+      "make",
+      "Write a start curve from the catalog: trefoil, figure-eight, unknot, hopf, "
+      "borromean, torus:P,Q (torus knots and links), lissajous:NX,NY,NZ[,PX,PY,PZ]");
   cmd->add_option("spec", args->spec, "Catalog name, e.g. torus:3,4 or trefoil:200 (N vertices)")
       ->required();
-  cmd->add_option("-o,--output", args->output, "Curve file to write (.vect, .tsv, .json)")->required();
+  cmd->add_option("-o,--output", args->output, "Curve file to write (.vect, .tsv, .json)")
+      ->required();
   cmd->add_option("--format", args->format, "Output format when the extension does not tell")
       ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "json"}));
   cmd->add_option("--vertices", args->vertices, "Resample every component to this many vertices")
