@@ -25,6 +25,7 @@
 #include "taut/atlas/jobs.hpp"
 #include "taut/atlas/pool.hpp"
 #include "taut/atlas/store.hpp"
+#include "taut/catalog/diagram_curve.hpp"
 #include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/thickness/smooth_bound.hpp"
@@ -123,6 +124,20 @@ std::vector<std::string> tighten_arguments(const AtlasArgs& a, const fs::path& s
   return args;
 }
 
+// The start for a stick polygon: a minimal stick knot nearly touches itself (Rop_p in the
+// thousands), so it is redrawn from its own diagram (the same type, Rop_p in the hundreds); where
+// that fails, its corners are rounded (round_corners keeps the type too).
+geom::Link stick_start(const geom::Link& stick) {
+  try {
+    return catalog::redraw_from_diagram(stick, 6);
+  } catch (const std::exception&) {
+  }
+  geom::Link rounded = stick;
+  for (auto& c : rounded.components)
+    if (c.closed && c.vertex_count() < kStickVertices) c = geom::round_corners(c, 0.4, 3, false);
+  return rounded;
+}
+
 // The arguments of `taut atlas` that run one job in a child process.
 std::vector<std::string> child_arguments(const AtlasArgs& a, const atlas::Job& job,
                                          const fs::path& row_file) {
@@ -183,8 +198,9 @@ atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas:
   } catch (const std::exception&) {
   }
   geom::Link curve = raw;
-  for (auto& c : curve.components)
-    if (c.closed && c.vertex_count() < kStickVertices) c = geom::round_corners(c, 0.4, 3, false);
+  if (std::any_of(raw.components.begin(), raw.components.end(),
+                  [](const geom::Component& c) { return c.vertex_count() < kStickVertices; }))
+    curve = stick_start(raw);
   fs::create_directories(runs);
   const bool finished_earlier = fs::exists(rundir / "summary.json");
   if (!finished_earlier) {

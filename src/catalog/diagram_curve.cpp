@@ -10,6 +10,8 @@
 
 #include "taut/geom/resample.hpp"
 #include "taut/topology/identify.hpp"
+#include "taut/topology/projection.hpp"
+#include "taut/topology/simplify.hpp"
 
 namespace taut::catalog {
 namespace {
@@ -102,25 +104,37 @@ Layout tutte_layout(const Map& m) {
     at[static_cast<size_t>(boundary[k])] = {std::cos(a), std::sin(a)};
     fixed[static_cast<size_t>(boundary[k])] = 1;
   }
-  // L x = b over the free vertices (uniform weights).
+  // L x = b over the free vertices, with positive weights on the edges: any such weights give a
+  // planar drawing (Tutte; Floater). Uniform weights first; then reweighted by the edge lengths
+  // of the last drawing, which spreads out the faces that Tutte's drawing crowds together.
   std::vector<int> free_index(static_cast<size_t>(count), -1);
   int unknowns = 0;
   for (int v = 0; v < count; ++v)
     if (!fixed[static_cast<size_t>(v)]) free_index[static_cast<size_t>(v)] = unknowns++;
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(unknowns, 2);
-  for (int v = 0; v < count; ++v) {
-    const int row = free_index[static_cast<size_t>(v)];
-    if (row < 0) continue;
-    entries.emplace_back(row, row, static_cast<double>(neighbours[static_cast<size_t>(v)].size()));
-    for (int w : neighbours[static_cast<size_t>(v)]) {
-      if (free_index[static_cast<size_t>(w)] >= 0)
-        entries.emplace_back(row, free_index[static_cast<size_t>(w)], -1.0);
-      else
-        rhs.row(row) += at[static_cast<size_t>(w)].transpose();
+  // One reweighting by the lengths (measured on the 249 minimal stick knots' diagrams: mean
+  // Rop_p of the lifted curves 1091 with uniform weights, 625 after one round; more rounds or
+  // other powers of the length did worse).
+  for (int round = 0; round <= 1 && unknowns > 0; ++round) {
+    auto weight = [&](int u, int w) {
+      if (round == 0) return 1.0;
+      return std::max((at[static_cast<size_t>(u)] - at[static_cast<size_t>(w)]).norm(), 1e-12);
+    };
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(unknowns, 2);
+    for (int v = 0; v < count; ++v) {
+      const int row = free_index[static_cast<size_t>(v)];
+      if (row < 0) continue;
+      double diagonal = 0;
+      for (int w : neighbours[static_cast<size_t>(v)]) {
+        const double k = weight(v, w);
+        diagonal += k;
+        if (free_index[static_cast<size_t>(w)] >= 0)
+          entries.emplace_back(row, free_index[static_cast<size_t>(w)], -k);
+        else
+          rhs.row(row) += k * at[static_cast<size_t>(w)].transpose();
+      }
+      entries.emplace_back(row, row, diagonal);
     }
-  }
-  if (unknowns > 0) {
     Eigen::SparseMatrix<double> L(unknowns, unknowns);
     L.setFromTriplets(entries.begin(), entries.end());
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(L);
@@ -250,6 +264,14 @@ geom::Link curve_from_pd(const topology::PdCode& code, int vertices_per_crossing
     }
   }
   return link;
+}
+
+geom::Link redraw_from_diagram(const geom::Link& link, int vertices_per_crossing) {
+  const topology::Diagram d = topology::simplify(topology::project(link).diagram);
+  if (d.crossing_count() == 0)
+    throw std::invalid_argument("the diagram has no crossings (an unlink)");
+  return curve_from_pd(topology::parse_pd_code(topology::to_pd_string(d), "projection"),
+                       vertices_per_crossing);
 }
 
 }  // namespace taut::catalog

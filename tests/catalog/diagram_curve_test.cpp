@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "support/shared_data.hpp"
+#include "taut/io/curve_file.hpp"
 #include "taut/thickness/thickness.hpp"
 #include "taut/topology/identify.hpp"
 
@@ -89,6 +90,27 @@ TEST(DiagramCurve, EveryKnotInfoDtCodeUpToTenCrossings) {
   }
   EXPECT_EQ(checked, 249);
   EXPECT_GE(named, 240);
+}
+
+TEST(DiagramCurve, RedrawingEveryMinimalStickKnotKeepsItsType) {
+  const std::filesystem::path dir =
+      std::filesystem::path(test::shared_dir()) / "data/stick_knots_mit/mseq_knots_le10";
+  if (!std::filesystem::exists(dir))
+    GTEST_SKIP() << dir << " is absent (set TAUT_SHARED to the shared folder)";
+  int checked = 0;
+  double ropelength_sum = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".txt") continue;
+    const geom::Link stick = io::read_curve_file(entry.path().string());
+    const geom::Link redrawn = redraw_from_diagram(stick, 6);
+    EXPECT_TRUE(topology::same_type(topology::identify(stick), topology::identify(redrawn)))
+        << entry.path();
+    ropelength_sum += thickness::measure_thickness(redrawn).ropelength;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 249);
+  EXPECT_LT(ropelength_sum / checked,
+            1000);  // 625 when measured: a start the tightener can work from
 }
 
 }  // namespace

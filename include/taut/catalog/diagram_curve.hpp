@@ -1,7 +1,8 @@
 #pragma once
 // Curves from diagram codes (`taut make "pd:..."`, `taut make "dt:4 6 2"`): a straight-line
 // planar drawing of the diagram (Tutte's barycentric embedding of its triangulated map, outer
-// face on a circle), each strand lifted above or below the plane at its crossings, then smoothed.
+// face on a circle, reweighted once by its edge lengths), each strand lifted above or below the
+// plane at its crossings, then smoothed.
 
 #include <string>
 #include <vector>
@@ -29,5 +30,11 @@ std::vector<int> parse_dt_code(const std::string& text);
 /// then resampled on the polygon itself, unless that does too; then the polygon as drawn. Throws
 /// io::ParseError (via the PD checks) or std::invalid_argument.
 geom::Link curve_from_pd(const topology::PdCode& code, int vertices_per_crossing = 12);
+
+/// The curve redrawn from its own diagram: projected, simplified by Reidemeister moves, drawn as
+/// curve_from_pd does. The same knot or link, usually much thicker than a coarse or crumpled
+/// input (a minimal stick knot's Rop_p drops from thousands to hundreds). Throws
+/// std::invalid_argument when the curve cannot be projected or its diagram has no crossings.
+geom::Link redraw_from_diagram(const geom::Link& link, int vertices_per_crossing = 12);
 
 }  // namespace taut::catalog
