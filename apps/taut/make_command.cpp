@@ -83,8 +83,9 @@ std::function<int()> add_make_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "make",
       "Write a start curve from the catalog: trefoil, figure-eight, unknot, hopf, "
-      "borromean, torus:P,Q (torus knots and links), lissajous:NX,NY,NZ[,PX,PY,PZ]");
-  cmd->add_option("spec", args->spec, "Catalog name, e.g. torus:3,4 or trefoil:200 (N vertices)")
+      "borromean, torus:P,Q (torus knots and links), lissajous:NX,NY,NZ[,PX,PY,PZ], "
+      "or any knot or link from its DT code (dt:4 6 2) or PD code (pd:[[1,5,2,4],...])");
+  cmd->add_option("spec", args->spec, "Catalog name, e.g. torus:3,4 or trefoil:200 (N vertices), or dt:CODE, pd:CODE")
       ->required();
   cmd->add_option("-o,--output", args->output, "Curve file to write (.vect, .tsv, .json)")
       ->required();

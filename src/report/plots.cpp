@@ -215,6 +215,9 @@ std::vector<std::string> run_plots(const std::string& rundir) {
       plots.push_back(make_plot(fmt::format("{}: ropelength against CPU time", rundir),
                                 "CPU seconds", "Rop_p", c[3], c[1]));
       plots.back().from_zero = false;
+      plots.push_back(make_plot(fmt::format("{}: residual against CPU time", rundir), "CPU seconds",
+                                "residual", c[3], c[2]));
+      plots.back().log_y = true;
       break;
     }
     case RunKind::adsorb: {

@@ -39,8 +39,8 @@ std::vector<std::vector<double>> read_csv_columns(const std::string& path,
 std::string convergence_plot(const std::string& rundir);
 
 /// All plots of a run's log.csv: the one above, and for tighten the residual (log scale) per
-/// step and Rop_p against CPU time; for adsorb the energies and ||B||, ||C|| (log scale); for
-/// inflate min rho_G and its spread.
+/// step, Rop_p and the residual against CPU time; for adsorb the energies and ||B||, ||C|| (log
+/// scale); for inflate min rho_G and its spread.
 std::vector<std::string> run_plots(const std::string& rundir);
 
 /// The global radius of curvature rho_G of a polygon at each vertex against arc length (Walker
