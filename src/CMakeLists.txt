@@ -54,6 +54,7 @@ add_library(taut
   atlas/jobs.cpp
   atlas/store.cpp
   atlas/pool.cpp
+  atlas/summary.cpp
   report/plots.cpp
   report/frames.cpp
   report/report.cpp

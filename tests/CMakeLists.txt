@@ -55,7 +55,10 @@ add_executable(taut_tests
   sqp/inflate_test.cpp
   cli/adsorb_cli_test.cpp
   cli/inflate_cli_test.cpp
-  atlas/atlas_test.cpp
+  atlas/jobs_test.cpp
+  atlas/store_test.cpp
+  atlas/pool_test.cpp
+  atlas/summary_test.cpp
   report/plots_test.cpp
   report/frames_test.cpp
   report/report_test.cpp

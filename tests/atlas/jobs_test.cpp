@@ -1,0 +1,41 @@
+#include "taut/atlas/jobs.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace taut::atlas {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("taut-atlas-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(AtlasJobs, FoldersFilesAndCatalogNamesInOrderWithUniqueNames) {
+  const fs::path dir = fresh_dir("jobs");
+  fs::create_directories(dir / "a");
+  fs::create_directories(dir / "b");
+  for (const char* f : {"a/3_1.txt", "a/4_1.vect", "a/notes.md", "b/3_1.tsv"})
+    std::ofstream(dir / f) << "x\n";
+  const auto jobs =
+      expand_inputs({(dir / "a").string(), (dir / "b" / "3_1.tsv").string(), "builtin:trefoil:60",
+                     "torus:3,4", (dir / "a" / "3_1.txt").string()});
+  ASSERT_EQ(jobs.size(), 5u);  // notes.md is not a curve file; the repeated file counts once
+  EXPECT_EQ(jobs[0].name, "3_1");
+  EXPECT_EQ(jobs[1].name, "4_1");
+  EXPECT_EQ(jobs[2].name, "3_1-2");  // the other folder's 3_1
+  EXPECT_EQ(jobs[3].name, "builtin_trefoil_60");
+  EXPECT_EQ(jobs[4].input, "torus:3,4");
+  EXPECT_THROW(expand_inputs({(dir / "nowhere").string()}), std::invalid_argument);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace taut::atlas
