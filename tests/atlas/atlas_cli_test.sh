@@ -36,7 +36,8 @@ check "20 rows with the type preserved" "[ \$(rows $work/local.sqlite | grep -c 
 check "the bad file's row names FILE:LINE" "rows $work/local.sqlite | grep -q 'bad.txt:2'"
 
 if command -v mpirun > /dev/null; then
-  OMPI_MCA_rmaps_base_oversubscribe=1 mpirun --allow-run-as-root --oversubscribe -np 3 \
+  # (LeakSanitizer, in an ASan build, reports OpenMPI's own allocations at exit.)
+  ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0} OMPI_MCA_rmaps_base_oversubscribe=1 mpirun --allow-run-as-root --oversubscribe -np 3 \
     "$taut" atlas "$work/in" --db "$work/mpi.sqlite" --mpi --max-steps-per-run 300 > "$work/mpi.out" 2>&1
   tail -3 "$work/mpi.out"
   check "mpirun -np 3 gives the same rows" "diff <(stable $work/local.sqlite) <(stable $work/mpi.sqlite)"
