@@ -108,4 +108,5 @@ set_tests_properties(mesh.stl_in_admesh PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME atlas.stick_knots_local_mpi_kill
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atlas/atlas_cli_test.sh $<TARGET_FILE:taut_cli> ${PROJECT_SOURCE_DIR}/../shared
           ${CMAKE_CURRENT_BINARY_DIR}/atlas-test ${PROJECT_SOURCE_DIR}/data/published_ropelength.csv)
-set_tests_properties(atlas.stick_knots_local_mpi_kill PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+# Labelled slow: make check-asan (-LE slow) leaves it out (20 tightenings under ASan take > 10 min).
+set_tests_properties(atlas.stick_knots_local_mpi_kill PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE LABELS slow)
