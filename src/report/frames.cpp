@@ -1,33 +1,12 @@
 #include "taut/report/frames.hpp"
 
-#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "curve_json.hpp"
+
 namespace taut::report {
-namespace {
-
-// x to 6 significant digits of the curve's size (so the file stays small).
-double rounded(double x, double quantum) { return std::round(x / quantum) * quantum; }
-
-nlohmann::json curve_json(const geom::Link& link) {
-  double size = 0;
-  for (const auto& c : link.components)
-    if (c.vertex_count() > 0) size = std::max(size, c.vertices.cwiseAbs().maxCoeff());
-  const double quantum = size > 0 ? std::pow(10.0, std::floor(std::log10(size)) - 5) : 1e-6;
-  nlohmann::json components = nlohmann::json::array();
-  for (const auto& c : link.components) {
-    std::vector<double> points;
-    points.reserve(static_cast<size_t>(3 * c.vertex_count()));
-    for (int i = 0; i < c.vertex_count(); ++i)
-      for (int a = 0; a < 3; ++a) points.push_back(rounded(c.vertices(i, a), quantum));
-    components.push_back({{"closed", c.closed}, {"points", points}});
-  }
-  return components;
-}
-
-}  // namespace
 
 FrameRecorder::FrameRecorder(int capacity) : capacity_(capacity) {
   if (capacity < 2) throw std::invalid_argument("FrameRecorder: capacity must be at least 2");
@@ -53,7 +32,7 @@ void FrameRecorder::record(long step, const geom::Link& curve) {
 std::string FrameRecorder::to_json(const std::string& unit) const {
   nlohmann::json frames = nlohmann::json::array();
   for (const Frame& f : frames_)
-    frames.push_back({{"step", f.step}, {"components", curve_json(f.curve)}});
+    frames.push_back({{"step", f.step}, {"components", detail::components_json(f.curve)}});
   return nlohmann::json{{"format", "taut-frames"}, {"unit", unit}, {"frames", frames}}.dump() +
          "\n";
 }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "curve_json.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/report/frames.hpp"
 #include "taut/surface/triangulate.hpp"
@@ -54,8 +55,6 @@ std::string inside_script(std::string text) {
     text.replace(at, 2, "<\\/");
   return text;
 }
-
-double round_to(double x, double quantum) { return std::round(x / quantum) * quantum; }
 
 json summary_of(const fs::path& dir) {
   const fs::path path = dir / "summary.json";
@@ -106,20 +105,6 @@ std::string summary_table(const json& summary) {
   return "<table class=\"summary\">\n" + rows + "</table>\n" + tables;
 }
 
-json points_json(const geom::Component& c, double quantum) {
-  std::vector<double> points;
-  for (int i = 0; i < c.vertex_count(); ++i)
-    for (int a = 0; a < 3; ++a) points.push_back(round_to(c.vertices(i, a), quantum));
-  return {{"closed", c.closed}, {"points", points}};
-}
-
-double quantum_of(const geom::Link& link) {
-  double size = 0;
-  for (const auto& c : link.components)
-    if (c.vertex_count() > 0) size = std::max(size, c.vertices.cwiseAbs().maxCoeff());
-  return size > 0 ? std::pow(10.0, std::floor(std::log10(size)) - 5) : 1e-6;
-}
-
 // radius / MinRad per vertex: the curvature of the polygon at the scale of the tube; averaged over
 // `window` vertices either side (a sampled P2 curve's curvature jumps at element ends).
 json curvature_json(const geom::Link& link, double radius, int window) {
@@ -141,19 +126,18 @@ json curvature_json(const geom::Link& link, double radius, int window) {
         sum += values[static_cast<size_t>(j)];
         ++count;
       }
-      smooth[static_cast<size_t>(i)] = round_to(sum / count, 1e-4);
+      smooth[static_cast<size_t>(i)] = detail::rounded(sum / count, 1e-4);
     }
     out.push_back(smooth);
   }
   return out;
 }
 
-json struts_json(const geom::Link& link, const thickness::ThicknessReport& r, double quantum) {
+json struts_json(const thickness::ThicknessReport& r, double quantum) {
   std::vector<double> flat;
   for (const auto& s : r.struts)
     for (const Vec3& p : {s.p, s.q})
-      for (int a = 0; a < 3; ++a) flat.push_back(round_to(p[a], quantum));
-  (void)link;
+      for (int a = 0; a < 3; ++a) flat.push_back(detail::rounded(p[a], quantum));
   return flat;
 }
 
@@ -190,21 +174,22 @@ json surface_json(const std::string& spec, const geom::Link& curve, const Report
   for (const auto& c : curve.components)
     for (int i = 0; i < c.vertex_count(); ++i) points.push_back(c.vertex(i));
   const double near = 0.1 * (box.hi - box.lo).maxCoeff();
-  geom::TriangleMesh mesh =
-      surface::pieces_near(surface::triangulate(*s, box, {.cells = options.surface_cells}), points, near);
+  geom::TriangleMesh mesh = surface::pieces_near(
+      surface::triangulate(*s, box, {.cells = options.surface_cells}), points, near);
   if (!mesh.triangles.empty()) {
     surface::Box around = surface::bounding_box(mesh);
     const Vec3 margin = Vec3::Constant(0.03 * (around.hi - around.lo).maxCoeff());
     around.lo -= margin;
     around.hi += margin;
-    mesh = surface::pieces_near(surface::triangulate(*s, around, {.cells = options.surface_cells, .max_growth = 0}),
-                                points, near);
+    mesh = surface::pieces_near(
+        surface::triangulate(*s, around, {.cells = options.surface_cells, .max_growth = 0}), points,
+        near);
   }
   report.surface_triangles = static_cast<int>(mesh.triangles.size());
   std::vector<double> vertices;
   std::vector<int> triangles;
   for (const Vec3& v : mesh.vertices)
-    for (int a = 0; a < 3; ++a) vertices.push_back(round_to(v[a], 1e-4));
+    for (int a = 0; a < 3; ++a) vertices.push_back(detail::rounded(v[a], 1e-4));
   for (const auto& t : mesh.triangles) triangles.insert(triangles.end(), t.begin(), t.end());
   return {{"spec", spec}, {"vertices", vertices}, {"triangles", triangles}};
 }
@@ -216,12 +201,8 @@ json frames_json(const fs::path& dir, Report& report, std::string& unit) {
     report.notes.push_back("no frames.json: the player has only the final curve");
     return out;
   }
-  for (const Frame& f : read_frames(path.string(), &unit)) {
-    json components = json::array();
-    const double quantum = quantum_of(f.curve);
-    for (const auto& c : f.curve.components) components.push_back(points_json(c, quantum));
-    out.push_back({{"step", f.step}, {"components", components}});
-  }
+  for (const Frame& f : read_frames(path.string(), &unit))
+    out.push_back({{"step", f.step}, {"components", detail::components_json(f.curve)}});
   report.frames = static_cast<int>(out.size());
   return out;
 }
@@ -258,7 +239,6 @@ Report build_report(const std::string& rundir, const ReportOptions& options) {
   report.kind = run_kind(rundir);
   const json summary = summary_of(dir);
   const geom::Link curve = read_final_curve(dir);
-  const double quantum = quantum_of(curve);
 
   json data;
   data["kind"] = run_kind_name(report.kind);
@@ -268,7 +248,7 @@ Report build_report(const std::string& rundir, const ReportOptions& options) {
     if (!(r.thickness > 0))
       throw std::invalid_argument(rundir + "/final.vect: the curve meets itself (thickness 0)");
     data["radius"] = r.thickness;
-    data["struts"] = struts_json(curve, r, quantum);
+    data["struts"] = struts_json(r, detail::coordinate_quantum(curve));
     report.struts = static_cast<int>(r.struts.size());
     report.kinked_regions = kinked_regions(curve, r);
     plots += figure(contact_map_plot("final curve", curve, r)) +
@@ -285,10 +265,9 @@ Report build_report(const std::string& rundir, const ReportOptions& options) {
   if (report.kind == RunKind::inflate && fs::exists(dir / "f.csv"))
     plots += figure(along_curve_plot(rundir, false)) + figure(along_curve_plot(rundir, true));
 
-  json components = json::array();
-  for (const auto& c : curve.components) components.push_back(points_json(c, quantum));
-  data["curve"] = {{"components", components},
-                   {"curvature", curvature_json(curve, data["radius"].get<double>(), report.kind == RunKind::tighten ? 0 : 4)}};
+  data["curve"] = {{"components", detail::components_json(curve)},
+                   {"curvature", curvature_json(curve, data["radius"].get<double>(),
+                                                report.kind == RunKind::tighten ? 0 : 4)}};
   data["surface"] = nullptr;
   if (report.kind == RunKind::adsorb && summary.contains("surface") &&
       summary["surface"].is_string())
