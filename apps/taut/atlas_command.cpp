@@ -56,11 +56,16 @@ struct AtlasArgs {
   std::string run_one_input, run_one_name, row_file;
 };
 
+// --refine as given: "2,4,8".
+std::string refine_list(const AtlasArgs& a) {
+  std::string list;
+  for (double r : a.refine) list += (list.empty() ? "" : ",") + fmt::format("{:g}", r);
+  return list;
+}
+
 std::string settings_of(const AtlasArgs& a) {
-  std::string refine;
-  for (double r : a.refine) refine += (refine.empty() ? "" : ",") + fmt::format("{:g}", r);
-  return fmt::format("refine={};stop_residual={:g};time_limit={:g};max_steps={};sticks=rounded",
-                     refine, a.stop_residual, a.time_limit, a.max_steps);
+  return fmt::format("refine={};stop_residual={:g};time_limit={:g};max_steps={};sticks=redrawn",
+                     refine_list(a), a.stop_residual, a.time_limit, a.max_steps);
 }
 
 geom::Link load_input(const std::string& input) {
@@ -117,11 +122,7 @@ std::vector<std::string> tighten_arguments(const AtlasArgs& a, const fs::path& s
                                    "--time-limit",
                                    fmt::format("{:g}", a.time_limit)};
   if (a.max_steps > 0) args.insert(args.end(), {"--max-steps", std::to_string(a.max_steps)});
-  if (!a.refine.empty()) {
-    std::string list;
-    for (double r : a.refine) list += (list.empty() ? "" : ",") + fmt::format("{:g}", r);
-    args.insert(args.end(), {"--refine", list});
-  }
+  if (!a.refine.empty()) args.insert(args.end(), {"--refine", refine_list(a)});
   return args;
 }
 
@@ -159,11 +160,7 @@ std::vector<std::string> child_arguments(const AtlasArgs& a, const atlas::Job& j
                                    fmt::format("{:g}", a.time_limit),
                                    "--max-steps-per-run",
                                    std::to_string(a.max_steps)};
-  if (!a.refine.empty()) {
-    std::string list;
-    for (double r : a.refine) list += (list.empty() ? "" : ",") + fmt::format("{:g}", r);
-    args.insert(args.end(), {"--refine", list});
-  }
+  if (!a.refine.empty()) args.insert(args.end(), {"--refine", refine_list(a)});
   return args;
 }
 
