@@ -59,7 +59,10 @@ struct AtlasArgs {
 // --refine as given: "2,4,8".
 std::string refine_list(const AtlasArgs& a) {
   std::string list;
-  for (double r : a.refine) list += (list.empty() ? "" : ",") + fmt::format("{:g}", r);
+  for (double r : a.refine) {
+    if (!list.empty()) list += ',';
+    list += fmt::format("{:g}", r);
+  }
   return list;
 }
 
