@@ -5,21 +5,15 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/temp_dir.hpp"
+
 namespace taut::atlas {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("taut-atlas-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 TEST(AtlasJobs, FoldersFilesAndCatalogNamesInOrderWithUniqueNames) {
-  const fs::path dir = fresh_dir("jobs");
+  const fs::path dir = test::fresh_dir("atlas-jobs");
   fs::create_directories(dir / "a");
   fs::create_directories(dir / "b");
   for (const char* f : {"a/3_1.txt", "a/4_1.vect", "a/notes.md", "b/3_1.tsv"})

@@ -4,21 +4,15 @@
 
 #include <filesystem>
 
+#include "support/temp_dir.hpp"
+
 namespace taut::atlas {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("taut-atlas-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 TEST(AtlasStore, OneRowPerInputAndSettingsThatSurvivesReopening) {
-  const fs::path dir = fresh_dir("store");
+  const fs::path dir = test::fresh_dir("atlas-store");
   const std::string db = (dir / "a.sqlite").string();
   {
     Store store(db);

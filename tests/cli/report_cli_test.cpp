@@ -3,21 +3,15 @@
 #include <filesystem>
 
 #include "support/cli.hpp"
+#include "support/temp_dir.hpp"
 
 namespace taut::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("taut-report-cli-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
-
 TEST(ReportCli, TightenWithReportWritesFramesAndTheReport) {
-  const fs::path dir = fresh_dir("tighten");
+  const fs::path dir = fresh_dir("report-cli-tighten");
   const CliResult r = run_cli(
       "tighten builtin:trefoil:60 --max-steps 40 --report -o '" + dir.string() + "'", "", 120);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -40,7 +34,7 @@ TEST(ReportCli, TightenWithReportWritesFramesAndTheReport) {
 }
 
 TEST(ReportCli, NotARunDirectoryIsExitTwoAndWritesNothing) {
-  const fs::path dir = fresh_dir("empty");
+  const fs::path dir = fresh_dir("report-cli-empty");
   fs::create_directories(dir);
   const CliResult r =
       run_cli("report '" + dir.string() + "' -o '" + (dir / "r.html").string() + "'");

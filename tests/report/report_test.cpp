@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include "support/temp_dir.hpp"
 #include "taut/catalog/builtin.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/report/frames.hpp"
@@ -15,14 +16,6 @@ namespace taut::report {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("taut-report-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
@@ -49,7 +42,7 @@ void expect_self_contained(const std::string& html) {
 }
 
 TEST(Report, TightenRunHasTubeStrutsFramesPlotsAndSummary) {
-  const fs::path dir = fresh_dir("tighten");
+  const fs::path dir = test::fresh_dir("report-tighten");
   const geom::Link trefoil = catalog::builtin_curve("trefoil:90");
   io::write_curve_file((dir / "final.vect").string(), trefoil, io::CurveFormat::vect, true);
   write(
@@ -90,7 +83,7 @@ TEST(Report, TightenRunHasTubeStrutsFramesPlotsAndSummary) {
 }
 
 TEST(Report, AdsorbRunShowsItsSurface) {
-  const fs::path dir = fresh_dir("adsorb");
+  const fs::path dir = test::fresh_dir("report-adsorb");
   geom::Link circle = catalog::builtin_curve("circle:60");
   for (int i = 0; i < 60; ++i) circle.components[0].vertices.row(i) *= 1.3;
   io::write_curve_file((dir / "final.vect").string(), circle, io::CurveFormat::vect, true);
@@ -120,7 +113,7 @@ TEST(Report, AdsorbRunShowsItsSurface) {
 }
 
 TEST(Report, MissingOrMalformedFilesAreNamed) {
-  const fs::path dir = fresh_dir("bad");
+  const fs::path dir = test::fresh_dir("report-bad");
   auto message = [&] {
     try {
       build_report(dir.string());
