@@ -49,7 +49,7 @@ struct AtlasArgs {
   std::string db, runs, format = "text", against, output;
   int jobs = 1;
   std::vector<double> refine;
-  double stop_residual = 1e-3, time_limit = 60;
+  double stop_residual = 1e-3, time_limit = 60, stage_time_limit = 0;
   long max_steps = 0;
   bool summary = false, mpi = false;
   // One run in a process of its own (what the pool's workers start): its row goes to row_file.
@@ -67,8 +67,10 @@ std::string refine_list(const AtlasArgs& a) {
 }
 
 std::string settings_of(const AtlasArgs& a) {
-  return fmt::format("refine={};stop_residual={:g};time_limit={:g};max_steps={};sticks=redrawn",
-                     refine_list(a), a.stop_residual, a.time_limit, a.max_steps);
+  std::string key = fmt::format("refine={};stop_residual={:g};time_limit={:g};max_steps={};sticks=redrawn:3/32",
+                                refine_list(a), a.stop_residual, a.time_limit, a.max_steps);
+  if (a.stage_time_limit > 0) key += fmt::format(";stage_time_limit={:g}", a.stage_time_limit);
+  return key;
 }
 
 geom::Link load_input(const std::string& input) {
@@ -126,15 +128,19 @@ std::vector<std::string> tighten_arguments(const AtlasArgs& a, const fs::path& s
                                    fmt::format("{:g}", a.time_limit)};
   if (a.max_steps > 0) args.insert(args.end(), {"--max-steps", std::to_string(a.max_steps)});
   if (!a.refine.empty()) args.insert(args.end(), {"--refine", refine_list(a)});
+  if (a.stage_time_limit > 0)
+    args.insert(args.end(), {"--stage-time-limit", fmt::format("{:g}", a.stage_time_limit)});
   return args;
 }
 
 // The start for a stick polygon: a minimal stick knot nearly touches itself (Rop_p in the
-// thousands), so it is redrawn from its own diagram (the same type, Rop_p in the hundreds); where
+// thousands), so it is redrawn from its own diagram (the same type, Rop_p in the hundreds) with
+// 6 vertices per crossing: coarse polygons tighten fastest (10_100: converged in 15 s at 72
+// vertices, Rop_p 148 after 30 s at 96), and `--refine` then resamples the tight shape. Where
 // that fails, its corners are rounded (round_corners keeps the type too).
 geom::Link stick_start(const geom::Link& stick) {
   try {
-    return catalog::redraw_from_diagram(stick, 6);
+    return catalog::redraw_from_diagram(stick, 3);
   } catch (const std::exception&) {
   }
   geom::Link rounded = stick;
@@ -164,6 +170,8 @@ std::vector<std::string> child_arguments(const AtlasArgs& a, const atlas::Job& j
                                    "--max-steps-per-run",
                                    std::to_string(a.max_steps)};
   if (!a.refine.empty()) args.insert(args.end(), {"--refine", refine_list(a)});
+  if (a.stage_time_limit > 0)
+    args.insert(args.end(), {"--stage-time-limit", fmt::format("{:g}", a.stage_time_limit)});
   return args;
 }
 
@@ -365,6 +373,11 @@ std::function<int()> add_atlas_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--max-steps-per-run", a->max_steps, "Steps per stage of each run (0: no limit)")
       ->capture_default_str();
+  cmd->add_option("--stage-time-limit", a->stage_time_limit,
+                  "CPU seconds per stage of each run, within --time-limit-per-run (0: none; e.g. "
+                  "--refine 0,2,4 --stage-time-limit 20 always reaches the last stage)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--mpi", a->mpi,
                 "Under mpirun: rank 0 owns the database, the other ranks run the jobs");
   cmd->add_flag("--summary", a->summary, "Print the table of results instead of running");

@@ -45,8 +45,9 @@ struct TightenArgs {
   std::string input, format, rundir;
   bool force = false, resume = false, report = false;
   long checkpoint_every = 1000;
-  std::vector<double> refine;  ///< vertices per unit ropelength of each stage (empty: one stage)
+  std::vector<double> refine;  ///< vertices per unit ropelength of each stage, 0: as it is (empty: one stage)
   int coarsen = 1;             ///< first stage on every K-th vertex of the input
+  double stage_time_limit = 0;  ///< CPU seconds per stage (0: none)
   tighten::TightenOptions options;
 };
 
@@ -135,6 +136,7 @@ namespace {
 struct Stages {
   int current = 0;
   long first_step = 0;  ///< the step count when the current stage began
+  double first_cpu = 0;  ///< and the CPU seconds
   nlohmann::json records = nlohmann::json::array();
 };
 
@@ -147,6 +149,7 @@ void write_checkpoint(const fs::path& dir, const tighten::TightenProgress& p,
   nlohmann::json j = p.checkpoint();
   j["stage"] = stages.current;
   j["stage_first_step"] = stages.first_step;
+  j["stage_first_cpu"] = stages.first_cpu;
   j["stages"] = stages.records;
   write_text(dir / "log.csv", log);
   write_text(dir / "checkpoint.json", j.dump(2) + "\n");
@@ -163,6 +166,7 @@ std::string read_checkpoint(const fs::path& dir, geom::Link& link, tighten::Tigh
     start = j.get<tighten::TightenStart>();
     stages.current = j.value("stage", 0);
     stages.first_step = j.value("stage_first_step", 0L);
+    stages.first_cpu = j.value("stage_first_cpu", 0.0);
     stages.records = j.value("stages", nlohmann::json::array());
   } catch (const io::ParseError& e) {
     return e.what();
@@ -236,17 +240,19 @@ thickness::ThicknessReport measure_plain(const geom::Link& link, double tau) {
 // knot.
 constexpr double kResampleTube = 0.25;
 
+std::string restore(geom::Link& link, const std::vector<int>& counts, double tau);
+
 // Resamples `link` to `rate` vertices per unit ropelength for a refinement stage; "" or why not.
+// The counts are those of geom::resample; where its spline leaves the tube, points on the
+// polygon itself are used (as after a coarse stage).
 std::string refine(geom::Link& link, double rate, double tau) {
   const double t = thickness::stiff_thickness(measure_plain(link, tau), tau);
   if (!(t > 0)) return "the curve intersects itself: cannot refine it";
-  geom::Link next = geom::resample(link, rate / t);
-  const double moved = geom::hausdorff_distance(link, next);
-  if (!(moved < kResampleTube * t))
-    return fmt::format("resampling to {} vertices per unit ropelength moved the curve by {:.3g} "
-                       "tube radii; refusing (too coarse?)",
-                       rate, moved / t);
-  link = std::move(next);
+  const geom::Link spline = geom::resample(link, rate / t);
+  std::vector<int> counts;
+  for (const auto& c : spline.components) counts.push_back(c.vertex_count());
+  if (const std::string problem = restore(link, counts, tau); !problem.empty())
+    return fmt::format("at {} vertices per unit ropelength: {}", rate, problem);
   return "";
 }
 
@@ -321,8 +327,8 @@ int run(const TightenArgs& a) {
   if (!loaded) return kExitBadInput;
   if (!options_valid_or_report("tighten", a.options)) return kExitBadInput;
   for (const double rate : a.refine) {
-    if (!(rate > 0) || !std::isfinite(rate)) {
-      std::cerr << "tighten: --refine expects positive vertex counts per unit ropelength\n";
+    if (!(rate >= 0) || !std::isfinite(rate)) {
+      std::cerr << "tighten: --refine expects vertex counts per unit ropelength >= 0\n";
       return kExitBadInput;
     }
   }
@@ -400,7 +406,9 @@ int run(const TightenArgs& a) {
     // coarse start was applied above.
     if (!(a.resume && stages.current == first)) {
       std::string problem;
-      if (stage.kind == StagePlan::Kind::refine) problem = refine(link, stage.value, a.options.tau);
+      // A rate of 0 is a stage at the curve's own resolution (e.g. a coarse start: 0,2,4).
+      if (stage.kind == StagePlan::Kind::refine && stage.value > 0)
+        problem = refine(link, stage.value, a.options.tau);
       if (stage.kind == StagePlan::Kind::restore) {
         std::vector<int> counts = input_counts;  // the coarse counts doubled j times, at most these
         for (int& n : counts)
@@ -412,9 +420,16 @@ int run(const TightenArgs& a) {
         return kExitBadInput;
       }
     }
-    if (!(a.resume && stages.current == first)) stages.first_step = start.steps;
+    if (!(a.resume && stages.current == first)) {
+      stages.first_step = start.steps;
+      stages.first_cpu = start.cpu_seconds;
+    }
     tighten::TightenOptions options = a.options;
     options.max_steps = stages.first_step + a.options.max_steps;  // --max-steps is per stage
+    if (a.stage_time_limit > 0) {  // a CPU budget of its own, within --time-limit
+      const double stage_end = stages.first_cpu + a.stage_time_limit;
+      options.time_limit = a.options.time_limit > 0 ? std::min(a.options.time_limit, stage_end) : stage_end;
+    }
     try {
       s = tighten::tighten(link, options, progress, start);
     } catch (const std::invalid_argument& e) {
@@ -422,7 +437,9 @@ int run(const TightenArgs& a) {
       return kExitBadInput;
     }
     stages.records.push_back(stage_record(stage, s));
-    const bool out_of_time = s.termination == tighten::Termination::time_limit;
+    // The stage's own budget ends the stage; --time-limit ends the run.
+    const bool out_of_time = s.termination == tighten::Termination::time_limit &&
+                             (a.options.time_limit > 0 && s.cpu_seconds >= a.options.time_limit);
     if (s.termination == tighten::Termination::interrupted || out_of_time) break;
     start = {};  // counters and clocks carry on; the method's memory does not
     tighten::carry_counters(s, start);
@@ -477,6 +494,11 @@ std::function<int()> add_tighten_command(CLI::App& app) {
   cmd->add_option("--time-limit", args->options.time_limit,
                   "Stop after this many CPU seconds (0: none)")
       ->capture_default_str();
+  cmd->add_option("--stage-time-limit", args->stage_time_limit,
+                  "End each --refine/--coarsen stage after this many CPU seconds of its own and go on "
+                  "to the next (0: none; --time-limit still ends the run)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--active-tolerance", args->options.active_tolerance,
                   "Struts and kinks within this relative distance of the thickness are active")
       ->capture_default_str();
@@ -505,8 +527,8 @@ std::function<int()> add_tighten_command(CLI::App& app) {
                 "First trial of each line search twice the last step, not the spectral step");
   cmd->add_option("--refine", args->refine,
                   "Refinement stages: resample to this many vertices per unit ropelength before "
-                  "each stage, e.g. 2,4,8 (--max-steps and --stop-residual apply per stage, "
-                  "--time-limit to the whole run)")
+                  "each stage, e.g. 2,4,8; 0 keeps the curve's own vertices for that stage, e.g. 0,2,4 "
+                  "(--max-steps and --stop-residual apply per stage, --time-limit to the whole run)")
       ->delimiter(',');
   cmd->add_option("--coarsen", args->coarsen,
                   "Start on every K-th vertex of the input (checked to be the same knot type), "

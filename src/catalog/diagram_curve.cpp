@@ -214,8 +214,8 @@ topology::PdCode pd_from_dt(const std::vector<int>& dt) {
 
 geom::Link curve_from_pd(const topology::PdCode& code, int vertices_per_crossing) {
   if (code.crossings.empty()) throw std::invalid_argument("pd: a diagram without crossings");
-  if (vertices_per_crossing < 4)
-    throw std::invalid_argument("vertices per crossing must be at least 4");
+  if (vertices_per_crossing < 3)
+    throw std::invalid_argument("vertices per crossing must be at least 3");
   const Map m(code);
   const Layout layout = tutte_layout(m);
   double shortest = std::numeric_limits<double>::infinity();
@@ -266,8 +266,16 @@ geom::Link curve_from_pd(const topology::PdCode& code, int vertices_per_crossing
   return link;
 }
 
-geom::Link redraw_from_diagram(const geom::Link& link, int vertices_per_crossing) {
-  const topology::Diagram d = topology::simplify(topology::project(link).diagram);
+geom::Link redraw_from_diagram(const geom::Link& link, int vertices_per_crossing, int directions) {
+  if (directions < 1) throw std::invalid_argument("redraw_from_diagram: directions must be >= 1");
+  // The simplifier makes only Reidemeister I/II moves, so the view matters: a minimal stick
+  // 10_100 seen along the first direction keeps 18 crossings, along the best of 50 12.
+  topology::ProjectionOptions view;
+  topology::Diagram d;
+  for (int k = 0; k < directions; ++k, ++view.seed) {
+    topology::Diagram next = topology::simplify(topology::project(link, view).diagram);
+    if (k == 0 || next.crossing_count() < d.crossing_count()) d = std::move(next);
+  }
   if (d.crossing_count() == 0)
     throw std::invalid_argument("the diagram has no crossings (an unlink)");
   return curve_from_pd(topology::parse_pd_code(topology::to_pd_string(d), "projection"),

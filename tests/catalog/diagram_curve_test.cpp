@@ -102,7 +102,7 @@ TEST(DiagramCurve, RedrawingEveryMinimalStickKnotKeepsItsType) {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".txt") continue;
     const geom::Link stick = io::read_curve_file(entry.path().string());
-    const geom::Link redrawn = redraw_from_diagram(stick, 6);
+    const geom::Link redrawn = redraw_from_diagram(stick, 3);  // as the atlas draws its starts
     EXPECT_TRUE(topology::same_type(topology::identify(stick), topology::identify(redrawn)))
         << entry.path();
     ropelength_sum += thickness::measure_thickness(redrawn).ropelength;

@@ -184,6 +184,32 @@ TEST_F(TightenCli, RefinementStagesResampleAndResumeWhereTheyStopped) {
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
+TEST_F(TightenCli, RefineZeroRunsAStageAtTheCurvesOwnResolution) {
+  const fs::path out = dir_ / "zero";
+  ASSERT_EQ(run("tighten builtin:trefoil:40 -o '" + out.string() + "' --refine 0,3 --max-steps 60"), 0);
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  ASSERT_EQ(j["stages"].size(), 2u);
+  EXPECT_EQ(j["stages"][0]["vertices"], 40);  // as given
+  const int fine = j["stages"][1]["vertices"];
+  const double rop = j["stages"][0]["ropelength"];
+  EXPECT_NEAR(fine, 3 * rop, 3);  // then 3 per unit of the first stage's ropelength
+  EXPECT_LT(j["ropelength"].get<double>(), j["ropelength_initial"].get<double>());
+}
+
+TEST_F(TightenCli, StageTimeLimitEndsTheStageNotTheRun) {
+  // 0.2 CPU s is far too little for a 200-gon to converge: the first stage ends by its budget and
+  // the second still runs (its own 0.2 s).
+  const fs::path out = dir_ / "budget";
+  ASSERT_EQ(run("tighten builtin:trefoil:200 -o '" + out.string() + "' --refine 0,1 --stage-time-limit 0.2"), 0);
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  ASSERT_EQ(j["stages"].size(), 2u);
+  EXPECT_EQ(j["stages"][0]["termination"], "time_limit");
+  EXPECT_EQ(j["stages"][0]["vertices"], 200);
+  EXPECT_LT(j["stages"][1]["vertices"], 60);  // 1 per unit ropelength
+  EXPECT_GT(j["stages"][1]["steps"].get<long>(), 0);
+  EXPECT_LT(j["cpu_seconds"].get<double>(), 2.0);
+}
+
 TEST_F(TightenCli, CoarseStartOnEveryKthVertexThenBackToTheInputResolution) {
   const fs::path out = dir_ / "coarse";
   ASSERT_EQ(run("tighten builtin:trefoil:120 -o '" + out.string() + "' --coarsen 3 --max-steps 60"), 0);

@@ -31,10 +31,12 @@ std::vector<int> parse_dt_code(const std::string& text);
 /// io::ParseError (via the PD checks) or std::invalid_argument.
 geom::Link curve_from_pd(const topology::PdCode& code, int vertices_per_crossing = 12);
 
-/// The curve redrawn from its own diagram: projected, simplified by Reidemeister moves, drawn as
-/// curve_from_pd does. The same knot or link, usually much thicker than a coarse or crumpled
-/// input (a minimal stick knot's Rop_p drops from thousands to hundreds). Throws
-/// std::invalid_argument when the curve cannot be projected or its diagram has no crossings.
-geom::Link redraw_from_diagram(const geom::Link& link, int vertices_per_crossing = 12);
+/// The curve redrawn from its own diagram: projected along `directions` views (the seeds of
+/// topology::ProjectionOptions from its default on), simplified by Reidemeister moves, the
+/// diagram with the fewest crossings drawn as curve_from_pd does. The same knot or link, usually
+/// much thicker than a coarse or crumpled input (a minimal stick knot's Rop_p drops from
+/// thousands to hundreds). Throws std::invalid_argument when the curve cannot be projected or its
+/// diagram has no crossings.
+geom::Link redraw_from_diagram(const geom::Link& link, int vertices_per_crossing = 12, int directions = 32);
 
 }  // namespace taut::catalog
