@@ -23,6 +23,7 @@ add_library(taut
   catalog/diagram_curve.cpp
   tighten/nnls.cpp
   tighten/rigidity.cpp
+  tighten/newton.cpp
   tighten/correction.cpp
   tighten/equilateral.cpp
   tighten/vertex_constraints.cpp

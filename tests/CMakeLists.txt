@@ -25,6 +25,7 @@ add_executable(taut_tests
   cli/measure_cli_test.cpp
   tighten/nnls_test.cpp
   tighten/rigidity_test.cpp
+  tighten/newton_test.cpp
   tighten/correction_test.cpp
   tighten/equilateral_test.cpp
   tighten/vertex_constraints_test.cpp

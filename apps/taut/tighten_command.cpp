@@ -126,7 +126,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(TightenStart, steps, certified_s
                                                 wall_seconds, ropelength_initial,
                                                 previous_positions, previous_direction,
                                                 recent_merits, loaded_constraints,
-                                                previous_constraints)
+                                                previous_constraints, newton_damping, newton_steps,
+                                                newton_wait, newton_backoff)
 }  // namespace taut::tighten
 
 namespace taut::cli {
@@ -218,6 +219,8 @@ nlohmann::json summary_json(const TightenArgs& a, const tighten::TightenSummary&
   j["rejected_trials"] = s.rejected_trials;
   j["failed_solves"] = s.failed_solves;
   j["failed_corrections"] = s.failed_corrections;
+  j["method"] = tighten::method_name(a.options.method);
+  j["newton_steps"] = s.newton_steps;
   j["cpu_seconds"] = s.cpu_seconds;
   j["wall_seconds"] = s.wall_seconds;
   j["vertices"] = s.vertices;
@@ -515,6 +518,17 @@ std::function<int()> add_tighten_command(CLI::App& app) {
           std::map<std::string, tighten::Correction>{{"newton", tighten::Correction::newton},
                                                      {"rescale", tighten::Correction::rescale}}))
       ->default_str("newton");
+  cmd->add_option("--method", args->options.method,
+                  "Step direction: the constrained gradient (Ashton et al.), or newton: an SQP "
+                  "step on the loaded struts and kinks with the Lagrangian Hessian, falling back on "
+                  "the gradient step where it fails")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, tighten::Method>{{"gradient", tighten::Method::gradient},
+                                                 {"newton", tighten::Method::newton}}))
+      ->default_str("gradient");
+  cmd->add_option("--newton-damping", args->options.newton.damping,
+                  "First Levenberg-Marquardt damping of --method newton, relative to 1 / mean edge")
+      ->capture_default_str();
   cmd->add_option("--nonmonotone", args->options.nonmonotone_memory,
                   "Accept a step whose ropelength is below the largest of the last M (1: every "
                   "step lowers it)")

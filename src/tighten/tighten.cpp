@@ -213,20 +213,26 @@ void TightenOptions::validate() const {
     throw std::invalid_argument("TightenOptions.nonmonotone_memory must be >= 1");
   if (!(free_boost >= 1) || !(free_boost <= 1e6))
     throw std::invalid_argument("TightenOptions.free_boost must be in [1, 1e6]");
+  if (!(newton.damping >= 1e-8) || !(newton.damping <= 1e4))
+    throw std::invalid_argument("TightenOptions.newton.damping must be in [1e-8, 1e4]");
+  if (!(newton_max_step > 0) || !std::isfinite(newton_max_step))
+    throw std::invalid_argument("TightenOptions.newton_max_step must be positive");
   nnls.validate();
   isotopy.validate();
 }
 
 const char* correction_name(Correction c) { return c == Correction::newton ? "newton" : "rescale"; }
 
+const char* method_name(Method m) { return m == Method::newton ? "newton" : "gradient"; }
+
 std::string TightenOptions::to_string() const {
   return fmt::format(
       "tau={} stop_residual={} max_steps={} time_limit={} active_tolerance={} max_step={} "
       "min_step={} equilateral={} correction={} correction_tolerance={} spectral_steps={} "
-      "nonmonotone_memory={} free_boost={} nnls=({}) isotopy=({})",
+      "nonmonotone_memory={} free_boost={} method={} newton_damping={} newton_max_step={} nnls=({}) isotopy=({})",
       tau, stop_residual, max_steps, time_limit, active_tolerance, max_step, min_step, equilateral,
       correction_name(correction), correction_tolerance, spectral_steps, nonmonotone_memory,
-      free_boost, nnls.to_string(), isotopy.to_string());
+      free_boost, method_name(method), newton.damping, newton_max_step, nnls.to_string(), isotopy.to_string());
 }
 
 TightenStart TightenProgress::checkpoint() const { return memory ? *memory : TightenStart{}; }
@@ -237,6 +243,7 @@ void carry_counters(const TightenSummary& s, TightenStart& to) {
   to.rejected_trials = s.rejected_trials;
   to.failed_solves = s.failed_solves;
   to.failed_corrections = s.failed_corrections;
+  to.newton_steps = s.newton_steps;
   to.cpu_seconds = s.cpu_seconds;
   to.wall_seconds = s.wall_seconds;
   to.ropelength_initial = s.ropelength_initial;
@@ -282,7 +289,10 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
   s.rejected_trials = start.rejected_trials;
   s.failed_solves = start.failed_solves;
   s.failed_corrections = start.failed_corrections;
+  s.newton_steps = start.newton_steps;
   TightenStart memory = start;
+  double damping = start.newton_damping > 0 ? start.newton_damping : options.newton.damping;
+  int newton_wait = start.newton_wait, newton_backoff = std::max(start.newton_backoff, 1);
   std::vector<ConstraintKey> previous_keys = start.previous_constraints;  // last step's, sorted
   // Step size: largest vertex move relative to thickness.
   double h = start.step_size > 0 ? start.step_size : options.max_step;
@@ -370,27 +380,59 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     const double reference =
         *std::max_element(memory.recent_merits.begin(), memory.recent_merits.end());
     const StepSystem system{&A, &report.struts, &report.kinks, &cg.nnls};
-    bool accepted = false;
     int corrections = 0;
     bool out_of_time = false;
-    for (h = std::min(first, options.max_step); h >= options.min_step; h /= 2) {
-      if (options.time_limit > 0 && cpu_now() - cpu0 >= options.time_limit) {
-        out_of_time = true;  // a long line search must not overrun the budget
-        break;
+    // Backtracking along `direction` (largest vertex move `dir_move`) from a largest move of
+    // `from` down to `to`: the first trial that lowers the merit and is certified an isotopy.
+    auto search = [&](const Eigen::VectorXd& direction, double dir_move, double from, double to) {
+      for (h = from; h >= to; h /= 2) {
+        if (options.time_limit > 0 && cpu_now() - cpu0 >= options.time_limit) {
+          out_of_time = true;  // a long line search must not overrun the budget
+          return false;
+        }
+        Trial trial = make_trial(link, direction, h / dir_move, system, options, cons, s);
+        if (trial.report.self_intersection ||
+            !(merit(trial.link, trial.report, options, !cons.empty()) < reference) ||
+            !topology::certify_isotopy(link, trial.link, options.isotopy).certified) {
+          ++s.rejected_trials;
+          continue;
+        }
+        link = std::move(trial.link);
+        report = std::move(trial.report);
+        corrections = trial.corrections;
+        return true;
       }
-      Trial trial = make_trial(link, cg.direction, h / move, system, options, cons, s);
-      if (trial.report.self_intersection ||
-          !(merit(trial.link, trial.report, options, !cons.empty()) < reference) ||
-          !topology::certify_isotopy(link, trial.link, options.isotopy).certified) {
-        ++s.rejected_trials;
-        continue;
+      return false;
+    };
+    bool accepted = false;
+    const bool try_newton = options.method == Method::newton && contacts && cons.empty() &&
+                            s.residual < options.newton_switch_residual;
+    if (try_newton && newton_wait > 0) {
+      --newton_wait;
+    } else if (try_newton) {
+      // The SQP step: the full step, or up to three halvings of it; the damping follows.
+      NewtonStepOptions no = options.newton;
+      no.damping = damping;
+      no.tau = options.tau;
+      const NewtonStep step = newton_step(link, report.struts, report.kinks, cg.multipliers, gradient, no);
+      const double newton_move = step.ok ? largest_vertex_move(step.direction) : 0.0;
+      if (newton_move > 0) {
+        const double full = std::min(newton_move, options.newton_max_step);
+        accepted = search(step.direction, newton_move, full, full / 8);
+        damping = std::clamp(accepted && h == full ? damping / 4 : damping * 4, 1e-8, 1e4);
+        if (accepted) {
+          ++s.newton_steps;
+          newton_backoff = 1;
+        } else {
+          newton_wait = newton_backoff;
+          newton_backoff = std::min(2 * newton_backoff, 64);
+        }
+      } else {
+        damping = std::min(damping * 4, 1e4);
       }
-      link = std::move(trial.link);
-      report = std::move(trial.report);
-      corrections = trial.corrections;
-      accepted = true;
-      break;
     }
+    if (!accepted && !out_of_time)
+      accepted = search(cg.direction, move, std::min(first, options.max_step), options.min_step);
     if (!accepted) {
       s.termination = out_of_time ? Termination::time_limit : Termination::stalled;
       break;
@@ -400,6 +442,9 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     if (callback) {
       carry_counters(s, memory);
       memory.step_size = h;
+      memory.newton_damping = damping;
+      memory.newton_wait = newton_wait;
+      memory.newton_backoff = newton_backoff;
       p.link = &link;
       p.memory = &memory;
       p.certified_steps = s.certified_steps;

@@ -124,6 +124,25 @@ TEST_F(TightenCli, KilledRunResumedFromItsCheckpointEndsLikeAnUninterruptedOne) 
     EXPECT_EQ(a[key], b[key]) << key;
 }
 
+TEST_F(TightenCli, NewtonRunResumedFromItsCheckpointRepeatsTheUninterruptedOne) {
+  // The SQP method's memory (damping, back-off) is in the checkpoint too.
+  const std::string args = " --method newton --stop-residual 1e-6 --max-steps 800 --checkpoint-every 700";
+  const fs::path out = dir_ / "newton";
+  ASSERT_EQ(run("tighten builtin:trefoil:60 -o '" + out.string() + "'" + args), 0);
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(j["method"], "newton");
+  EXPECT_GT(j["newton_steps"].get<long>(), 0);
+  ASSERT_TRUE(fs::exists(out / "checkpoint.json"));
+  const auto cp = nlohmann::json::parse(slurp(out / "checkpoint.json"));
+  EXPECT_GT(cp["newton_steps"].get<long>(), 0);  // SQP steps before the checkpoint, and memory
+  const std::string final_vect = slurp(out / "final.vect");
+  ASSERT_EQ(run("tighten builtin:trefoil:60 -o '" + out.string() + "'" + args + " --resume"), 0);
+  EXPECT_EQ(slurp(out / "final.vect"), final_vect);
+  const auto again = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(again["newton_steps"], j["newton_steps"]);
+  EXPECT_EQ(again["steps"], j["steps"]);
+}
+
 TEST_F(TightenCli, ResumeNeedsACheckpoint) {
   std::string err;
   EXPECT_EQ(run("tighten builtin:trefoil:60 -o '" + (dir_ / "none").string() + "' --resume", &err),

@@ -15,6 +15,7 @@
 
 #include "taut/geom/link.hpp"
 #include "taut/thickness/thickness.hpp"
+#include "taut/tighten/newton.hpp"
 #include "taut/tighten/nnls.hpp"
 #include "taut/topology/isotopy.hpp"
 
@@ -24,6 +25,12 @@ namespace taut::tighten {
 /// (Ashton et al. §4.7), or rescaling the whole curve (as in SONO).
 enum class Correction { newton, rescale };
 const char* correction_name(Correction c);
+
+/// The step direction: the constrained gradient (Ashton et al.'s first-order method), or the
+/// SQP step of newton.hpp on the loaded constraints, falling back on the gradient step when its
+/// line search fails (issue 9).
+enum class Method { gradient, newton };
+const char* method_name(Method m);
 
 struct TightenOptions {
   /// Stiffness tau >= 1: MinRad >= tau x thickness.
@@ -57,6 +64,17 @@ struct TightenOptions {
   /// multiplied by this factor, so that nearly straight free segments finish straightening at
   /// the pace of the loaded regions. 1: off. The residual is that of the unscaled direction.
   double free_boost = 1.0;
+  /// Method::newton: the SQP step (its damping μ adapts from newton.damping: divided by 4 after
+  /// a full step, multiplied by 4 after a shortened or failed one, within [1e-8, 1e4]), tried
+  /// once the residual is below newton_switch_residual, whose
+  /// full step may move a vertex by at most newton_max_step thicknesses. Curves with vertex
+  /// constraints always take gradient steps.
+  Method method = Method::gradient;
+  NewtonStepOptions newton;
+  double newton_max_step = 0.1;
+  /// SQP steps are tried once the residual is below this (far from critical the Hessian of a
+  /// few contacts says little, and the first-order steps are the better globalization).
+  double newton_switch_residual = 0.01;
   NnlsOptions nnls;
   topology::IsotopyOptions isotopy;
 
@@ -74,6 +92,11 @@ struct TightenStart {
   long steps = 0, certified_steps = 0, rejected_trials = 0, failed_solves = 0;
   long failed_corrections = 0;
   double step_size = 0;  ///< 0: options.max_step
+  double newton_damping = 0;  ///< μ of Method::newton; 0: options.newton.damping
+  long newton_steps = 0;      ///< accepted steps that were SQP steps
+  /// After a failed SQP step the next `newton_wait` steps are gradient steps; the wait doubles
+  /// with each failure in a row (`newton_backoff`) up to 64 and resets after a success.
+  int newton_wait = 0, newton_backoff = 1;
   double cpu_seconds = 0, wall_seconds = 0;
   double ropelength_initial = 0;  ///< 0: the ropelength of `link`
   /// The method's memory: positions and constrained gradient of the previous iterate (spectral
@@ -111,6 +134,7 @@ struct TightenSummary {
   Termination termination = Termination::max_steps;
   long steps = 0, certified_steps = 0, rejected_trials = 0, failed_solves = 0;
   long failed_corrections = 0;  ///< Newton corrections that failed (the step fell back on rescaling)
+  long newton_steps = 0;        ///< accepted SQP steps (Method::newton)
   double ropelength_initial = 0, ropelength = 0, thickness = 0, residual = 1;
   int struts = 0, kinks = 0, vertices = 0;
   double cpu_seconds = 0, wall_seconds = 0;
