@@ -127,19 +127,6 @@ Eigen::SparseMatrix<double> length_hessian(const geom::Link& link) {
   return h;
 }
 
-Eigen::SparseMatrix<double> lagrangian_hessian(const geom::Link& link,
-                                               const std::vector<thickness::CriticalPair>& struts,
-                                               const std::vector<thickness::Kink>& kinks,
-                                               const Eigen::VectorXd& multipliers) {
-  Triplets t;
-  add_length_hessian(link, t);
-  add_constraint_hessians(link, struts, kinks, multipliers, t);
-  const int n = 3 * link.vertex_count();
-  Eigen::SparseMatrix<double> h(n, n);
-  h.setFromTriplets(t.begin(), t.end());
-  return h;
-}
-
 namespace {
 
 // c_k − target_k for every strut (d/2 − 1) and kink (MinRad − τ) of the lists.

@@ -35,12 +35,6 @@ Eigen::Matrix<double, 9, 9> minrad_hessian(const geom::Vec3& prev, const geom::V
 /// ∇² Len of the whole link (exact: each edge e contributes (I − t tᵀ)/|e| in ± blocks), flattened.
 Eigen::SparseMatrix<double> length_hessian(const geom::Link& link);
 
-/// ∇²Len − Σ Λ_k ∇²c_k over the struts then kinks of the lists (Λ in the same order).
-Eigen::SparseMatrix<double> lagrangian_hessian(const geom::Link& link,
-                                               const std::vector<thickness::CriticalPair>& struts,
-                                               const std::vector<thickness::Kink>& kinks,
-                                               const Eigen::VectorXd& multipliers);
-
 struct NewtonStepOptions {
   /// μ: added to the Hessian's diagonal, relative to 1 / (mean edge length), the Hessian's scale.
   double damping = 1e-2;
