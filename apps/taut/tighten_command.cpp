@@ -251,11 +251,26 @@ std::string restore(geom::Link& link, const std::vector<int>& counts, double tau
 std::string refine(geom::Link& link, double rate, double tau) {
   const double t = thickness::stiff_thickness(measure_plain(link, tau), tau);
   if (!(t > 0)) return "the curve intersects itself: cannot refine it";
-  const geom::Link spline = geom::resample(link, rate / t);
-  std::vector<int> counts;
-  for (const auto& c : spline.components) counts.push_back(c.vertex_count());
-  if (const std::string problem = restore(link, counts, tau); !problem.empty())
-    return fmt::format("at {} vertices per unit ropelength: {}", rate, problem);
+  // Resampling a coarse polygon thins it a little, so the counts are raised until the new curve
+  // has `rate` vertices per unit of its own ropelength (two more tries at most, 10 % each).
+  double per_length = rate / t;
+  geom::Link next;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const geom::Link spline = geom::resample(link, per_length);
+    std::vector<int> counts;
+    for (const auto& c : spline.components) counts.push_back(c.vertex_count());
+    next = link;
+    if (const std::string problem = restore(next, counts, tau); !problem.empty())
+      return fmt::format("at {} vertices per unit ropelength: {}", rate, problem);
+    const auto r = measure_plain(next, tau);
+    const double thick = thickness::stiff_thickness(r, tau);
+    if (!(thick > 0)) return fmt::format("at {} vertices per unit ropelength the resampled curve intersects itself", rate);
+    const double rop = r.length / thick;
+    if (next.vertex_count() >= rate * rop) break;
+    // A little thinner is the usual case (1 % in the atlas); never more than 10 % more vertices.
+    per_length *= std::min(1.01 * rate * rop / next.vertex_count(), 1.1);
+  }
+  link = std::move(next);
   return "";
 }
 

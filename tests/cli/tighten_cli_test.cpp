@@ -212,6 +212,8 @@ TEST_F(TightenCli, RefineZeroRunsAStageAtTheCurvesOwnResolution) {
   const int fine = j["stages"][1]["vertices"];
   const double rop = j["stages"][0]["ropelength"];
   EXPECT_NEAR(fine, 3 * rop, 3);  // then 3 per unit of the first stage's ropelength
+  // ... of the resampled curve's own ropelength, which the second stage only lowered
+  EXPECT_GE(fine, 3 * j["stages"][1]["ropelength"].get<double>());
   EXPECT_LT(j["ropelength"].get<double>(), j["ropelength_initial"].get<double>());
 }
 
