@@ -246,7 +246,7 @@ constexpr double kResampleTube = 0.25;
 std::string restore(geom::Link& link, const std::vector<int>& counts, double tau);
 
 // Resamples `link` to `rate` vertices per unit ropelength for a refinement stage; "" or why not.
-// The counts are those of geom::resample; where its spline leaves the tube, points on the
+// The counts are geom::resample's; where its spline leaves the tube, points on the
 // polygon itself are used (as after a coarse stage).
 std::string refine(geom::Link& link, double rate, double tau) {
   const double t = thickness::stiff_thickness(measure_plain(link, tau), tau);
@@ -256,11 +256,8 @@ std::string refine(geom::Link& link, double rate, double tau) {
   double per_length = rate / t;
   geom::Link next;
   for (int attempt = 0; attempt < 3; ++attempt) {
-    const geom::Link spline = geom::resample(link, per_length);
-    std::vector<int> counts;
-    for (const auto& c : spline.components) counts.push_back(c.vertex_count());
     next = link;
-    if (const std::string problem = restore(next, counts, tau); !problem.empty())
+    if (const std::string problem = restore(next, geom::resample_counts(link, per_length), tau); !problem.empty())
       return fmt::format("at {} vertices per unit ropelength: {}", rate, problem);
     const auto r = measure_plain(next, tau);
     const double thick = thickness::stiff_thickness(r, tau);

@@ -105,15 +105,21 @@ Component equal_arc_length(const std::vector<Vec3>& dense, const Component& c, i
 }
 }  // namespace
 
-Link resample(const Link& link, double per_unit_length, int minimum) {
+std::vector<int> resample_counts(const Link& link, double per_unit_length, int minimum) {
   if (!(per_unit_length > 0) || !std::isfinite(per_unit_length))
     throw std::invalid_argument("resample: vertices per unit length must be positive");
-  Link out;
+  std::vector<int> counts;
   for (const auto& c : link.components) {
     const double want = std::round(per_unit_length * component_length(c));
-    const int count = static_cast<int>(std::max<double>(minimum, std::min(want, 1e8)));
-    out.components.push_back(resample(c, count));
+    counts.push_back(static_cast<int>(std::max<double>(minimum, std::min(want, 1e8))));
   }
+  return counts;
+}
+
+Link resample(const Link& link, double per_unit_length, int minimum) {
+  const std::vector<int> counts = resample_counts(link, per_unit_length, minimum);
+  Link out;
+  for (size_t k = 0; k < counts.size(); ++k) out.components.push_back(resample(link.components[k], counts[k]));
   return out;
 }
 

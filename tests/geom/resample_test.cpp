@@ -49,6 +49,8 @@ TEST(Resample, LinkRateAndHausdorffDistance) {
   const double length = t.length();
   const Link r = resample(t, 30 / length);
   EXPECT_EQ(r.vertex_count(), 30);
+  EXPECT_EQ(resample_counts(t, 30 / length), std::vector<int>{30});
+  EXPECT_EQ(resample_counts(t, 1 / length), std::vector<int>{12});  // the minimum
   const double moved = hausdorff_distance(t, r);
   EXPECT_GT(moved, 0.0);
   EXPECT_LT(moved, 0.2);  // a 30-gon cuts the corners of the curve a little

@@ -6,6 +6,8 @@
 // corners (this is what keeps MinRad in step with the vertex spacing); open components keep their
 // end points.
 
+#include <vector>
+
 #include "taut/geom/link.hpp"
 
 namespace taut::geom {
@@ -31,6 +33,10 @@ Component resample_polygon(const Component& c, int vertices);
 /// components only; throws std::invalid_argument otherwise.
 Component round_corners(const Component& c, double gap_fraction = 0.4, int points_per_corner = 5,
                         bool fill_straight_parts = true);
+
+/// The vertex count of each component at `per_unit_length` vertices per unit of its length (at
+/// least `minimum`): the counts resample(link, per_unit_length, minimum) gives.
+std::vector<int> resample_counts(const Link& link, double per_unit_length, int minimum = 12);
 
 /// Every component resampled so that it has about `per_unit_length` vertices per unit of its
 /// length (at least `minimum`). Constraint lines are dropped (they name vertices by index).
