@@ -66,6 +66,13 @@ std::string refine_list(const AtlasArgs& a) {
   return list;
 }
 
+// --refine and --stage-time-limit as the atlas and tighten both spell them.
+void add_stage_arguments(const AtlasArgs& a, std::vector<std::string>& args) {
+  if (!a.refine.empty()) args.insert(args.end(), {"--refine", refine_list(a)});
+  if (a.stage_time_limit > 0)
+    args.insert(args.end(), {"--stage-time-limit", fmt::format("{:g}", a.stage_time_limit)});
+}
+
 std::string settings_of(const AtlasArgs& a) {
   std::string key = fmt::format("refine={};stop_residual={:g};time_limit={:g};max_steps={};sticks=redrawn:3/32",
                                 refine_list(a), a.stop_residual, a.time_limit, a.max_steps);
@@ -127,9 +134,7 @@ std::vector<std::string> tighten_arguments(const AtlasArgs& a, const fs::path& s
                                    "--time-limit",
                                    fmt::format("{:g}", a.time_limit)};
   if (a.max_steps > 0) args.insert(args.end(), {"--max-steps", std::to_string(a.max_steps)});
-  if (!a.refine.empty()) args.insert(args.end(), {"--refine", refine_list(a)});
-  if (a.stage_time_limit > 0)
-    args.insert(args.end(), {"--stage-time-limit", fmt::format("{:g}", a.stage_time_limit)});
+  add_stage_arguments(a, args);
   return args;
 }
 
@@ -169,9 +174,7 @@ std::vector<std::string> child_arguments(const AtlasArgs& a, const atlas::Job& j
                                    fmt::format("{:g}", a.time_limit),
                                    "--max-steps-per-run",
                                    std::to_string(a.max_steps)};
-  if (!a.refine.empty()) args.insert(args.end(), {"--refine", refine_list(a)});
-  if (a.stage_time_limit > 0)
-    args.insert(args.end(), {"--stage-time-limit", fmt::format("{:g}", a.stage_time_limit)});
+  add_stage_arguments(a, args);
   return args;
 }
 
