@@ -517,6 +517,12 @@ std::function<int()> add_tighten_command(CLI::App& app) {
   cmd->add_option("--active-tolerance", args->options.active_tolerance,
                   "Struts and kinks within this relative distance of the thickness are active")
       ->capture_default_str();
+  cmd->add_option("--kink-tolerance", args->options.kink_tolerance,
+                  "Vertices within this relative distance of tau x thickness are kinks (negative: "
+                  "--active-tolerance); a few per cent for finely sampled curves, whose MinRad is "
+                  "stiff (e.g. 0.05 for a 2400-vertex trefoil)")
+      ->capture_default_str()
+      ->check(CLI::Range(-1.0, 0.5));
   cmd->add_option("--max-step", args->options.max_step,
                   "Largest vertex move of a step, relative to the thickness")
       ->capture_default_str();

@@ -57,14 +57,17 @@ void ThicknessOptions::validate() const {
     throw std::invalid_argument("ThicknessOptions.ell must be a finite number >= 0");
   if (!(tolerance >= 0.0) || !(tolerance < 1.0))
     throw std::invalid_argument("ThicknessOptions.tolerance must be in [0, 1)");
+  if (!(kink_tolerance < 1.0) || std::isnan(kink_tolerance))
+    throw std::invalid_argument("ThicknessOptions.kink_tolerance must be below 1 (negative: tolerance)");
   if (!(contact_radius >= 0.0) || !std::isfinite(contact_radius))
     throw std::invalid_argument("ThicknessOptions.contact_radius must be a finite number >= 0");
 }
 
 std::string ThicknessOptions::to_string() const {
-  return fmt::format("tau={} ell={} tolerance={} contact_radius={} contact_sets={} rho_g={} "
-                     "rho_g_per_vertex={}",
-                     tau, ell, tolerance, contact_radius, contact_sets, rho_g, rho_g_per_vertex);
+  return fmt::format("tau={} ell={} tolerance={} kink_tolerance={} contact_radius={} "
+                     "contact_sets={} rho_g={} rho_g_per_vertex={}",
+                     tau, ell, tolerance, kink_tolerance, contact_radius, contact_sets, rho_g,
+                     rho_g_per_vertex);
 }
 
 int vb_gap(double tau, double ell, double radius) {
@@ -154,7 +157,9 @@ void add_contact_sets(const geom::Link& link, const geom::EdgeTree& tree, const 
   const double limit = t * (1 + options.tolerance);
   if (std::isfinite(limit) && limit > 0) {
     r.struts = critical_pairs_within(link, tree, arcs, 2 * limit, r.vb_gap);
-    r.kinks = find_kinks(minrads, options.tau, limit);
+    const double kink_tolerance =
+        options.kink_tolerance >= 0 ? options.kink_tolerance : options.tolerance;
+    r.kinks = find_kinks(minrads, options.tau, t * (1 + kink_tolerance));
   }
 }
 }  // namespace

@@ -71,6 +71,7 @@ bool minimum_norm_solution(const SpMat& A, const Eigen::VectorXd& rhs, double mu
   for (int c = 0; c < M.cols(); ++c) M.coeffRef(c, c) += mu;
   Eigen::CholmodDecomposition<SpMat, Eigen::Lower> chol;
   chol.setMode(Eigen::CholmodSimplicialLLt);
+  chol.cholmod().print = 0;  // failures are returned, never printed
   chol.compute(M);
   if (chol.info() != Eigen::Success) return false;
   const Eigen::VectorXd y = chol.solve(inverse_norm.cwiseProduct(rhs));

@@ -5,6 +5,7 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -27,6 +28,7 @@ class FreeSolver : public NormalFactor {
     normal_.prune(0.0);  // exact zeros only
     // Simplicial factorisation: the systems are small and sparse, and it needs no BLAS threads.
     chol_.setMode(Eigen::CholmodSimplicialLLt);
+    chol_.cholmod().print = 0;  // the library never prints: failures are reported, not logged
   }
 
   // Factorises the free set F (unless it is the one factored) and solves its system; false when
@@ -126,6 +128,126 @@ bool block_pivoting(const SpMat& A, const Eigen::VectorXd& b, double mu, FreeSol
   return false;
 }
 
+// The lower triangle of I + A W A^T for diagonal weights W, refilled in place for each W: the
+// pattern (and where each column's outer products land in it) is found once.
+class WeightedGram {
+ public:
+  explicit WeightedGram(const SpMat& A) {
+    SpMat I(A.rows(), A.rows());
+    I.setIdentity();
+    lower_ = SpMat(I + A * SpMat(A.transpose())).triangularView<Eigen::Lower>();
+    lower_.makeCompressed();
+    for (int i = 0; i < lower_.outerSize(); ++i) diagonal_.push_back(slot(i, i));
+    for (int j = 0; j < A.outerSize(); ++j)
+      for (SpMat::InnerIterator p(A, j); p; ++p)
+        for (SpMat::InnerIterator q(A, j); q; ++q)
+          if (p.row() >= q.row())
+            terms_.push_back({slot(static_cast<int>(p.row()), static_cast<int>(q.row())), j,
+                              p.value() * q.value()});
+  }
+  const SpMat& matrix() const { return lower_; }
+  const SpMat& set_weights(const Eigen::VectorXd& w) {
+    double* v = lower_.valuePtr();
+    std::fill(v, v + lower_.nonZeros(), 0.0);
+    for (const long d : diagonal_) v[d] = 1;
+    for (const auto& t : terms_) v[t.slot] += w[t.column] * t.product;
+    return lower_;
+  }
+
+ private:
+  struct Term {
+    long slot;
+    int column;
+    double product;
+  };
+  // Position of entry (row, col), row >= col, in the compressed storage.
+  long slot(int row, int col) const {
+    const int* begin = lower_.innerIndexPtr() + lower_.outerIndexPtr()[col];
+    const int* end = lower_.innerIndexPtr() + lower_.outerIndexPtr()[col + 1];
+    return std::lower_bound(begin, end, row) - lower_.innerIndexPtr();
+  }
+  SpMat lower_;
+  std::vector<long> diagonal_;
+  std::vector<Term> terms_;
+};
+
+// Primal-dual interior-point method (Mehrotra predictor-corrector) for the problem whose dual is
+// NNLS: the projection d of b onto the polar cone, min 1/2 |d - b|^2 subject to A^T d + s = 0,
+// s >= 0, with multipliers x >= 0, so that d = b - A x at the solution. It is the solver for the
+// degenerate problems on which pivoting cycles: many nearly dependent struts of a finely resolved
+// tight curve. Each iteration factorises I + A (X/S) A^T, a matrix of the curve's coordinates
+// (smaller than the normal matrix of the struts, and with the identity as a floor), whose pattern
+// never changes, so the ordering is computed once; 20-40 iterations, whatever the degeneracy.
+// Returns false when it does not converge.
+bool interior_point(const SpMat& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                    Eigen::VectorXd& slack, int& iterations) {
+  const long m = A.cols(), rows = A.rows();
+  const double scale = b.norm();
+  x.setZero(m);
+  slack.setZero(m);
+  if (!(scale > 0)) return true;
+  const Eigen::VectorXd bs = b / scale;
+  Eigen::VectorXd d = bs;
+  x.setOnes();
+  slack.setOnes();
+  const SpMat At = A.transpose();
+  WeightedGram normal(A);
+  Eigen::CholmodDecomposition<SpMat, Eigen::Lower> chol;
+  chol.setMode(Eigen::CholmodSimplicialLLt);
+  chol.cholmod().print = 0;  // failures are returned, never printed
+  chol.analyzePattern(normal.matrix());
+  auto boundary_step = [](const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
+    double a = 1;
+    for (long i = 0; i < v.size(); ++i)
+      if (dv[i] < 0) a = std::min(a, -v[i] / dv[i]);
+    return a;
+  };
+  // Stop at a duality gap (per constraint) of 1e-14 of |b|^2 with the residuals below 1e-10 of |b|:
+  // further on, X/S spans 1e15 and the factorisation loses what it gains. The proximal step
+  // that follows (solve_by_interior_point) polishes the loaded set's solution.
+  constexpr double kGap = 1e-14, kResidual = 1e-10, kUsableGap = 1e-11;
+  auto finish_at = [&](double mu, const Eigen::VectorXd& r1, const Eigen::VectorXd& r2,
+                       double gap, double residual) {
+    if (!(mu <= gap) || !(r1.lpNorm<Eigen::Infinity>() <= residual) ||
+        !(r2.lpNorm<Eigen::Infinity>() <= residual))
+      return false;
+    x *= scale;
+    slack *= scale;
+    return true;
+  };
+  for (int it = 0; it < 100; ++it) {
+    const Eigen::VectorXd r1 = d - bs + A * x;
+    const Eigen::VectorXd r2 = At * d + slack;
+    const double mu = x.dot(slack) / static_cast<double>(m);
+    if (finish_at(mu, r1, r2, kGap, kResidual)) return true;
+    ++iterations;
+    const Eigen::VectorXd w = x.cwiseQuotient(slack);
+    chol.factorize(normal.set_weights(w));
+    if (chol.info() != Eigen::Success) return finish_at(mu, r1, r2, kUsableGap, 100 * kResidual);
+    // One Newton solve for the complementarity target r3 = target - x s.
+    auto newton = [&](const Eigen::VectorXd& r3, Eigen::VectorXd& dd, Eigen::VectorXd& dx,
+                      Eigen::VectorXd& ds) {
+      dd = chol.solve(-r1 - A * (w.cwiseProduct(r2) + r3.cwiseQuotient(slack)));
+      dx = w.cwiseProduct(At * dd + r2) + r3.cwiseQuotient(slack);
+      ds = (r3 - slack.cwiseProduct(dx)).cwiseQuotient(x);
+    };
+    Eigen::VectorXd dd, dx, ds;
+    newton(-x.cwiseProduct(slack), dd, dx, ds);  // predictor (affine scaling)
+    const double a_aff = std::min(boundary_step(x, dx), boundary_step(slack, ds));
+    const double mu_aff = (x + a_aff * dx).dot(slack + a_aff * ds) / static_cast<double>(m);
+    const double sigma = std::pow(mu_aff / mu, 3);
+    newton(Eigen::VectorXd::Constant(m, sigma * mu) - x.cwiseProduct(slack) - dx.cwiseProduct(ds),
+           dd, dx, ds);  // corrector with Mehrotra's centring
+    if (chol.info() != Eigen::Success || !dd.allFinite() || !dx.allFinite() || !ds.allFinite())
+      return finish_at(mu, r1, r2, kUsableGap, 100 * kResidual);
+    const double a = std::min(1.0, 0.995 * std::min(boundary_step(x, dx), boundary_step(slack, ds)));
+    d += a * dd;
+    x += a * dx;
+    slack += a * ds;
+  }
+  return false;
+}
+
 NnlsResult finish(const SpMat& A, const Eigen::VectorXd& b, Eigen::VectorXd x, int iterations,
                   NnlsMethod method, std::string reason) {
   NnlsResult r;
@@ -137,10 +259,73 @@ NnlsResult finish(const SpMat& A, const Eigen::VectorXd& b, Eigen::VectorXd x, i
   return r;
 }
 
+
+// (A_F^T A_F + mu I)^-1 through the coordinate-space matrix: with u = (A_F A_F^T + mu I)^-1 A_F r,
+// the solution is (r - A_F^T u) / mu (Woodbury). A_F A_F^T + mu I has the size of the curve's
+// coordinates and the sparsity of its contacts, where (A^T A)[F, F] of thousands of struts fills in.
+class CoordinateFactor : public NormalFactor {
+ public:
+  CoordinateFactor(const SpMat& A, std::vector<int> F, double mu)
+      : free_(std::move(F)), mu_(mu), AF_(A.rows(), static_cast<long>(free_.size())) {
+    std::vector<Eigen::Triplet<double>> t;
+    for (size_t k = 0; k < free_.size(); ++k)
+      for (SpMat::InnerIterator it(A, free_[k]); it; ++it)
+        t.emplace_back(static_cast<int>(it.row()), static_cast<int>(k), it.value());
+    AF_.setFromTriplets(t.begin(), t.end());
+    SpMat M = AF_ * SpMat(AF_.transpose());
+    SpMat I(A.rows(), A.rows());
+    I.setIdentity();
+    M += mu * I;
+    chol_.setMode(Eigen::CholmodSimplicialLLt);
+    chol_.cholmod().print = 0;  // failures are returned, never printed
+    chol_.compute(M);
+    ok_ = chol_.info() == Eigen::Success;
+  }
+  bool ok() const { return ok_; }
+  bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& z) const override {
+    if (!ok_ || rhs.size() != static_cast<long>(free_.size())) return false;
+    const Eigen::VectorXd u = chol_.solve(AF_ * rhs);
+    z = (rhs - AF_.transpose() * u) / mu_;
+    return chol_.info() == Eigen::Success && z.allFinite();
+  }
+  const std::vector<int>& free() const override { return free_; }
+
+ private:
+  std::vector<int> free_;
+  double mu_;
+  SpMat AF_;
+  bool ok_ = false;
+  Eigen::CholmodDecomposition<SpMat, Eigen::Lower> chol_;
+};
+
+// The interior-point solution with the multipliers of its unloaded constraints (x_i <= z_i:
+// strict complementarity decides) set to zero, and the factorisation of the loaded set for the
+// caller (null factor: it failed).
+NnlsResult solve_by_interior_point(const SpMat& A, const Eigen::VectorXd& b, double mu,
+                                   int& iterations) {
+  const int n = static_cast<int>(A.cols());
+  Eigen::VectorXd x, z;  // z: the slacks -A^T d, the NNLS gradient A^T (A x - b)
+  if (!interior_point(A, b, x, z, iterations)) return {};
+  std::vector<int> F;
+  for (int i = 0; i < n; ++i) {
+    if (x[i] > z[i])
+      F.push_back(i);
+    else
+      x[i] = 0;
+  }
+  auto factor = std::make_shared<CoordinateFactor>(A, std::move(F), mu > 0 ? mu : 1e-6);
+  if (!factor->ok()) return {};
+  NnlsResult r = finish(A, b, std::move(x), iterations, NnlsMethod::interior_point, "");
+  r.factor = std::move(factor);
+  r.regularization = mu;
+  return r;
+}
 }  // namespace
 
 void NnlsOptions::validate() const {
   if (max_iterations < 1) throw std::invalid_argument("NnlsOptions.max_iterations must be >= 1");
+  if (interior_point_columns < 0)
+    throw std::invalid_argument("NnlsOptions.interior_point_columns must be >= 0");
   if (!(tolerance >= 0) || !(tolerance < 1))
     throw std::invalid_argument("NnlsOptions.tolerance must be in [0, 1)");
   if (!(regularization >= 0) || !(regularization < 1))
@@ -158,8 +343,11 @@ NnlsOptions NnlsOptions::exact() {
 }
 
 std::string NnlsOptions::to_string() const {
-  return fmt::format("max_iterations={} tolerance={} regularization={} max_proximal_steps={}",
-                     max_iterations, tolerance, regularization, max_proximal_steps);
+  return fmt::format(
+      "max_iterations={} tolerance={} regularization={} max_proximal_steps={} interior_point={} "
+      "interior_point_columns={}",
+      max_iterations, tolerance, regularization, max_proximal_steps, interior_point,
+      interior_point_columns);
 }
 
 namespace {
@@ -215,6 +403,10 @@ NnlsResult solve_scaled(const SpMat& A, const Eigen::VectorXd& b, const NnlsOpti
   // proximal steps bring the solution back to that of the exact NNLS problem.
   constexpr double kLargestMu = 1e-2;
   int proximal_steps = options.max_proximal_steps;
+  if (options.interior_point && n >= options.interior_point_columns) {
+    NnlsResult r = solve_by_interior_point(A, b, options.regularization, iterations);
+    if (r.factor) return r;
+  }
   for (double mu = options.regularization;; mu = 100 * (mu > 0 ? mu : 1e-8)) {
     std::vector<char> in_free = start_free;
     center.setZero(n);
@@ -235,6 +427,10 @@ NnlsResult solve_scaled(const SpMat& A, const Eigen::VectorXd& b, const NnlsOpti
       }
     }
     if (reason.empty()) return finish(A, b, x, iterations, NnlsMethod::block_pivoting, "");
+    if (options.interior_point && mu == options.regularization) {
+      NnlsResult r = solve_by_interior_point(A, b, options.regularization, iterations);
+      if (r.factor) return r;
+    }
     if (100 * mu > kLargestMu) break;
     proximal_steps = std::max(proximal_steps, 50);
   }

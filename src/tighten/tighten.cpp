@@ -27,6 +27,7 @@ thickness::ThicknessOptions contact_options(const TightenOptions& o) {
   thickness::ThicknessOptions t;
   t.tau = o.tau;
   t.tolerance = o.active_tolerance;
+  t.kink_tolerance = o.kink_tolerance;
   t.contact_radius = 1.0;
   t.rho_g = false;
   return t;
@@ -203,6 +204,8 @@ void TightenOptions::validate() const {
   if (!(time_limit >= 0)) throw std::invalid_argument("TightenOptions.time_limit must be >= 0");
   if (!(active_tolerance >= 0) || !(active_tolerance < 0.1))
     throw std::invalid_argument("TightenOptions.active_tolerance must be in [0, 0.1)");
+  if (!(kink_tolerance < 1) || std::isnan(kink_tolerance))
+    throw std::invalid_argument("TightenOptions.kink_tolerance must be below 1 (negative: active_tolerance)");
   if (!(min_step > 0) || !(max_step >= min_step))
     throw std::invalid_argument("TightenOptions.min_step/max_step must satisfy 0 < min <= max");
   if (!(correction_tolerance > 0) || !(correction_tolerance < 1e-3))
@@ -227,10 +230,10 @@ const char* method_name(Method m) { return m == Method::newton ? "newton" : "gra
 
 std::string TightenOptions::to_string() const {
   return fmt::format(
-      "tau={} stop_residual={} max_steps={} time_limit={} active_tolerance={} max_step={} "
+      "tau={} stop_residual={} max_steps={} time_limit={} active_tolerance={} kink_tolerance={} max_step={} "
       "min_step={} equilateral={} correction={} correction_tolerance={} spectral_steps={} "
       "nonmonotone_memory={} free_boost={} method={} newton_damping={} newton_max_step={} nnls=({}) isotopy=({})",
-      tau, stop_residual, max_steps, time_limit, active_tolerance, max_step, min_step, equilateral,
+      tau, stop_residual, max_steps, time_limit, active_tolerance, kink_tolerance, max_step, min_step, equilateral,
       correction_name(correction), correction_tolerance, spectral_steps, nonmonotone_memory,
       free_boost, method_name(method), newton.damping, newton_max_step, nnls.to_string(), isotopy.to_string());
 }

@@ -9,6 +9,7 @@
 #include "support/shared_data.hpp"
 #include "taut/catalog/builtin.hpp"
 #include "taut/io/curve_file.hpp"
+#include "taut/thickness/minrad.hpp"
 
 namespace taut::thickness {
 namespace {
@@ -89,6 +90,35 @@ TEST(Thickness, TwoFarCirclesAreSetByCurvature) {
   EXPECT_DOUBLE_EQ(r.thickness, r.minrad_min);
   EXPECT_FALSE(r.self_intersection.has_value());
   EXPECT_EQ(r.kinks.size(), 2u * 2 * 64);  // every vertex, both sides, is a kink
+}
+
+TEST(Thickness, KinkToleranceWidensTheKinkSetOnly) {
+  // An ellipse with semi-axes 2 and 1: MinRad runs from about 0.5 (ends of the major axis) to 4.
+  geom::Link link;
+  const int n = 200;
+  link.components.push_back(geom::regular_polygon(n));
+  link.components[0].vertices.col(0) *= 2;
+  ThicknessOptions narrow;
+  const auto r = measure_thickness(link, narrow);
+  ASSERT_DOUBLE_EQ(r.thickness, r.minrad_min);
+  ThicknessOptions wide;
+  wide.kink_tolerance = 0.5;
+  const auto w = measure_thickness(link, wide);
+  // Expected: every vertex side with MinRad within 50 % of the thickness, counted directly.
+  const auto& c = link.components[0];
+  size_t expected = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 prev = c.vertex((i + n - 1) % n), v = c.vertex(i), next = c.vertex((i + 1) % n);
+    expected += minrad_plus(prev, v, next) <= 1.5 * r.thickness;
+    expected += minrad_minus(prev, v, next) <= 1.5 * r.thickness;
+  }
+  EXPECT_GT(expected, 10 * r.kinks.size());  // the test compares two different sets
+  EXPECT_EQ(w.kinks.size(), expected);
+  EXPECT_EQ(w.struts.size(), r.struts.size());
+  EXPECT_DOUBLE_EQ(w.thickness, r.thickness);
+  ThicknessOptions bad;
+  bad.kink_tolerance = 1.5;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
 
 TEST(Thickness, OptionsValidateNamesTheField) {

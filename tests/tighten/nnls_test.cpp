@@ -137,6 +137,7 @@ TEST(Nnls, WithoutRegularisationSingularNormalEquationsRaiseItAndStayExact) {
   const auto [D, b] = rank_deficient(rng);
   NnlsOptions o;
   o.regularization = 0;  // singular normal equations: the factorisation fails at mu = 0
+  o.interior_point = false;
   const auto r = solve_nnls(D.sparseView(), b, o);
   EXPECT_EQ(r.method, NnlsMethod::block_pivoting);
   EXPECT_TRUE(r.fallback_reason.empty());
@@ -150,10 +151,36 @@ TEST(Nnls, PivotingThatDoesNotConvergeFallsBackToTheActiveSetMethod) {
   NnlsOptions o;
   o.max_iterations = 1;  // no pivoting converges in one exchange, at any regularization
   o.start_all_free = false;
+  o.interior_point = false;
   const auto r = solve_nnls(D.sparseView(), b, o);
   EXPECT_EQ(r.method, NnlsMethod::active_set);
   EXPECT_FALSE(r.fallback_reason.empty());
   EXPECT_NEAR(r.residual_norm, solve_nnls_dense(D, b).residual_norm, 1e-10 * b.norm());
+}
+
+TEST(Nnls, PivotingThatDoesNotConvergeHandsOverToTheInteriorPointMethodWhichIsExact) {
+  std::mt19937 rng(13);
+  int compared = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const auto [D, b] = rank_deficient(rng);
+    const SpMat S = D.sparseView();
+    NnlsOptions o;
+    o.max_iterations = 1;  // the pivoting gives up at once
+    o.start_all_free = false;
+    const auto r = solve_nnls(S, b, o);
+    const auto ref = solve_nnls_dense(D, b);
+    ASSERT_EQ(r.method, NnlsMethod::interior_point) << trial;
+    EXPECT_TRUE(r.fallback_reason.empty());
+    EXPECT_NEAR(r.residual_norm, ref.residual_norm, 1e-8 * (1 + b.norm())) << trial;
+    EXPECT_LT((D * r.x - D * ref.x).norm(), 1e-6 * b.norm()) << trial;
+    EXPECT_LT(nnls_kkt_violation(S, b, r.x), 1e-6) << trial;
+    EXPECT_GE(r.x.minCoeff(), 0.0);
+    // The factorisation of its loaded set is kept for the caller (the chord correction).
+    ASSERT_TRUE(r.factor);
+    for (const int c : r.factor->free()) EXPECT_GE(r.x[c], 0.0);
+    ++compared;
+  }
+  EXPECT_EQ(compared, 40);
 }
 
 TEST(Nnls, EmptyAndZeroProblems) {

@@ -117,6 +117,12 @@ TEST(Tighten, RejectsSelfIntersectingCurvesAndBadOptions) {
   bad.tau = 0.5;
   geom::Link t = catalog::parametric_trefoil(50);
   EXPECT_THROW(tighten(t, bad), std::invalid_argument);
+  TightenOptions wide_kinks;
+  wide_kinks.kink_tolerance = 1.5;  // MinRad within 150 % of tau: not a tolerance
+  EXPECT_THROW(wide_kinks.validate(), std::invalid_argument);
+  wide_kinks.kink_tolerance = 0.05;
+  EXPECT_NO_THROW(wide_kinks.validate());
+  EXPECT_NE(wide_kinks.to_string().find("kink_tolerance=0.05"), std::string::npos);
 }
 
 }  // namespace

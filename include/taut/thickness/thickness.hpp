@@ -22,6 +22,11 @@ struct ThicknessOptions {
   /// doubly-critical chord in VB is a strut when d/2 <= t (1 + tol), a vertex side a kink when
   /// MinRad^{+-}/tau <= t (1 + tol). (t = CThi whenever Cor. 2.8 holds, as for the atlas.)
   double tolerance = 1e-4;
+  /// If >= 0, the kinks' tolerance instead of `tolerance` (negative: the same). MinRad is stiff
+  /// on finely sampled curves (its gradient grows like 1 / edge^2), so a vertex whose MinRad is a
+  /// few per cent above t becomes the thickness after a tiny move: a wider kink set keeps such
+  /// vertices in the constraints of a step.
+  double kink_tolerance = -1.0;
   /// If > 0, t in the rule above is this fixed radius instead of the thickness: the struts and
   /// kinks that are near a wanted thickness rather than the current one (error correction).
   double contact_radius = 0.0;

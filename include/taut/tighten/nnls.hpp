@@ -14,8 +14,9 @@
 namespace taut::tighten {
 
 struct NnlsOptions {
-  /// Pivoting iterations per proximal step before falling back to the active-set method.
-  int max_iterations = 100;
+  /// Pivoting iterations per proximal step before handing over to the interior-point method (or,
+  /// without it, raising the regularization and at last the active-set method).
+  int max_iterations = 25;
   /// Relative tolerance of the complementarity test (scaled by |A^T b|).
   double tolerance = 1e-12;
   /// Proximal weight mu, for A with its columns scaled to unit length: each step solves
@@ -28,6 +29,15 @@ struct NnlsOptions {
   /// does not converge, the solve is repeated with 100 times the regularization (up to 1e-2)
   /// and at least 50 proximal steps, which restore the exact NNLS solution.
   int max_proximal_steps = 1;
+  /// When the pivoting does not converge at `regularization`, solve by a primal-dual
+  /// interior-point method instead (exact to rounding, 20-40 factorisations of one pattern
+  /// whatever the degeneracy), before the raised-regularization steps and the dense fallback.
+  bool interior_point = true;
+  /// Problems with at least this many columns go to the interior-point method first: its
+  /// factorisations are of the coordinate-space matrix I + A (X/S) A^T, where the pivoting's
+  /// normal matrices of thousands of struts fill in (4400 struts on 632 vertices: 10 ms against
+  /// 450 ms per factorisation).
+  int interior_point_columns = 1000;
   /// Start the pivoting with every column free (true) or none (false).
   bool start_all_free = true;
   /// The dense active-set fallback is used only below this many matrix entries (it is cubic: a
@@ -41,7 +51,7 @@ struct NnlsOptions {
   std::string to_string() const;
 };
 
-enum class NnlsMethod { block_pivoting, active_set };
+enum class NnlsMethod { block_pivoting, interior_point, active_set };
 
 /// The factorisation the block pivoting ended with: (A_F^T A_F + mu I) for the final free set F of
 /// the column-scaled matrix A D (D = column_scale), kept so that a caller can solve more systems

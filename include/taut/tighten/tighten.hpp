@@ -43,6 +43,11 @@ struct TightenOptions {
   double time_limit = 0;
   /// Struts and kinks within this relative distance of the thickness are active constraints.
   double active_tolerance = 1e-4;
+  /// Vertices whose MinRad is within this relative distance of tau x thickness are kinks
+  /// (constraints of the step); negative: active_tolerance. On finely sampled curves MinRad is
+  /// stiff (its gradient grows like 1 / edge^2): with a few per cent here a 2700-vertex trefoil
+  /// tightens where with 1e-4 every step collapses a nearly active vertex's MinRad and stalls.
+  double kink_tolerance = -1.0;
   /// Largest and smallest vertex displacement of a step, relative to the thickness.
   double max_step = 1e-2;
   double min_step = 1e-7;
