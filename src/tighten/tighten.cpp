@@ -431,7 +431,10 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
           newton_backoff = std::min(2 * newton_backoff, 64);
         }
       } else {
+        // No step (the KKT system could not be factorized): back off as after a rejected one.
         damping = std::min(damping * 4, 1e4);
+        newton_wait = newton_backoff;
+        newton_backoff = std::min(2 * newton_backoff, 64);
       }
     }
     if (!accepted && !out_of_time)
