@@ -181,7 +181,7 @@ class WeightedGram {
 // Returns false when it does not converge.
 bool interior_point(const SpMat& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                     Eigen::VectorXd& slack, int& iterations) {
-  const long m = A.cols(), rows = A.rows();
+  const long m = A.cols();
   const double scale = b.norm();
   x.setZero(m);
   slack.setZero(m);
