@@ -203,8 +203,8 @@ bool interior_point(const SpMat& A, const Eigen::VectorXd& b, Eigen::VectorXd& x
     return a;
   };
   // Stop at a duality gap (per constraint) of 1e-14 of |b|^2 with the residuals below 1e-10 of |b|:
-  // further on, X/S spans 1e15 and the factorisation loses what it gains. The proximal step
-  // that follows (solve_by_interior_point) polishes the loaded set's solution.
+  // further on, X/S spans 1e15 and the factorisation loses what it gains (a failed factorisation
+  // near the end still returns the iterate when the gap is below 1e-11).
   constexpr double kGap = 1e-14, kResidual = 1e-10, kUsableGap = 1e-11;
   auto finish_at = [&](double mu, const Eigen::VectorXd& r1, const Eigen::VectorXd& r2,
                        double gap, double residual) {

@@ -2,7 +2,9 @@
 // Sparse nonnegative least squares min_{x >= 0} |A x - b| (Ashton et al. eq. 3-1): block
 // principal pivoting (Portugal, Judice, Vicente 1994) on the normal equations, factorised with
 // CHOLMOD, inside proximal-point iterations so that rank-deficient A (dependent or more columns
-// than rows) keeps positive definite normal matrices; a Lawson-Hanson active-set solver with a
+// than rows) keeps positive definite normal matrices; a primal-dual interior-point method in the
+// coordinate space for the large degenerate problems the pivoting cycles on (thousands of nearly
+// dependent struts of a finely resolved tight curve); a Lawson-Hanson active-set solver with a
 // complete orthogonal decomposition (minimum norm) as the dense reference and small fallback.
 
 #include <Eigen/Core>
