@@ -163,6 +163,24 @@ TEST_F(TightenCli, BadInputWritesNothing) {
   EXPECT_EQ(run("tighten '" + nan.string() + "' -o '" + out.string() + "'", &err), 2);
   EXPECT_NE(err.find(":2: expected a coordinate"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run("tighten builtin:trefoil:80 -o '" + out.string() + "' --kink-tolerance 2", &err), 2);
+  EXPECT_NE(err.find("--kink-tolerance"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(TightenCli, KinkToleranceReachesTheRunAndItsKinkSet) {
+  // A stiff rope (tau 2) is curvature-limited: a 20 % kink tolerance holds more vertex sides
+  // than the default 1e-4.
+  const fs::path narrow = dir_ / "narrow", wide = dir_ / "wide";
+  const std::string common = " --tau 2 --max-steps 30";
+  ASSERT_EQ(run("tighten builtin:trefoil:80 -o '" + narrow.string() + "'" + common), 0);
+  ASSERT_EQ(run("tighten builtin:trefoil:80 -o '" + wide.string() + "'" + common +
+                " --kink-tolerance 0.2"), 0);
+  const auto n = nlohmann::json::parse(slurp(narrow / "summary.json"));
+  const auto w = nlohmann::json::parse(slurp(wide / "summary.json"));
+  EXPECT_NE(w["options"].get<std::string>().find("kink_tolerance=0.2"), std::string::npos);
+  EXPECT_NE(n["options"].get<std::string>().find("kink_tolerance=-1"), std::string::npos);
+  EXPECT_GT(w["kinks"].get<int>(), n["kinks"].get<int>());
 }
 
 }  // namespace
