@@ -259,7 +259,6 @@ NnlsResult finish(const SpMat& A, const Eigen::VectorXd& b, Eigen::VectorXd x, i
   return r;
 }
 
-
 // (A_F^T A_F + mu I)^-1 through the coordinate-space matrix: with u = (A_F A_F^T + mu I)^-1 A_F r,
 // the solution is (r - A_F^T u) / mu (Woodbury). A_F A_F^T + mu I has the size of the curve's
 // coordinates and the sparsity of its contacts, where (A^T A)[F, F] of thousands of struts fills in.

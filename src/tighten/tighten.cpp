@@ -418,21 +418,15 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
       no.damping = damping;
       no.tau = options.tau;
       const NewtonStep step = newton_step(link, report.struts, report.kinks, cg.multipliers, gradient, no);
+      // No step (the KKT system could not be factorized) counts as a rejected one.
       const double newton_move = step.ok ? largest_vertex_move(step.direction) : 0.0;
-      if (newton_move > 0) {
-        const double full = std::min(newton_move, options.newton_max_step);
-        accepted = search(step.direction, newton_move, full, full / 8);
-        damping = std::clamp(accepted && h == full ? damping / 4 : damping * 4, 1e-8, 1e4);
-        if (accepted) {
-          ++s.newton_steps;
-          newton_backoff = 1;
-        } else {
-          newton_wait = newton_backoff;
-          newton_backoff = std::min(2 * newton_backoff, 64);
-        }
+      const double full = std::min(newton_move, options.newton_max_step);
+      accepted = newton_move > 0 && search(step.direction, newton_move, full, full / 8);
+      damping = std::clamp(accepted && h == full ? damping / 4 : damping * 4, 1e-8, 1e4);
+      if (accepted) {
+        ++s.newton_steps;
+        newton_backoff = 1;
       } else {
-        // No step (the KKT system could not be factorized): back off as after a rejected one.
-        damping = std::min(damping * 4, 1e4);
         newton_wait = newton_backoff;
         newton_backoff = std::min(2 * newton_backoff, 64);
       }
