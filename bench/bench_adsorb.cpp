@@ -70,7 +70,8 @@ void BM_InflateTrefoil(benchmark::State& state) {
   for (auto _ : state) {
     taut::fem::P2Curve c = taut::sqp::walker_trefoil(200);
     taut::sqp::InflateOptions o;
-    o.inner.walker_sensitivity = true;
+    o.inner.walker_sensitivity = true;  // as taut inflate by default
+    o.inner.exact_bending_gradient = false;
     const taut::sqp::InflateSummary s = taut::sqp::inflate(c, o);
     state.counters["ropelength_initial"] = s.ropelength_initial;
     state.counters["ropelength_final"] = s.ropelength_final;

@@ -37,6 +37,7 @@ struct AdsorbArgs {
   int elements = 0;
   bool force = false, report = false;
   bool walker_constraints = false;
+  bool walker_bending = false;
   sqp::AdsorbOptions options;
   // Overrides, applied over the scene's Table 1 parameters when given.
   std::optional<double> thickness, eta, eta_pre, eta_phi, eps0, xi, beta_max, beta_min, max_overlap;
@@ -120,6 +121,7 @@ void apply_overrides(const AdsorbArgs& a, sqp::AdsorbOptions& o) {
   if (a.max_overlap) o.max_overlap = *a.max_overlap;
   if (a.max_iterations) o.max_iterations = *a.max_iterations;
   if (a.walker_constraints) o.newton_constraints = false;
+  if (a.walker_bending) o.exact_bending_gradient = false;
 }
 
 int run_adsorb(AdsorbArgs& a) {
@@ -308,6 +310,9 @@ std::function<int()> add_adsorb_command(CLI::App& app) {
   cmd->add_flag("--report", args->report, "Also write RUNDIR/report.html (as taut report)");
   cmd->add_flag("--walker-constraints", args->walker_constraints,
                 "Walker's damped constraint rows b(q,V) = -B instead of Newton corrections -B/beta");
+  cmd->add_flag("--walker-bending", args->walker_bending,
+                "Walker's bending sensitivity (42) alone as the explicit force instead of the exact gradient of "
+                "the discrete J_b");
   return [args] { return run_adsorb(*args); };
 }
 

@@ -71,6 +71,7 @@ int run_inflate(InflateArgs& a) {
     return kExitBadInput;
   }
   a.options.inner.walker_sensitivity = a.walker_sensitivity;
+  a.options.inner.exact_bending_gradient = !a.walker_sensitivity;
   if (!options_valid_or_report("inflate", a.options)) return kExitBadInput;
   fem::P2Curve curve;
   try {
@@ -197,7 +198,7 @@ std::function<int()> add_inflate_command(CLI::App& app) {
   cmd->add_option("--tolerance", a->options.tolerance, "Stop when the step of f falls below this (default 1e-5)");
   cmd->add_option("--max-outer", a->options.max_outer_iterations, "Outer iteration limit (default 1000)");
   cmd->add_flag("!--exact-gradient", a->walker_sensitivity,
-                "Minimize with the exact gradient of J_p instead of Walker's sensitivity (43)");
+                "Minimize with the exact gradients of J_b and J_p instead of Walker's sensitivities (42), (43)");
   cmd->add_flag("--then-tighten", a->then_tighten,
                 "Sample the inflated curve as a polygon and run `taut tighten --coarsen K` on it in RUNDIR/tighten "
                 "(K = vertices / 30)");

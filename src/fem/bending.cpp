@@ -44,6 +44,26 @@ double bending_energy(const P2Curve& curve, const Eigen::VectorXd& kappa) {
 
 double bending_energy(const P2Curve& curve) { return bending_energy(curve, weak_curvature(curve)); }
 
+Eigen::VectorXd bending_gradient(const P2Curve& curve, const Eigen::VectorXd& kappa) {
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(curve.x.size());
+  for (int e = 0; e < curve.element_count(); ++e) {
+    const auto nodes = curve.element_nodes(e);
+    const auto quad = element_quadrature(curve, e);
+    for (int q = 0; q < kQuadraturePoints; ++q) {
+      const QuadraturePoint& p = quad[q];
+      Vec3 k = Vec3::Zero(), dk = Vec3::Zero();  // κ_h and ∂ξ κ_h at the point
+      for (int a = 0; a < 3; ++a) {
+        k += p.phi[a] * kappa.segment<3>(3 * nodes[a]);
+        dk += p.dphi[a] * kappa.segment<3>(3 * nodes[a]);
+      }
+      const Vec3& t = p.tangent;
+      const Vec3 force = (dk - t.dot(dk) * t) / p.jacobian - 0.5 * k.squaredNorm() * t;
+      for (int b = 0; b < 3; ++b) g.segment<3>(3 * nodes[b]) += (quadrature_weights()[q] * p.dphi[b]) * force;
+    }
+  }
+  return g;
+}
+
 SparseMatrix bending_operator(const P2Curve& curve) {
   return SparseMatrix(vector_form(scalar_stiffness(curve)) - 1.5 * tangential_stiffness(curve));
 }

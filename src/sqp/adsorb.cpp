@@ -55,10 +55,10 @@ void AdsorbOptions::validate() const {
 std::string AdsorbOptions::to_string() const {
   return fmt::format(
       "thickness={} eta_pre={} eta={} eta_phi={} eps0={} xi={} beta_max={} beta_min={} "
-      "walker_sensitivity={} max_displacement={} newton_constraints={} pre_tolerance={} pull_far_end={} max_pre_iterations={} max_iterations={} zeta_reset={} "
+      "walker_sensitivity={} exact_bending_gradient={} max_displacement={} newton_constraints={} pre_tolerance={} pull_far_end={} max_pre_iterations={} max_iterations={} zeta_reset={} "
       "stall_tolerance={} pre_stall_tolerance={} stall_window={} constraint_tolerance={} max_overlap={} max_margin={} "
       "final_projection={}",
-      thickness, eta_pre, eta, eta_phi, eps0, xi, beta_max, beta_min, walker_sensitivity, max_displacement, newton_constraints, pre_tolerance, pull_far_end,
+      thickness, eta_pre, eta, eta_phi, eps0, xi, beta_max, beta_min, walker_sensitivity, exact_bending_gradient, max_displacement, newton_constraints, pre_tolerance, pull_far_end,
       max_pre_iterations, max_iterations, zeta_reset, stall_tolerance, pre_stall_tolerance, stall_window,
       constraint_tolerance, max_overlap, max_margin, final_projection);
 }
@@ -328,6 +328,22 @@ enum class SearchResult { accepted, step_too_small, solver_failed };
 
 // "The energy no longer moves": over the last `window` accepted iterations it varied by at most
 // `tolerance` relative to its size.
+// The explicit forcing of system (66) and the gradient the line search predicts with. (66)
+// keeps the bending force D κ^{k+1} on the left (semi-implicit). With exact_bending_gradient
+// the difference between the exact gradient of the discrete J_b and D κ^k joins the explicit
+// forcing, so that the step at β → 0 descends the energy the line search evaluates; with (42)
+// alone the two disagree node by node and the search crawls at tiny steps near an equilibrium.
+struct Forcing {
+  VectorXd explicit_part, gradient;
+};
+
+Forcing forcing(const P2Curve& curve, const State& s, const AdsorbOptions& o, VectorXd explicit_part) {
+  const VectorXd semi_implicit = fem::bending_operator(curve) * s.kappa;
+  if (o.exact_bending_gradient) explicit_part += fem::bending_gradient(curve, s.kappa) - semi_implicit;
+  VectorXd gradient = semi_implicit + explicit_part;
+  return {std::move(explicit_part), std::move(gradient)};
+}
+
 class StallDetector {
  public:
   StallDetector(double tolerance, int window) : tolerance_(tolerance), window_(window) {}
@@ -416,7 +432,7 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
     if (it > 0 && !pulling && stall.stalled(ls.energy(s))) return AdsorbTermination::step_too_small;
     if (it >= o.max_pre_iterations) return AdsorbTermination::max_iterations;
     if (it % o.zeta_reset == 0) zeta = 0;
-    const VectorXd gradient = o.eta_pre * s.proximity_gradient + o.eta_phi * s.attraction_gradient;
+    const Forcing F = forcing(curve, s, o, o.eta_pre * s.proximity_gradient + o.eta_phi * s.attraction_gradient);
     Dirichlet dir;
     if (o.pull_far_end && !curve.closed) {
       const int last = curve.node_count() - 1;
@@ -429,11 +445,10 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
         dir.velocity = -(d > 0 ? 1.0 : -1.0) * surface.gradient(curve.node(far));
       }
     }
-    const Linearization L = linearize(curve, -gradient, fem::length_jacobian(curve), s.b, nullptr, nullptr, dir);
+    const Linearization L = linearize(curve, -F.explicit_part, fem::length_jacobian(curve), s.b, nullptr, nullptr, dir);
     TrialSolver solver(L, curve, lu);
-    const VectorXd full_gradient = fem::bending_operator(curve) * s.kappa + gradient;
     beta = std::min(2 * beta, o.beta_max);
-    const SearchResult r = search(ls, curve, s, solver, full_gradient, beta, zeta, sum.factorizations);
+    const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r != SearchResult::accepted) return termination_of(r);
     sum.iterations_step1 = it + 1;
     if (progress && !progress(report(1, it + 1, s, beta, zeta, curve))) return AdsorbTermination::interrupted;
@@ -454,13 +469,12 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
   for (int it = 0;; ++it) {
     if (it >= o.max_iterations) return AdsorbTermination::max_iterations;
     if (it % o.zeta_reset == 0) zeta = 0;
-    const VectorXd gradient = o.eta * s.proximity_gradient;
+    const Forcing F = forcing(curve, s, o, o.eta * s.proximity_gradient);
     const fem::ElementConstraint sc = fem::surface_constraint(curve, surface, true);
-    const Linearization L = linearize(curve, -gradient, fem::length_jacobian(curve), s.b, &sc.jacobian, &sc.values, Dirichlet{});
+    const Linearization L = linearize(curve, -F.explicit_part, fem::length_jacobian(curve), s.b, &sc.jacobian, &sc.values, Dirichlet{});
     TrialSolver solver(L, curve, lu);
-    const VectorXd full_gradient = fem::bending_operator(curve) * s.kappa + gradient;
     beta = std::min(2 * beta, o.beta_max);
-    const SearchResult r = search(ls, curve, s, solver, full_gradient, beta, zeta, sum.factorizations);
+    const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r == SearchResult::solver_failed) return AdsorbTermination::solver_failed;
     bool converged = r == SearchResult::step_too_small;
     if (!converged) {
@@ -554,12 +568,11 @@ RelaxSummary relax(P2Curve& curve, const VectorXd& reference, const AdsorbOption
       break;
     }
     if (it % o.zeta_reset == 0) zeta = 0;
-    const VectorXd gradient = eta * s.proximity_gradient;
-    const Linearization L = linearize(curve, -gradient, fem::length_jacobian(curve), s.b, nullptr, nullptr, Dirichlet{});
+    const Forcing F = forcing(curve, s, o, eta * s.proximity_gradient);
+    const Linearization L = linearize(curve, -F.explicit_part, fem::length_jacobian(curve), s.b, nullptr, nullptr, Dirichlet{});
     TrialSolver solver(L, curve, lu);
-    const VectorXd full_gradient = fem::bending_operator(curve) * s.kappa + gradient;
     beta = std::min(2 * beta, o.beta_max);
-    const SearchResult r = search(ls, curve, s, solver, full_gradient, beta, zeta, sum.factorizations);
+    const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r != SearchResult::accepted) {
       sum.termination = termination_of(r);
       break;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace taut::fem {
@@ -69,6 +70,38 @@ TEST(Bending, SensitivityMatchesFiniteDifferencesOnCurvedMeshes) {
   RecordProperty("closed_error", std::to_string(fine));
   EXPECT_LT(open_fine, 2e-2);
   EXPECT_LT(open_fine, open_coarse);
+}
+
+// Largest entry-wise difference between bending_gradient and central differences of J_b, over
+// the largest entry of the gradient; `compared` counts the entries checked.
+double gradient_error(const P2Curve& c, int& compared) {
+  const Eigen::VectorXd g = bending_gradient(c, weak_curvature(c));
+  const double h = 1e-6;
+  double worst = 0;
+  for (int i = 0; i < c.x.size(); ++i) {
+    P2Curve a = c, b = c;
+    a.x[i] += h;
+    b.x[i] -= h;
+    worst = std::max(worst, std::abs(g[i] - (bending_energy(a) - bending_energy(b)) / (2 * h)));
+    ++compared;
+  }
+  return worst / g.lpNorm<Eigen::Infinity>();
+}
+
+TEST(Bending, ExactGradientMatchesFiniteDifferencesNodeByNode) {
+  int compared = 0;
+  EXPECT_LT(gradient_error(interpolate(ellipse_knot, 12, true), compared), 1e-7);
+  const auto open_arc = [](double t) { return Vec3(std::cos(3 * t) + 0.2 * t, std::sin(5 * t), 0.3 * t * t); };
+  EXPECT_LT(gradient_error(interpolate(open_arc, 11, false), compared), 1e-7);
+  EXPECT_EQ(compared, 3 * 24 + 3 * 23);
+}
+
+TEST(Bending, ExactGradientDiffersFromTheSensitivityOnACoarseMesh) {
+  // Why the SQP forcing uses it: (42) on the nodes is off by a visible fraction.
+  const P2Curve c = interpolate(ellipse_knot, 12, true);
+  const Eigen::VectorXd kappa = weak_curvature(c);
+  const Eigen::VectorXd exact = bending_gradient(c, kappa);
+  EXPECT_GT((exact - bending_operator(c) * kappa).norm(), 1e-3 * exact.norm());
 }
 
 }  // namespace

@@ -58,7 +58,8 @@ TEST(Inflate, FirstMinimizationReproducesWalkersRopelength) {
   fem::P2Curve c = walker_trefoil(200);
   EXPECT_NEAR(fem::element_lengths(c).sum(), 14.413, 1e-3);
   InflateOptions o;
-  o.inner.walker_sensitivity = true;
+  o.inner.walker_sensitivity = true;  // Walker's (42) and (43), as taut inflate by default
+  o.inner.exact_bending_gradient = false;
   o.max_outer_iterations = 0;
   const InflateSummary s = inflate(c, o);
   EXPECT_NEAR(s.ropelength_initial, 37.4971539641, 0.01 * 37.4971539641);
@@ -68,7 +69,8 @@ TEST(Inflate, FirstMinimizationReproducesWalkersRopelength) {
 TEST(Inflate, EveryAcceptedStepRaisesTheSmallestRhoG) {
   fem::P2Curve c = walker_trefoil(80);
   InflateOptions o;
-  o.inner.walker_sensitivity = true;
+  o.inner.walker_sensitivity = true;  // Walker's (42) and (43), as taut inflate by default
+  o.inner.exact_bending_gradient = false;
   o.max_outer_iterations = 6;
   std::vector<InflateIteration> log;
   const InflateSummary s = inflate(c, o, [&](const InflateIteration& it) {

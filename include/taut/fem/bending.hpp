@@ -15,6 +15,12 @@ Eigen::VectorXd weak_curvature(const P2Curve& curve);
 double bending_energy(const P2Curve& curve);
 double bending_energy(const P2Curve& curve, const Eigen::VectorXd& kappa);
 
+/// The exact gradient (3n entries) of the discrete J_b = ½ m(κ_h, κ_h) with κ_h the weak
+/// curvature: ∂J_b/∂x_b = Σ_q w_q φ_b'(ξ_q) [(I − ττᵀ) ∂ξκ_h / |x'| − ½ |κ_h|² τ] (differentiate
+/// m(κ_h, W) = m(τ, ∂s W) and m). It agrees with (42) as the mesh is refined but not node by
+/// node: near an equilibrium the difference is as large as the force itself.
+Eigen::VectorXd bending_gradient(const P2Curve& curve, const Eigen::VectorXd& kappa);
+
 /// The 3n x 3n matrix D with (D κ)·Y = ∫ ∂s κ·∂s Y − (3/2) ∫ (τ·∂s κ)(τ·∂s Y), so that the
 /// sensitivity (42) of J_b in direction Y is Y·(D κ).
 SparseMatrix bending_operator(const P2Curve& curve);

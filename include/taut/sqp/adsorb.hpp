@@ -36,6 +36,12 @@ struct AdsorbOptions {
   /// of the discrete J_p (false). The equilibria differ: (43) leaves out the terms through the
   /// inner integral's points, about half the force, so the penalty acts like a weaker one.
   bool walker_sensitivity = false;
+  /// Use the exact gradient of the discrete bending energy in the explicit part of the forcing
+  /// (true; taut's addition) instead of Walker's sensitivity (42) alone. (42) is the continuous
+  /// shape derivative; on the nodes it differs from the derivative of the discrete J_b by about
+  /// half the force near an equilibrium, so the line search, which evaluates the discrete energy,
+  /// then accepts only tiny steps. The semi-implicit bending term of (66) is unchanged.
+  bool exact_bending_gradient = true;
   /// Step bound: a trial step may move no node farther than this fraction of the tube radius d
   /// (larger trials are halved like rejected ones), so no strand can pass through another
   /// between two evaluations of the penalty, and the linearized constraints stay meaningful
