@@ -53,11 +53,15 @@ TEST(AdsorbCli, GeneralFormWithAnExpressionSurface) {
   EXPECT_EQ(summary["elements"], 60);
   EXPECT_TRUE(summary["closed"].get<bool>());
   EXPECT_LT(summary["C_inf"].get<double>(), 1e-8);
-  // The final P2 curve can start another run.
+  EXPECT_NE(summary["options"].get<std::string>().find("exact_bending_gradient=true"), std::string::npos);
+  // The final P2 curve can start another run (here with Walker's bending sensitivity alone).
   const fs::path dir2 = fresh_dir("expr2");
   const CliResult again = run_cli("adsorb --surface sphere:1.3 --curve '" + (dir / "final.json").string() +
-                                  "' -o '" + dir2.string() + "'");
-  EXPECT_EQ(again.code, 0) << again.err;
+                                  "' --walker-bending -o '" + dir2.string() + "'");
+  ASSERT_EQ(again.code, 0) << again.err;
+  const auto summary2 = nlohmann::json::parse(slurp(dir2 / "summary.json"));
+  EXPECT_NE(summary2["options"].get<std::string>().find("exact_bending_gradient=false"), std::string::npos);
+  EXPECT_LT(summary2["C_inf"].get<double>(), 1e-8);
   fs::remove_all(dir);
   fs::remove_all(dir2);
 }
