@@ -64,6 +64,12 @@ AdsorbScene adsorb_scene(const std::string& name, int elements) {
     }, elements ? elements : 400, true);
     s.surface = surface::rounded_cube();
     s.options = table1(1e-8, 10, 100, 20, 0.01, 0.02);
+    // The strands pressed against the cube's rounded edges need a thicker penalty tube than
+    // elsewhere to rest 2d apart (d_p ≈ 2.2d), and step 1 ends once its energy settles to 0.1 %:
+    // the last nodes cannot follow the edges closer than 0.14 against the bending stiffness,
+    // and the 250 iterations it spends there change nothing that step 2 does not redo.
+    s.options.max_margin = 1.5;
+    s.options.pre_stall_tolerance = 1e-3;
     s.paper_length = 20.635;
     s.paper_iterations_step1 = 61;
     s.paper_iterations_step2 = 266;

@@ -59,6 +59,7 @@ void expect_reproduced(const std::string& name) {
 
 TEST(Adsorb, TennisBallScene) { expect_reproduced("tennis-ball"); }
 TEST(Adsorb, EquipotentialScene) { expect_reproduced("equipotential"); }
+TEST(Adsorb, RoundedCubeScene) { expect_reproduced("rounded-cube"); }
 
 TEST(Adsorb, ProgressCanStopTheRun) {
   AdsorbScene s = adsorb_scene("tennis-ball", 60);
