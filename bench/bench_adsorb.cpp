@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <vector>
 
 #include "taut/sqp/adsorb.hpp"
 #include "taut/sqp/inflate.hpp"
@@ -30,31 +31,52 @@ BENCHMARK_CAPTURE(BM_AdsorbScene, rounded_cube, "rounded-cube")->Unit(benchmark:
 BENCHMARK_CAPTURE(BM_AdsorbScene, genus2, "genus2")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_AdsorbScene, sphere_coil, "sphere-coil")->Unit(benchmark::kSecond)->Iterations(1);
 
-// Step-(2) iterations on the tennis-ball sphere with N elements, from a gently waving curve
-// (curvature radius above d everywhere, as at equilibrium: Walker's start curves turn tighter
-// than d at their crests, where the proximity work grows with (d / h)²). The time is that of ten
-// iterations less that of none (the end-of-run summary, e.g. the shortest doubly-critical
-// chord, is not part of an iteration), divided by ten.
-double run_iterations(int elements, int iterations) {
+// Step-(2) iterations on the tennis-ball sphere with N elements, from a gently waving curve on
+// it (curvature radius above d everywhere, as at equilibrium: Walker's start curves turn tighter
+// than d at their crests, where the proximity work grows with (d / h)²). The time per iteration
+// is that between the first and the last accepted iteration, from the progress callback (the
+// end-of-run summary, e.g. the shortest doubly-critical chord, is not part of an iteration).
+struct IterationTiming {
+  double seconds_per_iteration = 0;
+  int iterations = 0;
+  long trials = 0;
+};
+
+IterationTiming time_iterations(int elements, int iterations) {
   sqp::AdsorbScene s = sqp::adsorb_scene("tennis-ball", 2);
   s.curve = fem::interpolate([](double t) {
     const double u = 2 * M_PI * t;
-    return fem::Vec3(1.2 * std::cos(u), 1.2 * std::sin(u), 0.5 * std::sin(3 * u));
+    const fem::Vec3 x(1.2 * std::cos(u), 1.2 * std::sin(u), 0.5 * std::sin(3 * u));
+    return fem::Vec3(1.3 * x.normalized());  // on the sphere: step 2 starts attached
   }, elements, true);
   s.options.max_pre_iterations = 0;
   s.options.max_iterations = iterations;
   s.options.max_overlap = 0;
   s.options.final_projection = false;
-  const auto t0 = std::chrono::steady_clock::now();
-  sqp::adsorb(s.curve, *s.surface, s.options);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<std::chrono::steady_clock::time_point> at;
+  const sqp::AdsorbSummary r = sqp::adsorb(s.curve, *s.surface, s.options, [&](const sqp::AdsorbIteration&) {
+    at.push_back(std::chrono::steady_clock::now());
+    return true;
+  });
+  IterationTiming t;
+  t.iterations = static_cast<int>(at.size());
+  t.trials = r.factorizations;
+  if (at.size() >= 2)
+    t.seconds_per_iteration = std::chrono::duration<double>(at.back() - at.front()).count() / (at.size() - 1);
+  return t;
 }
 
 void BM_AdsorbIteration(benchmark::State& state) {
   const int elements = static_cast<int>(state.range(0));
   for (auto _ : state) {
-    const double per_iteration = (run_iterations(elements, 10) - run_iterations(elements, 0)) / 10;
-    state.SetIterationTime(per_iteration);
+    const IterationTiming t = time_iterations(elements, 11);
+    if (t.iterations < 3) {
+      state.SkipWithError("fewer than 3 iterations: nothing to time");
+      break;
+    }
+    state.SetIterationTime(t.seconds_per_iteration);
+    state.counters["iterations"] = t.iterations;
+    state.counters["trials"] = static_cast<double>(t.trials);
   }
   state.SetComplexityN(elements);
 }
