@@ -1,12 +1,12 @@
 #include "taut/tighten/correction.hpp"
 
-#include <Eigen/CholmodSupport>
 #include <cmath>
 #include <stdexcept>
 
 #include "taut/geom/segment_distance.hpp"
 #include "taut/thickness/minrad.hpp"
 #include "taut/tighten/rigidity.hpp"
+#include "quiet_cholesky.hpp"
 
 namespace taut::tighten {
 namespace {
@@ -69,9 +69,7 @@ bool minimum_norm_solution(const SpMat& A, const Eigen::VectorXd& rhs, double mu
   const SpMat unit = A * inverse_norm.asDiagonal();
   SpMat M = SpMat(unit.transpose()) * unit;
   for (int c = 0; c < M.cols(); ++c) M.coeffRef(c, c) += mu;
-  Eigen::CholmodDecomposition<SpMat, Eigen::Lower> chol;
-  chol.setMode(Eigen::CholmodSimplicialLLt);
-  chol.cholmod().print = 0;  // failures are returned, never printed
+  QuietCholesky chol;
   chol.compute(M);
   if (chol.info() != Eigen::Success) return false;
   const Eigen::VectorXd y = chol.solve(inverse_norm.cwiseProduct(rhs));

@@ -2,13 +2,14 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <vector>
+
+#include "quiet_cholesky.hpp"
 
 namespace taut::tighten {
 namespace {
@@ -26,9 +27,6 @@ class FreeSolver : public NormalFactor {
   FreeSolver(const SpMat& A, const Eigen::VectorXd& b, double mu)
       : normal_(SpMat(A.transpose()) * A), Atb_(A.transpose() * b), mu_(mu) {
     normal_.prune(0.0);  // exact zeros only
-    // Simplicial factorisation: the systems are small and sparse, and it needs no BLAS threads.
-    chol_.setMode(Eigen::CholmodSimplicialLLt);
-    chol_.cholmod().print = 0;  // the library never prints: failures are reported, not logged
   }
 
   // Factorises the free set F (unless it is the one factored) and solves its system; false when
@@ -81,7 +79,7 @@ class FreeSolver : public NormalFactor {
   std::vector<int> position_;
   std::vector<int> factored_;
   bool ready_ = false;
-  Eigen::CholmodDecomposition<SpMat, Eigen::Lower> chol_;
+  QuietCholesky chol_;
 };
 
 // Block principal pivoting for min |A x - b|^2 + mu |x - center|^2 over x >= 0, a strictly
@@ -192,9 +190,7 @@ bool interior_point(const SpMat& A, const Eigen::VectorXd& b, Eigen::VectorXd& x
   slack.setOnes();
   const SpMat At = A.transpose();
   WeightedGram normal(A);
-  Eigen::CholmodDecomposition<SpMat, Eigen::Lower> chol;
-  chol.setMode(Eigen::CholmodSimplicialLLt);
-  chol.cholmod().print = 0;  // failures are returned, never printed
+  QuietCholesky chol;
   chol.analyzePattern(normal.matrix());
   auto boundary_step = [](const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
     double a = 1;
@@ -275,8 +271,6 @@ class CoordinateFactor : public NormalFactor {
     SpMat I(A.rows(), A.rows());
     I.setIdentity();
     M += mu * I;
-    chol_.setMode(Eigen::CholmodSimplicialLLt);
-    chol_.cholmod().print = 0;  // failures are returned, never printed
     chol_.compute(M);
     ok_ = chol_.info() == Eigen::Success;
   }
@@ -294,7 +288,7 @@ class CoordinateFactor : public NormalFactor {
   double mu_;
   SpMat AF_;
   bool ok_ = false;
-  Eigen::CholmodDecomposition<SpMat, Eigen::Lower> chol_;
+  QuietCholesky chol_;
 };
 
 // The interior-point solution with the multipliers of its unloaded constraints (x_i <= z_i:
