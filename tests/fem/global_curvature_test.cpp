@@ -2,11 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
-
-#include "taut/fem/bending.hpp"
-#include "taut/thickness/rho_g.hpp"
 
 namespace taut::fem {
 namespace {
@@ -44,27 +40,6 @@ TEST(GlobalCurvature, NearbyStrandsGiveHalfTheirDistance) {
   // overshoots: the minimum is a little below h / 2 there.
   EXPECT_LE(rho.minCoeff(), h / 2 + 1e-3);
   EXPECT_GT(rho.minCoeff(), 0.7 * h / 2);
-}
-
-TEST(GlobalCurvature, GridSearchEqualsTheFullSearch) {
-  // A knotted curve with strands at many distances, off the origin, against the minimum over all
-  // other nodes taken directly.
-  const P2Curve c = interpolate([](double t) {
-    const double u = 2 * M_PI * t;
-    return Vec3(3 + std::sin(u) + 2 * std::sin(2 * u), -5 + std::cos(u) - 2 * std::cos(2 * u), 0.7 - std::sin(3 * u));
-  }, 300, true);
-  const Eigen::VectorXd rho = global_radius_of_curvature(c);
-  const std::vector<Vec3> tau = node_tangents(c);
-  const Eigen::VectorXd kappa = weak_curvature(c);
-  int compared = 0;
-  for (int i = 0; i < c.node_count(); i += 7) {
-    double best = 1 / kappa.segment<3>(3 * i).norm();
-    for (int j = 0; j < c.node_count(); ++j)
-      if (j != i) best = std::min(best, thickness::point_tangent_radius(c.node(i) - c.node(j), tau[j]));
-    EXPECT_DOUBLE_EQ(rho[i], best) << i;
-    ++compared;
-  }
-  EXPECT_EQ(compared, (c.node_count() + 6) / 7);
 }
 
 }  // namespace

@@ -11,8 +11,7 @@ namespace taut::fem {
 /// Unit tangent of the curve at every node.
 std::vector<Vec3> node_tangents(const P2Curve& curve);
 
-/// ρ_G at every node. The other nodes are searched in a grid, nearest first, and only as far as
-/// twice the best radius found (R_pt ≥ |x − y| / 2): exactly the minimum over all of them.
+/// ρ_G at every node (quadratic in the number of nodes).
 Eigen::VectorXd global_radius_of_curvature(const P2Curve& curve);
 
 }  // namespace taut::fem
