@@ -326,8 +326,6 @@ struct LineSearch {
 
 enum class SearchResult { accepted, step_too_small, solver_failed };
 
-// "The energy no longer moves": over the last `window` accepted iterations it varied by at most
-// `tolerance` relative to its size.
 // The explicit forcing of system (66) and the gradient the line search predicts with. (66)
 // keeps the bending force D κ^{k+1} on the left (semi-implicit). With exact_bending_gradient
 // the difference between the exact gradient of the discrete J_b and D κ^k joins the explicit
@@ -344,6 +342,8 @@ Forcing forcing(const P2Curve& curve, const State& s, const AdsorbOptions& o, Ve
   return {std::move(explicit_part), std::move(gradient)};
 }
 
+// "The energy no longer moves": over the last `window` accepted iterations it varied by at most
+// `tolerance` relative to its size.
 class StallDetector {
  public:
   StallDetector(double tolerance, int window) : tolerance_(tolerance), window_(window) {}
