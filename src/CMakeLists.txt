@@ -24,6 +24,7 @@ add_library(taut
   tighten/nnls.cpp
   tighten/rigidity.cpp
   tighten/newton.cpp
+  tighten/inequality_qp.cpp
   tighten/correction.cpp
   tighten/equilateral.cpp
   tighten/vertex_constraints.cpp

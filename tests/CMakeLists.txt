@@ -26,6 +26,7 @@ add_executable(taut_tests
   tighten/nnls_test.cpp
   tighten/rigidity_test.cpp
   tighten/newton_test.cpp
+  tighten/inequality_qp_test.cpp
   tighten/correction_test.cpp
   tighten/equilateral_test.cpp
   tighten/vertex_constraints_test.cpp

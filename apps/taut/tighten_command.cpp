@@ -547,6 +547,18 @@ std::function<int()> add_tighten_command(CLI::App& app) {
   cmd->add_option("--newton-damping", args->options.newton.damping,
                   "First Levenberg-Marquardt damping of --method newton, relative to 1 / mean edge")
       ->capture_default_str();
+  cmd->add_option("--newton-from", args->options.newton_switch_residual,
+                  "--method newton: try the SQP step once the residual is below this (gradient steps "
+                  "before)")
+      ->capture_default_str();
+  cmd->add_option("--newton-inequality-ratio", args->options.newton_inequality_ratio,
+                  "--method newton: once the struts and kinks near contact outnumber R times the "
+                  "coordinates, the SQP step takes them all as inequalities (an interior-point QP) "
+                  "and is tried from residual --newton-inequalities-from (0: always)")
+      ->capture_default_str();
+  cmd->add_option("--newton-inequalities-from", args->options.newton_inequality_switch_residual,
+                  "--method newton: with inequalities, try the SQP step once the residual is below this")
+      ->capture_default_str();
   cmd->add_option("--nonmonotone", args->options.nonmonotone_memory,
                   "Accept a step whose ropelength is below the largest of the last M (1: every "
                   "step lowers it)")

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "taut/geom/segment_distance.hpp"
+#include "taut/tighten/inequality_qp.hpp"
 #include "taut/thickness/minrad.hpp"
 #include "taut/tighten/rigidity.hpp"
 
@@ -149,6 +150,35 @@ Eigen::VectorXd constraint_slack(const geom::Link& link, const std::vector<thick
   return slack;
 }
 
+// The step as the QP min ½ dᵀ(∇²L + μI)d + ∇Lenᵀd subject to c + ∇cᵀd ≥ target for every
+// constraint of the lists: the ones that should separate get multiplier 0.
+NewtonStep inequality_step(int n, const Triplets& hessian, double scale, const Eigen::SparseMatrix<double>& a,
+                           const Eigen::VectorXd& slack, const Eigen::VectorXd& gradient,
+                           const NewtonStepOptions& options) {
+  NewtonStep out;
+  Eigen::SparseMatrix<double> h(n, n);
+  h.setFromTriplets(hessian.begin(), hessian.end());
+  const Eigen::SparseMatrix<double> g = -a;  // the rigidity matrix's columns are −∇c
+  // The struts' Hessians are concave (the distance is convex), so ∇²L + μI can be indefinite
+  // where the interior-point method needs it positive definite: the damping is raised tenfold
+  // until it is (at most three times; the caller adapts μ for the next step).
+  Eigen::SparseMatrix<double> identity(n, n);
+  identity.setIdentity();
+  InequalityQpResult qp;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const double shift = attempt == 0 ? 0.0 : options.damping * scale * (std::pow(10.0, attempt) - 1);
+    qp = solve_inequality_qp(attempt == 0 ? h : Eigen::SparseMatrix<double>(h + shift * identity), gradient, g, -slack);
+    if (qp.status != QpStatus::not_positive_definite) break;
+  }
+  if (!qp.ok) return out;
+  out.ok = true;
+  out.direction = std::move(qp.d);
+  const double largest = qp.lambda.size() > 0 ? qp.lambda.maxCoeff() : 0.0;
+  for (long k = 0; k < qp.lambda.size(); ++k) out.loaded += qp.lambda[k] > options.load_threshold * largest;
+  out.multipliers = std::move(qp.lambda);
+  return out;
+}
+
 }  // namespace
 
 NewtonStep newton_step(const geom::Link& link, const std::vector<thickness::CriticalPair>& struts,
@@ -174,6 +204,7 @@ NewtonStep newton_step(const geom::Link& link, const std::vector<thickness::Crit
   // right side asks for max(target − c, 0).
   const Eigen::SparseMatrix<double> a = rigidity_matrix(link, struts, kinks);
   const Eigen::VectorXd slack = constraint_slack(link, struts, kinks, options.tau);
+  if (options.inequality) return inequality_step(n, hessian, scale, a, slack, gradient, options);
   // Active constraints without load that the step would push below their target join it, as
   // in a primal active-set method (a few rounds).
   for (int round = 0; round < options.rounds; ++round) {

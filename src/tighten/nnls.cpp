@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "quiet_cholesky.hpp"
+#include "weighted_gram.hpp"
 
 namespace taut::tighten {
 namespace {
@@ -126,49 +127,6 @@ bool block_pivoting(const SpMat& A, const Eigen::VectorXd& b, double mu, FreeSol
   return false;
 }
 
-// The lower triangle of I + A W A^T for diagonal weights W, refilled in place for each W: the
-// pattern (and where each column's outer products land in it) is found once.
-class WeightedGram {
- public:
-  explicit WeightedGram(const SpMat& A) {
-    SpMat I(A.rows(), A.rows());
-    I.setIdentity();
-    lower_ = SpMat(I + A * SpMat(A.transpose())).triangularView<Eigen::Lower>();
-    lower_.makeCompressed();
-    for (int i = 0; i < lower_.outerSize(); ++i) diagonal_.push_back(slot(i, i));
-    for (int j = 0; j < A.outerSize(); ++j)
-      for (SpMat::InnerIterator p(A, j); p; ++p)
-        for (SpMat::InnerIterator q(A, j); q; ++q)
-          if (p.row() >= q.row())
-            terms_.push_back({slot(static_cast<int>(p.row()), static_cast<int>(q.row())), j,
-                              p.value() * q.value()});
-  }
-  const SpMat& matrix() const { return lower_; }
-  const SpMat& set_weights(const Eigen::VectorXd& w) {
-    double* v = lower_.valuePtr();
-    std::fill(v, v + lower_.nonZeros(), 0.0);
-    for (const long d : diagonal_) v[d] = 1;
-    for (const auto& t : terms_) v[t.slot] += w[t.column] * t.product;
-    return lower_;
-  }
-
- private:
-  struct Term {
-    long slot;
-    int column;
-    double product;
-  };
-  // Position of entry (row, col), row >= col, in the compressed storage.
-  long slot(int row, int col) const {
-    const int* begin = lower_.innerIndexPtr() + lower_.outerIndexPtr()[col];
-    const int* end = lower_.innerIndexPtr() + lower_.outerIndexPtr()[col + 1];
-    return std::lower_bound(begin, end, row) - lower_.innerIndexPtr();
-  }
-  SpMat lower_;
-  std::vector<long> diagonal_;
-  std::vector<Term> terms_;
-};
-
 // Primal-dual interior-point method (Mehrotra predictor-corrector) for the problem whose dual is
 // NNLS: the projection d of b onto the polar cone, min 1/2 |d - b|^2 subject to A^T d + s = 0,
 // s >= 0, with multipliers x >= 0, so that d = b - A x at the solution. It is the solver for the
@@ -189,7 +147,7 @@ bool interior_point(const SpMat& A, const Eigen::VectorXd& b, Eigen::VectorXd& x
   x.setOnes();
   slack.setOnes();
   const SpMat At = A.transpose();
-  WeightedGram normal(A);
+  WeightedGram normal = WeightedGram::with_identity(A);
   QuietCholesky chol;
   chol.analyzePattern(normal.matrix());
   auto boundary_step = [](const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {

@@ -218,6 +218,10 @@ void TightenOptions::validate() const {
     throw std::invalid_argument("TightenOptions.free_boost must be in [1, 1e6]");
   if (!(newton.damping >= 1e-8) || !(newton.damping <= 1e4))
     throw std::invalid_argument("TightenOptions.newton.damping must be in [1e-8, 1e4]");
+  if (!(newton_inequality_ratio >= 0))
+    throw std::invalid_argument("TightenOptions.newton_inequality_ratio must be >= 0");
+  if (!(newton_inequality_switch_residual >= 0) || !(newton_switch_residual >= 0))
+    throw std::invalid_argument("TightenOptions.newton_*switch_residual must be >= 0");
   if (!(newton_max_step > 0) || !std::isfinite(newton_max_step))
     throw std::invalid_argument("TightenOptions.newton_max_step must be positive");
   nnls.validate();
@@ -232,10 +236,12 @@ std::string TightenOptions::to_string() const {
   return fmt::format(
       "tau={} stop_residual={} max_steps={} time_limit={} active_tolerance={} kink_tolerance={} max_step={} "
       "min_step={} equilateral={} correction={} correction_tolerance={} spectral_steps={} "
-      "nonmonotone_memory={} free_boost={} method={} newton_damping={} newton_max_step={} nnls=({}) isotopy=({})",
+      "nonmonotone_memory={} free_boost={} method={} newton_damping={} newton_max_step={} newton_switch_residual={} newton_inequality_ratio={} "
+      "newton_inequality_switch_residual={} nnls=({}) isotopy=({})",
       tau, stop_residual, max_steps, time_limit, active_tolerance, kink_tolerance, max_step, min_step, equilateral,
       correction_name(correction), correction_tolerance, spectral_steps, nonmonotone_memory,
-      free_boost, method_name(method), newton.damping, newton_max_step, nnls.to_string(), isotopy.to_string());
+      free_boost, method_name(method), newton.damping, newton_max_step, newton_switch_residual,
+      newton_inequality_ratio, newton_inequality_switch_residual, nnls.to_string(), isotopy.to_string());
 }
 
 TightenStart TightenProgress::checkpoint() const { return memory ? *memory : TightenStart{}; }
@@ -408,8 +414,12 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
       return false;
     };
     bool accepted = false;
-    const bool try_newton = options.method == Method::newton && contacts && cons.empty() &&
-                            s.residual < options.newton_switch_residual;
+    const bool inequalities =
+        options.newton.inequality || static_cast<double>(A.cols()) > options.newton_inequality_ratio * A.rows();
+    const double switch_residual =
+        inequalities ? options.newton_inequality_switch_residual : options.newton_switch_residual;
+    const bool try_newton =
+        options.method == Method::newton && contacts && cons.empty() && s.residual < switch_residual;
     if (try_newton && newton_wait > 0) {
       --newton_wait;
     } else if (try_newton) {
@@ -417,6 +427,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
       NewtonStepOptions no = options.newton;
       no.damping = damping;
       no.tau = options.tau;
+      no.inequality = inequalities;
       const NewtonStep step = newton_step(link, report.struts, report.kinks, cg.multipliers, gradient, no);
       // No step (the KKT system could not be factorized) counts as a rejected one.
       const double newton_move = step.ok ? largest_vertex_move(step.direction) : 0.0;

@@ -123,6 +123,55 @@ TEST(Newton, AtAConvergedPointOfTheGradientMethodTheMultipliersAgree) {
   EXPECT_LT(unbalanced, 20 * s.residual);  // 12x measured; a random load vector gives ~1
 }
 
+TEST(Newton, TheInequalityStepKeepsEveryConstraintAndBalancesTheLengthGradient) {
+  geom::Link link = catalog::builtin_curve("trefoil:60");
+  TightenOptions o;
+  o.stop_residual = 3e-4;
+  o.max_steps = 20000;
+  const TightenSummary s = tighten(link, o);
+  ASSERT_EQ(s.termination, Termination::converged);
+  const Eigen::VectorXd gradient = length_gradient(link);
+  NewtonStepOptions no;
+  no.inequality = true;
+  const NewtonStep step = newton_step(link, s.final_struts, s.final_kinks, s.multipliers, gradient, no);
+  ASSERT_TRUE(step.ok);
+  EXPECT_GT(step.loaded, 10);
+  EXPECT_LT(step.direction.cwiseAbs().maxCoeff(), 1e-2);
+  EXPECT_GE(step.multipliers.minCoeff(), 0.0);
+  // Every listed constraint stays at or above its target to first order: c − target + ∇cᵀd ≥ 0
+  // up to rounding (c − target is up to the active tolerance here)...
+  const Eigen::SparseMatrix<double> a = rigidity_matrix(link, s.final_struts, s.final_kinks);
+  Eigen::VectorXd after = -(a.transpose() * step.direction);  // ∇cᵀd
+  for (size_t k = 0; k < s.final_struts.size(); ++k) after[static_cast<Eigen::Index>(k)] += s.final_struts[k].distance / 2 - 1;
+  for (size_t k = 0; k < s.final_kinks.size(); ++k)
+    after[static_cast<Eigen::Index>(s.final_struts.size() + k)] += s.final_kinks[k].minrad - o.tau;
+  EXPECT_GT(after.minCoeff(), -1e-9);
+  // Some constraint with slack uses it (the equality step holds them where they are).
+  EXPECT_LT((-(a.transpose() * step.direction)).minCoeff(), -1e-6);
+  // ...the step shortens the curve, and the QP's multipliers balance the length gradient (up to
+  // the step's curvature term ∇²L d) with the total compression of the NNLS ones.
+  EXPECT_LT(gradient.dot(step.direction), 0.0);
+  EXPECT_LT((gradient + a * step.multipliers).norm() / gradient.norm(), 0.05);  // a random load gives ~1
+  EXPECT_NEAR(step.multipliers.sum(), s.multipliers.sum(), 0.05 * s.multipliers.sum());
+}
+
+TEST(Newton, MethodNewtonWithInequalitiesConvergesToTheSameCriticalPoint) {
+  auto run = [](double ratio) {
+    geom::Link link = catalog::builtin_curve("trefoil:60");
+    TightenOptions o;
+    o.method = Method::newton;
+    o.newton_inequality_ratio = ratio;
+    o.stop_residual = 3e-4;
+    o.max_steps = 20000;
+    return tighten(link, o);
+  };
+  const TightenSummary equalities = run(1e9), inequalities = run(0);
+  EXPECT_EQ(inequalities.termination, Termination::converged);
+  EXPECT_GT(inequalities.newton_steps, 0);
+  EXPECT_LE(inequalities.residual, 3e-4);
+  EXPECT_NEAR(inequalities.ropelength, equalities.ropelength, 2e-3 * equalities.ropelength);
+}
+
 TEST(Newton, MethodNewtonConvergesInFewerStepsThanTheGradientMethod) {
   auto run = [](Method method) {
     geom::Link link = catalog::builtin_curve("trefoil:60");

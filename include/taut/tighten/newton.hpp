@@ -49,6 +49,9 @@ struct NewtonStepOptions {
   /// target join the step's equality set, and it is solved again, at most `rounds` times.
   double violation_tolerance = 1e-9;
   int rounds = 4;
+  /// true: the step solves the QP with every listed constraint as an inequality
+  /// (inequality_qp.hpp); false: the loaded ones as equalities, as above.
+  bool inequality = false;
 };
 
 struct NewtonStep {
