@@ -12,6 +12,11 @@
 // many nearly dependent struts). Each constraint's Hessian lives on its 4 or 3 vertices (at most
 // 12×12); they are differences of the exact gradients (segment_distance, minrad), the length
 // Hessian is exact.
+//
+// With `inequality` the step is instead the QP min ½ dᵀ(∇²L + μI)d + ∇Lenᵀd subject to
+// c_k + ∇c_kᵀd ≥ target_k for every listed constraint (inequality_qp.hpp): on finely resolved
+// tight curves the struts near contact outnumber the coordinates, and as equalities they would
+// leave no motion.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
