@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "taut/geom/segment_distance.hpp"
-#include "taut/tighten/inequality_qp.hpp"
 #include "taut/thickness/minrad.hpp"
+#include "taut/tighten/inequality_qp.hpp"
 #include "taut/tighten/rigidity.hpp"
 
 namespace taut::tighten {

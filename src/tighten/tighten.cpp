@@ -307,6 +307,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
   double h = start.step_size > 0 ? start.step_size : options.max_step;
   TightenProgress p;
   bool first_iteration = true;
+  bool retried = false;  // since the last accepted step
   while (true) {
     const double t = stiff_thickness(report, options.tau);
     bool rescale = options.correction == Correction::rescale || std::abs(t - 1) > kRescaleThreshold;
@@ -444,10 +445,25 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     }
     if (!accepted && !out_of_time)
       accepted = search(cg.direction, move, std::min(first, options.max_step), options.min_step);
+    if (!accepted && !out_of_time && !retried) {
+      // A stall is often the method's memory (a damping driven up, a spectral step fitted to
+      // another place, SQP steps backed off): forget it once and try again from here.
+      retried = true;
+      damping = options.newton.damping;
+      newton_wait = 0;
+      newton_backoff = 1;
+      h = options.max_step;
+      memory.previous_positions.clear();
+      memory.previous_direction.clear();
+      memory.recent_merits.clear();
+      memory.loaded_constraints.clear();
+      continue;
+    }
     if (!accepted) {
       s.termination = out_of_time ? Termination::time_limit : Termination::stalled;
       break;
     }
+    retried = false;
     ++s.steps;
     ++s.certified_steps;
     if (callback) {
