@@ -8,18 +8,6 @@
 
 namespace taut::tighten {
 
-namespace {
-
-// Largest a ≤ 1 with v + a dv ≥ 0.
-double boundary_step(const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
-  double a = 1;
-  for (long i = 0; i < v.size(); ++i)
-    if (dv[i] < 0) a = std::min(a, -v[i] / dv[i]);
-  return a;
-}
-
-}  // namespace
-
 InequalityQpResult solve_inequality_qp(const Eigen::SparseMatrix<double>& H, const Eigen::VectorXd& g,
                                        const Eigen::SparseMatrix<double>& G, const Eigen::VectorXd& r,
                                        const InequalityQpOptions& options) {

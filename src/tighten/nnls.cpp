@@ -150,12 +150,6 @@ bool interior_point(const SpMat& A, const Eigen::VectorXd& b, Eigen::VectorXd& x
   WeightedGram normal = WeightedGram::with_identity(A);
   QuietCholesky chol;
   chol.analyzePattern(normal.matrix());
-  auto boundary_step = [](const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
-    double a = 1;
-    for (long i = 0; i < v.size(); ++i)
-      if (dv[i] < 0) a = std::min(a, -v[i] / dv[i]);
-    return a;
-  };
   // Stop at a duality gap (per constraint) of 1e-14 of |b|^2 with the residuals below 1e-10 of |b|:
   // further on, X/S spans 1e15 and the factorisation loses what it gains (a failed factorisation
   // near the end still returns the iterate when the gap is below 1e-11).

@@ -415,8 +415,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
       return false;
     };
     bool accepted = false;
-    const bool inequalities =
-        options.newton.inequality || static_cast<double>(A.cols()) > options.newton_inequality_ratio * A.rows();
+    const bool inequalities = static_cast<double>(A.cols()) > options.newton_inequality_ratio * A.rows();
     const double switch_residual =
         inequalities ? options.newton_inequality_switch_residual : options.newton_switch_residual;
     const bool try_newton =

@@ -1,13 +1,22 @@
 #pragma once
-// The lower triangle of B + A W Aᵀ for a fixed symmetric B and diagonal weights W, refilled in
+// What the interior-point methods (nnls.cpp, inequality_qp.cpp) share. The lower triangle of B + A W Aᵀ for a fixed symmetric B and diagonal weights W, refilled in
 // place for each W: the pattern (and where each column's outer products land in it) is found
 // once. The interior-point methods factorize it at every iteration with one symbolic analysis.
 
+#include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <vector>
 
 namespace taut::tighten {
+
+// Largest a ≤ 1 with v + a dv ≥ 0 (componentwise).
+inline double boundary_step(const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
+  double a = 1;
+  for (long i = 0; i < v.size(); ++i)
+    if (dv[i] < 0) a = std::min(a, -v[i] / dv[i]);
+  return a;
+}
 
 class WeightedGram {
  public:

@@ -99,14 +99,28 @@ TEST(Newton, LengthHessianIsTheDerivativeOfTheLengthGradient) {
   EXPECT_GE(dir.dot(hv), 0.0);
 }
 
+// A point where the first-order method has converged (curve left at unit thickness, with its
+// active struts and kinks and NNLS multipliers in the summary), computed once for the tests.
+struct ConvergedPoint {
+  geom::Link link;
+  TightenSummary summary;
+};
+
+const ConvergedPoint& converged_trefoil() {
+  static const ConvergedPoint point = [] {
+    ConvergedPoint p{catalog::builtin_curve("trefoil:60"), {}};
+    TightenOptions o;
+    o.stop_residual = 3e-4;
+    o.max_steps = 20000;
+    p.summary = tighten(p.link, o);
+    return p;
+  }();
+  return point;
+}
+
 TEST(Newton, AtAConvergedPointOfTheGradientMethodTheMultipliersAgree) {
-  // A point where the first-order method has converged (curve left at unit thickness, with its
-  // active struts and kinks and NNLS multipliers in the summary).
-  geom::Link link = catalog::builtin_curve("trefoil:60");
-  TightenOptions o;
-  o.stop_residual = 3e-4;
-  o.max_steps = 20000;
-  const TightenSummary s = tighten(link, o);
+  const geom::Link& link = converged_trefoil().link;
+  const TightenSummary& s = converged_trefoil().summary;
   ASSERT_EQ(s.termination, Termination::converged);
   const Eigen::VectorXd gradient = length_gradient(link);
   const NewtonStep step = newton_step(link, s.final_struts, s.final_kinks, s.multipliers, gradient);
@@ -124,12 +138,10 @@ TEST(Newton, AtAConvergedPointOfTheGradientMethodTheMultipliersAgree) {
 }
 
 TEST(Newton, TheInequalityStepKeepsEveryConstraintAndBalancesTheLengthGradient) {
-  geom::Link link = catalog::builtin_curve("trefoil:60");
-  TightenOptions o;
-  o.stop_residual = 3e-4;
-  o.max_steps = 20000;
-  const TightenSummary s = tighten(link, o);
+  const geom::Link& link = converged_trefoil().link;
+  const TightenSummary& s = converged_trefoil().summary;
   ASSERT_EQ(s.termination, Termination::converged);
+  const double tau = TightenOptions{}.tau;  // the kinks' target in the run above
   const Eigen::VectorXd gradient = length_gradient(link);
   NewtonStepOptions no;
   no.inequality = true;
@@ -144,7 +156,7 @@ TEST(Newton, TheInequalityStepKeepsEveryConstraintAndBalancesTheLengthGradient) 
   Eigen::VectorXd after = -(a.transpose() * step.direction);  // ∇cᵀd
   for (size_t k = 0; k < s.final_struts.size(); ++k) after[static_cast<Eigen::Index>(k)] += s.final_struts[k].distance / 2 - 1;
   for (size_t k = 0; k < s.final_kinks.size(); ++k)
-    after[static_cast<Eigen::Index>(s.final_struts.size() + k)] += s.final_kinks[k].minrad - o.tau;
+    after[static_cast<Eigen::Index>(s.final_struts.size() + k)] += s.final_kinks[k].minrad - tau;
   EXPECT_GT(after.minCoeff(), -1e-9);
   // Some constraint with slack uses it (the equality step holds them where they are).
   EXPECT_LT((-(a.transpose() * step.direction)).minCoeff(), -1e-6);

@@ -55,7 +55,8 @@ struct NewtonStepOptions {
   double violation_tolerance = 1e-9;
   int rounds = 4;
   /// true: the step solves the QP with every listed constraint as an inequality
-  /// (inequality_qp.hpp); false: the loaded ones as equalities, as above.
+  /// (inequality_qp.hpp); false: the loaded ones as equalities, as above. tighten() sets it
+  /// from TightenOptions::newton_inequality_ratio.
   bool inequality = false;
 };
 

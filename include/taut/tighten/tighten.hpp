@@ -82,8 +82,8 @@ struct TightenOptions {
   double newton_switch_residual = 0.01;
   /// Finely resolved tight curves have more struts and kinks near contact than coordinates; held
   /// as equalities they leave the step no motion. Once the listed constraints outnumber this
-  /// times the coordinates, the SQP step takes all of them as inequalities (newton.inequality,
-  /// an interior-point QP) and is tried from residual newton_inequality_switch_residual on
+  /// times the coordinates, the SQP step takes all of them as inequalities (it sets
+  /// newton.inequality: an interior-point QP) and is tried from residual newton_inequality_switch_residual on
   /// (their residual stays higher: many nearly dependent struts). 0: always; large: never.
   double newton_inequality_ratio = 0.6;
   double newton_inequality_switch_residual = 0.05;
