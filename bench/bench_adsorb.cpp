@@ -42,7 +42,7 @@ struct IterationTiming {
   long trials = 0;
 };
 
-IterationTiming time_iterations(int elements, int iterations) {
+IterationTiming time_iterations(int elements, int iterations, bool hard_contact) {
   sqp::AdsorbScene s = sqp::adsorb_scene("tennis-ball", 2);
   s.curve = fem::interpolate([](double t) {
     const double u = 2 * M_PI * t;
@@ -53,6 +53,7 @@ IterationTiming time_iterations(int elements, int iterations) {
   s.options.max_iterations = iterations;
   s.options.max_overlap = 0;
   s.options.final_projection = false;
+  s.options.hard_contact = hard_contact;
   std::vector<std::chrono::steady_clock::time_point> at;
   const sqp::AdsorbSummary r = sqp::adsorb(s.curve, *s.surface, s.options, [&](const sqp::AdsorbIteration&) {
     at.push_back(std::chrono::steady_clock::now());
@@ -69,7 +70,7 @@ IterationTiming time_iterations(int elements, int iterations) {
 void BM_AdsorbIteration(benchmark::State& state) {
   const int elements = static_cast<int>(state.range(0));
   for (auto _ : state) {
-    const IterationTiming t = time_iterations(elements, 11);
+    const IterationTiming t = time_iterations(elements, 11, state.range(1) != 0);
     if (t.iterations < 3) {
       state.SkipWithError("fewer than 3 iterations: nothing to time");
       break;
@@ -80,8 +81,9 @@ void BM_AdsorbIteration(benchmark::State& state) {
   }
   state.SetComplexityN(elements);
 }
-BENCHMARK(BM_AdsorbIteration)->Arg(200)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond)->Iterations(1)
-    ->UseManualTime()->Complexity(benchmark::oN);
+// Second argument: hard self-contact on (1, the default) or off (0, the penalty alone).
+BENCHMARK(BM_AdsorbIteration)->ArgsProduct({{200, 2000, 20000}, {1, 0}})->ArgNames({"elements", "hard_contact"})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseManualTime();
 
 }  // namespace
 

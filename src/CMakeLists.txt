@@ -49,8 +49,10 @@ add_library(taut
   fem/constraints.cpp
   fem/proximity.cpp
   fem/global_curvature.cpp
+  fem/contacts.cpp
   sqp/banded_lu.cpp
   sqp/adsorb.cpp
+  sqp/contact_step.cpp
   sqp/scenes.cpp
   sqp/inflate.cpp
   atlas/jobs.cpp

@@ -52,6 +52,7 @@ add_executable(taut_tests
   fem/constraints_test.cpp
   fem/proximity_test.cpp
   fem/global_curvature_test.cpp
+  fem/contacts_test.cpp
   sqp/banded_lu_test.cpp
   sqp/adsorb_test.cpp
   sqp/inflate_test.cpp

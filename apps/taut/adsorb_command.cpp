@@ -38,6 +38,7 @@ struct AdsorbArgs {
   bool force = false, report = false;
   bool walker_constraints = false;
   bool walker_bending = false;
+  bool soft_contact = false;
   sqp::AdsorbOptions options;
   // Overrides, applied over the scene's Table 1 parameters when given.
   std::optional<double> thickness, eta, eta_pre, eta_phi, eps0, xi, beta_max, beta_min, max_overlap;
@@ -122,6 +123,7 @@ void apply_overrides(const AdsorbArgs& a, sqp::AdsorbOptions& o) {
   if (a.max_iterations) o.max_iterations = *a.max_iterations;
   if (a.walker_constraints) o.newton_constraints = false;
   if (a.walker_bending) o.exact_bending_gradient = false;
+  if (a.soft_contact) o.hard_contact = false;
 }
 
 int run_adsorb(AdsorbArgs& a) {
@@ -226,6 +228,7 @@ int run_adsorb(AdsorbArgs& a) {
       {"length_initial", length_initial},
       {"thickness", options.thickness},
       {"penalty_thickness", s.penalty_thickness},
+      {"hard_contact", options.hard_contact},
       {"B_inf", s.b_inf},
       {"C_inf", s.c_inf},
       {"B_inf_sqp", s.b_inf_sqp},
@@ -310,6 +313,8 @@ std::function<int()> add_adsorb_command(CLI::App& app) {
   cmd->add_flag("--report", args->report, "Also write RUNDIR/report.html (as taut report)");
   cmd->add_flag("--walker-constraints", args->walker_constraints,
                 "Walker's damped constraint rows b(q,V) = -B instead of Newton corrections -B/beta");
+  cmd->add_flag("--soft-contact", args->soft_contact,
+                "Walker's proximity penalty alone, without the hard self-contact constraints (strands 2d apart)");
   cmd->add_flag("--walker-bending", args->walker_bending,
                 "Walker's bending sensitivity (42) alone as the explicit force instead of the exact gradient of "
                 "the discrete J_b");

@@ -14,6 +14,7 @@
 #include "taut/fem/constraints.hpp"
 #include "taut/fem/proximity.hpp"
 #include "taut/sqp/banded_lu.hpp"
+#include "contact_step.hpp"
 #include "taut/thickness/critical_pairs.hpp"
 
 namespace taut::sqp {
@@ -57,10 +58,10 @@ std::string AdsorbOptions::to_string() const {
       "thickness={} eta_pre={} eta={} eta_phi={} eps0={} xi={} beta_max={} beta_min={} "
       "walker_sensitivity={} exact_bending_gradient={} max_displacement={} newton_constraints={} pre_tolerance={} pull_far_end={} max_pre_iterations={} max_iterations={} zeta_reset={} "
       "stall_tolerance={} pre_stall_tolerance={} stall_window={} constraint_tolerance={} max_overlap={} max_margin={} "
-      "final_projection={}",
+      "final_projection={} hard_contact={}",
       thickness, eta_pre, eta, eta_phi, eps0, xi, beta_max, beta_min, walker_sensitivity, exact_bending_gradient, max_displacement, newton_constraints, pre_tolerance, pull_far_end,
       max_pre_iterations, max_iterations, zeta_reset, stall_tolerance, pre_stall_tolerance, stall_window,
-      constraint_tolerance, max_overlap, max_margin, final_projection);
+      constraint_tolerance, max_overlap, max_margin, final_projection, hard_contact);
 }
 
 const char* termination_name(AdsorbTermination t) {
@@ -89,6 +90,7 @@ struct Dirichlet {
 // curvature nodes (3 nk), p (N), and λ (N) when the surface rows are present.
 struct Linearization {
   int n = 0, nk = 0, ne = 0;
+  int fixed_node = -1;  // the node with a prescribed velocity (Dirichlet), or -1
   bool surface_rows = false;
   SparseMatrix base, beta_block;
   VectorXd rhs;
@@ -106,6 +108,7 @@ Linearization linearize(const P2Curve& curve, const VectorXd& forcing, const Spa
   L.nk = fem::curvature_node_count(curve);
   L.ne = curve.element_count();
   L.surface_rows = surface_rows != nullptr;
+  L.fixed_node = dirichlet.node;
   const int ok = L.kappa_offset(), op = L.p_offset(), ol = L.lambda_offset();
   auto fixed_row = [&](int row) { return dirichlet.node >= 0 && row / 3 == dirichlet.node && row < 3 * L.n; };
 
@@ -228,6 +231,18 @@ class TrialSolver {
     return s;
   }
 
+  /// The velocities K⁻¹ [f; 0] for forces f on the nodes (columns of `force`, 3n rows), with the
+  /// last factorization; a node with a prescribed velocity does not move.
+  Eigen::MatrixXd velocity_response(const Eigen::MatrixXd& force) const {
+    Eigen::MatrixXd permuted = Eigen::MatrixXd::Zero(L_.size(), force.cols());
+    for (int k = 0; k < 3 * L_.n; ++k)
+      if (k / 3 != L_.fixed_node) permuted.row(order_[k]) = force.row(k);
+    const Eigen::MatrixXd solved = lu_.solve(permuted);
+    Eigen::MatrixXd v(3 * L_.n, force.cols());
+    for (int k = 0; k < 3 * L_.n; ++k) v.row(k) = solved.row(order_[k]);
+    return v;
+  }
+
   /// The velocity of the correction part for other constraint residuals, with the last
   /// factorization (a second-order correction).
   VectorXd correction(const VectorXd& length_residual, const VectorXd* surface_residual) const {
@@ -319,6 +334,7 @@ struct LineSearch {
   std::function<double(const State&)> energy;
   double penalty_thickness = 0;
   const VectorXd* weights = nullptr;
+  const ContactRows* contacts = nullptr;  // hard self-contact, when on
   double residual_l1(const State& s) const {
     return fem::l1_norm(s.b) + (stage == 2 ? fem::l1_norm(s.c) : 0.0);
   }
@@ -365,18 +381,29 @@ class StallDetector {
 SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver& solver,
                     const VectorXd& gradient, double& beta, double& zeta, long& factorizations) {
   const double e0 = ls.energy(s), l0 = ls.residual_l1(s);
+  const double first_beta = beta;
   for (;; beta /= 2) {
     if (beta < ls.o.beta_min) return SearchResult::step_too_small;
     const auto sol = solver.solve(beta, factorizations);
     if (!sol) return SearchResult::solver_failed;
     // Newton steps take the whole correction unless it alone would exceed the step bound (near
     // dependent constraints make it large): then a fraction of it.
-    const double t = ls.o.newton_constraints
-                         ? std::min(1.0, 0.5 * ls.step_bound / std::max(max_node_speed(sol->correction_velocity), 1e-300))
-                         : beta;
-    const VectorXd displacement = beta * sol->energy_velocity + t * sol->correction_velocity;
+    double t = ls.o.newton_constraints
+                   ? std::min(1.0, 0.5 * ls.step_bound / std::max(max_node_speed(sol->correction_velocity), 1e-300))
+                   : beta;
+    // With hard contacts a rejected step also shortens the correction (damped Newton): pressed
+    // strands cannot follow a whole correction that drives them into each other.
+    if (ls.o.newton_constraints && ls.contacts && !ls.contacts->empty()) t *= beta / first_beta;
+    VectorXd displacement = beta * sol->energy_velocity + t * sol->correction_velocity;
+    std::optional<ContactStep> contact;
+    if (ls.contacts && !ls.contacts->empty()) {
+      contact = contact_step(*ls.contacts, [&](const Eigen::MatrixXd& f) { return solver.velocity_response(f); }, beta,
+                             displacement, 0.25 * ls.step_bound);
+      if (!contact) continue;
+      displacement += contact->displacement;
+    }
     if (max_node_speed(displacement) > ls.step_bound) continue;
-    const double predicted_energy = beta * gradient.dot(sol->energy_velocity) + t * gradient.dot(sol->correction_velocity);
+    const double predicted_energy = gradient.dot(displacement);
     // Walker's ζ: the multipliers of the solved system (66); for Newton steps those of its energy
     // part (the correction part's grow like 1/β).
     const VectorXd p = ls.o.newton_constraints ? sol->p : VectorXd(sol->p + sol->correction_p);
@@ -387,7 +414,9 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
     // of constraint error it removes (t l0; its linear prediction, the true cost is often twice).
     const double correction_cost = t * gradient.dot(sol->correction_velocity);
     if (l0 > 0 && correction_cost > 0) z = std::max(z, 10 * correction_cost / (t * l0));
-    const double predicted = predicted_energy - z * t * l0;  // the correction removes t of the error
+    double predicted = predicted_energy - z * t * l0;  // the correction removes t of the error
+    const double zc = contact ? std::max(z, contact->weight) : 0.0;
+    if (contact) predicted -= zc * contact->removed;
     P2Curve trial = curve;
     trial.x += displacement;
     if (ls.o.newton_constraints && t == 1.0) {
@@ -402,7 +431,8 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
       }
     }
     State ts = evaluate(trial, ls.surface, ls.o, ls.reference, ls.stage, true, ls.penalty_thickness, ls.weights);
-    if (ls.energy(ts) + z * ls.residual_l1(ts) <= e0 + z * l0 + ls.o.xi * std::min(predicted, 0.0)) {
+    const double contact_terms = contact ? zc * (ls.contacts->violation(trial) - ls.contacts->violation(curve)) : 0.0;
+    if (ls.energy(ts) + z * ls.residual_l1(ts) + contact_terms <= e0 + z * l0 + ls.o.xi * std::min(predicted, 0.0)) {
       curve = std::move(trial);
       s = std::move(ts);
       zeta = z;
@@ -420,8 +450,10 @@ AdsorbTermination termination_of(SearchResult r) {
 // steps that wreck the element lengths when η_φ is large.
 AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
                              const VectorXd& reference, const AdsorbProgress& progress, AdsorbSummary& sum) {
-  const LineSearch ls{o, 1, &surface, reference, o.max_displacement * o.thickness,
-                      [&o](const State& s) { return s.bending + o.eta_pre * s.proximity + o.eta_phi * s.attraction; }};
+  LineSearch ls{o, 1, &surface, reference, o.max_displacement * o.thickness,
+                [&o](const State& s) { return s.bending + o.eta_pre * s.proximity + o.eta_phi * s.attraction; }};
+  ContactRows contacts;
+  if (o.hard_contact) ls.contacts = &contacts;
   State s = evaluate(curve, &surface, o, reference, 1, true);
   BorderedBandedLU lu;
   StallDetector stall(o.pre_stall_tolerance, o.stall_window);
@@ -447,6 +479,7 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
     }
     const Linearization L = linearize(curve, -F.explicit_part, fem::length_jacobian(curve), s.b, nullptr, nullptr, dir);
     TrialSolver solver(L, curve, lu);
+    if (o.hard_contact) contacts = contact_rows(curve, o.thickness, ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r != SearchResult::accepted) return termination_of(r);
@@ -461,6 +494,8 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
   LineSearch ls{o, 2, &surface, reference, o.max_displacement * o.thickness,
                 [&o](const State& s) { return s.bending + o.eta * s.proximity; }, o.thickness};
   sum.penalty_thickness = ls.penalty_thickness;
+  ContactRows contacts;
+  if (o.hard_contact) ls.contacts = &contacts;
   State s = evaluate(curve, &surface, o, reference, 2, true, ls.penalty_thickness);
   BorderedBandedLU lu;
   double beta = o.beta_max / 2, zeta = 0;
@@ -473,6 +508,7 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
     const fem::ElementConstraint sc = fem::surface_constraint(curve, surface, true);
     const Linearization L = linearize(curve, -F.explicit_part, fem::length_jacobian(curve), s.b, &sc.jacobian, &sc.values, Dirichlet{});
     TrialSolver solver(L, curve, lu);
+    if (o.hard_contact) contacts = contact_rows(curve, o.thickness, ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r == SearchResult::solver_failed) return AdsorbTermination::solver_failed;

@@ -40,6 +40,10 @@ AdsorbScene adsorb_scene(const std::string& name, int elements) {
     s.surface = std::make_unique<surface::Sphere>(Vec3::Zero(), 1.3);
     s.options = table1(1e-6, 10, 100, 1, 0.01, 0.2);
     s.options.pull_far_end = true;
+    // 45 units of tube 2d wide on a sphere of area 21.2 cover 85 % of it: dragged down by one
+    // end, the coil cannot pack that tightly without overlap, and with hard contacts step (1)
+    // jams before the curve reaches the sphere. Walker's penalty (soft) is used here.
+    s.options.hard_contact = false;
     s.paper_length = 45.055;
     s.paper_iterations_step1 = 434;
     s.paper_iterations_step2 = 587;

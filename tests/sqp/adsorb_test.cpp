@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "taut/fem/constraints.hpp"
 #include "taut/sqp/scenes.hpp"
 
@@ -41,13 +43,16 @@ TEST(AdsorbScenes, InitialCurvesHaveThePublishedLengths) {
 }
 
 // Walker's figure captions and Table 1 for the scenes taut reproduces within them.
-void expect_reproduced(const std::string& name) {
+void expect_reproduced(const std::string& name, bool hard_contact = true) {
   AdsorbScene s = adsorb_scene(name);
+  s.options.hard_contact = hard_contact;
   const AdsorbSummary r = adsorb(s.curve, *s.surface, s.options);
   EXPECT_EQ(r.termination, AdsorbTermination::converged) << name;
   EXPECT_LE(r.b_inf, s.paper_b_inf) << name;
   EXPECT_LE(r.c_inf, s.paper_c_inf) << name;
   EXPECT_GE(r.min_self_distance, 0.97 * 2 * s.options.thickness) << name;
+  // Hard contacts keep the strands 2d apart, up to the linearization's second-order error.
+  if (hard_contact) EXPECT_GE(r.min_self_distance, 0.999 * 2 * s.options.thickness) << name;
   EXPECT_LE(r.iterations_step1 + r.iterations_step2, s.paper_iterations_step1 + s.paper_iterations_step2) << name;
   // The constraints hold on the returned curve, not only in the summary.
   const Eigen::VectorXd b = fem::element_lengths(s.curve) - fem::element_lengths(adsorb_scene(name).curve);
@@ -60,6 +65,27 @@ void expect_reproduced(const std::string& name) {
 TEST(Adsorb, TennisBallScene) { expect_reproduced("tennis-ball"); }
 TEST(Adsorb, EquipotentialScene) { expect_reproduced("equipotential"); }
 TEST(Adsorb, RoundedCubeScene) { expect_reproduced("rounded-cube"); }
+// Walker's penalty alone, with taut's overlap control (--soft-contact).
+TEST(Adsorb, TennisBallSceneWithThePenaltyAlone) { expect_reproduced("tennis-ball", false); }
+
+TEST(Adsorb, HardContactsStopStrandsPassingThroughEachOther) {
+  // genus2 with the penalty alone: strands slide through each other (closest approach 0.16-0.29
+  // within the first 400 iterations); with hard contacts they stay 2d apart throughout.
+  AdsorbScene s = adsorb_scene("genus2");
+  s.options.max_iterations = 400;
+  double closest = std::numeric_limits<double>::infinity();
+  int measured = 0;
+  const AdsorbSummary r = adsorb(s.curve, *s.surface, s.options, [&](const AdsorbIteration& it) {
+    if (it.stage == 2 && it.iteration % 20 == 0) {
+      closest = std::min(closest, min_self_distance(*it.curve));
+      ++measured;
+    }
+    return true;
+  });
+  EXPECT_EQ(r.iterations_step2, 400);
+  EXPECT_EQ(measured, 20);
+  EXPECT_GE(closest, 0.999 * 2 * s.options.thickness);
+}
 
 TEST(Adsorb, ProgressCanStopTheRun) {
   AdsorbScene s = adsorb_scene("tennis-ball", 60);
@@ -88,6 +114,7 @@ TEST(Adsorb, WalkersDampedConstraintsAlsoConverge) {
   AdsorbScene s = adsorb_scene("tennis-ball");
   s.options.newton_constraints = false;
   s.options.max_overlap = 0;
+  s.options.hard_contact = false;  // Walker's method: the penalty alone
   const AdsorbSummary r = adsorb(s.curve, *s.surface, s.options);
   EXPECT_TRUE(r.termination == AdsorbTermination::converged || r.termination == AdsorbTermination::step_too_small)
       << termination_name(r.termination);

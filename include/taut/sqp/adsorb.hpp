@@ -84,6 +84,13 @@ struct AdsorbOptions {
   /// After step (2), Newton steps onto B = 0, C = 0 (minimum-norm corrections), so the reported
   /// constraint errors are those of the computed minimizer rather than of the last SQP iterate.
   bool final_projection = true;
+  /// Hard self-contact (taut's addition; Walker §5.3.1 proposes it): every trial step of both
+  /// steps also keeps the closest points of element pairs at least πd apart along the curve at
+  /// least 2d apart (linearized, with contact forces found by an active-set method, and the
+  /// violation in the merit), so strands cannot pass through each other or overlap, whatever
+  /// the penalty's weight. The penalty stays (it acts where the tube bends back on itself).
+  /// false: Walker's penalty alone (with the overlap control). Not used by relax().
+  bool hard_contact = true;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

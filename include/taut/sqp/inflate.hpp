@@ -22,8 +22,13 @@ struct InflateOptions {
   double tolerance = 1e-5;
   int max_outer_iterations = 1000;
   /// The inner minimizations (steps, Armijo, stall rule, iteration limit); their thickness is
-  /// `thickness`.
-  AdsorbOptions inner;
+  /// `thickness`. Inflation presses the tube into itself on purpose (d is above the thickness the
+  /// knot can have), so there are no hard contacts: the penalty is the method.
+  AdsorbOptions inner = [] {
+    AdsorbOptions o;
+    o.hard_contact = false;
+    return o;
+  }();
 
   void validate() const;
   std::string to_string() const;

@@ -1,0 +1,146 @@
+#include "contact_step.hpp"
+
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+
+namespace taut::sqp {
+
+using Eigen::VectorXd;
+
+double ContactRows::violation(const fem::P2Curve& curve) const {
+  double v = 0;
+  for (const auto& p : pairs) v += std::max(0.0, target - fem::closest_points(curve, p.e1, p.e2).distance);
+  return v;
+}
+
+double ContactRows::row_dot(int i, const VectorXd& v) const {
+  double sum = 0;
+  for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(jacobian, i); it; ++it) sum += it.value() * v[it.col()];
+  return sum;
+}
+
+ContactRows contact_rows(const fem::P2Curve& curve, double thickness, double step_bound) {
+  ContactRows c;
+  c.target = 2 * thickness;
+  c.pairs = fem::element_contacts(curve, c.target + 2 * step_bound, M_PI * thickness);
+  c.neighbours = fem::neighbouring_contacts(curve, c.pairs);
+  c.jacobian = fem::contact_jacobian(curve, c.pairs);
+  return c;
+}
+
+namespace {
+
+// Pairs may approach to within (1 + kContactCushion) × the target; nearer ones hold (the
+// linearization's second-order error moves them a little either way), and violations are removed.
+constexpr double kContactCushion = 1e-3;
+
+// The pair forces μ ≥ 0 for a trial step δ: with U = β K⁻¹ Cᵀ the displacement they cause
+// through the trial system,
+//   C (δ + U μ) ≥ r,  μ ≥ 0,  μ · (C (δ + U μ) − r) = 0.
+// Active-set iterations: pairs are added while violated and dropped while their force is
+// negative; only the pushing pairs' responses are solved for. Of neighbouring violated pairs
+// only the most violated is added in a round (their rows nearly repeat; pushing one usually
+// satisfies the others, and nearly dependent rows make the active set churn). Returns U μ and
+// max μ, or nothing when the conditions could not be met.
+struct ContactForces {
+  VectorXd displacement;
+  double max_force = 0;
+};
+
+std::optional<ContactForces> contact_forces(const ContactRows& c, const VelocityResponse& respond, double beta,
+                                            const VectorXd& step, const VectorXd& r) {
+  const int k = static_cast<int>(c.pairs.size());
+  const int n3 = static_cast<int>(step.size());
+  VectorXd slack0(k);
+  for (int i = 0; i < k; ++i) slack0[i] = c.row_dot(i, step) - r[i];
+  const double tolerance = 1e-9 * c.target;
+  std::vector<int> active;
+  Eigen::MatrixXd response(n3, 0);  // U's columns of the active pairs
+  VectorXd mu;
+  ContactForces out;
+  out.displacement = VectorXd::Zero(n3);
+  for (int round = 0; round < k + 10; ++round) {
+    VectorXd slack(k);
+    for (int i = 0; i < k; ++i) slack[i] = slack0[i] + c.row_dot(i, out.displacement);
+    std::vector<char> is_active(k, 0);
+    for (int i : active) is_active[i] = 1;
+    std::vector<int> add;
+    for (int i = 0; i < k; ++i) {
+      if (!(slack[i] < -tolerance) || is_active[i]) continue;
+      bool deepest = true;
+      for (int j : c.neighbours[i])
+        if (!is_active[j] && (slack[j] < slack[i] || (slack[j] == slack[i] && j < i))) deepest = false;
+      if (deepest) add.push_back(i);
+    }
+    if (add.empty()) break;
+    Eigen::MatrixXd force = Eigen::MatrixXd::Zero(n3, static_cast<int>(add.size()));
+    for (size_t a = 0; a < add.size(); ++a)
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(c.jacobian, add[a]); it; ++it)
+        force(it.col(), static_cast<int>(a)) = it.value();
+    const Eigen::MatrixXd u = beta * respond(force);
+    response.conservativeResize(n3, response.cols() + u.cols());
+    response.rightCols(u.cols()) = u;
+    active.insert(active.end(), add.begin(), add.end());
+    for (;;) {  // solve on the active set, dropping the most negative force until all push
+      const int m = static_cast<int>(active.size());
+      Eigen::MatrixXd s(m, m);
+      VectorXd rhs(m);
+      for (int i = 0; i < m; ++i) {
+        rhs[i] = -slack0[active[i]];
+        for (int j = 0; j < m; ++j) s(i, j) = c.row_dot(active[i], response.col(j));
+      }
+      s.diagonal().array() += 1e-12 * s.diagonal().cwiseAbs().maxCoeff();
+      mu = s.colPivHouseholderQr().solve(rhs);
+      int worst = -1;
+      for (int i = 0; i < m; ++i)
+        if (mu[i] < 0 && (worst < 0 || mu[i] < mu[worst])) worst = i;
+      if (worst < 0 || m == 1) break;
+      active.erase(active.begin() + worst);
+      const int last = static_cast<int>(response.cols()) - 1;
+      if (worst < last) response.block(0, worst, n3, last - worst) = response.block(0, worst + 1, n3, last - worst).eval();
+      response.conservativeResize(n3, last);
+    }
+    mu = mu.cwiseMax(0.0);
+    out.displacement = response * mu;
+  }
+  if (!out.displacement.allFinite()) return std::nullopt;
+  for (int i = 0; i < k; ++i)
+    if (slack0[i] + c.row_dot(i, out.displacement) < -1e-6 * c.target) return std::nullopt;
+  out.max_force = mu.size() ? mu.maxCoeff() : 0.0;  // in units of the energy gradient
+  return out;
+}
+
+
+}  // namespace
+
+std::optional<ContactStep> contact_step(const ContactRows& c, const VelocityResponse& respond, double beta,
+                                        const VectorXd& step, double max_correction) {
+  const int k = static_cast<int>(c.pairs.size());
+  VectorXd r(k), hold(k);
+  ContactStep out;
+  for (int i = 0; i < k; ++i) {
+    const double g = c.pairs[i].distance;
+    if (g >= c.target) {
+      r[i] = std::min((1 + kContactCushion) * c.target - g, 0.0);
+    } else {
+      r[i] = std::min(c.target - g, max_correction);
+      out.removed += r[i];
+    }
+    hold[i] = std::min(r[i], 0.0);
+  }
+  // The holding forces of the energy part alone give the multipliers (the removal's grow like 1/β).
+  const auto held = contact_forces(c, respond, beta, step, hold);
+  if (!held) return std::nullopt;
+  out.weight = 2 * held->max_force;
+  if (out.removed == 0) {
+    out.displacement = held->displacement;
+    return out;
+  }
+  const auto pushed = contact_forces(c, respond, beta, step, r);
+  if (!pushed) return std::nullopt;
+  out.displacement = pushed->displacement;
+  return out;
+}
+
+}  // namespace taut::sqp

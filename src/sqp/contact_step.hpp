@@ -1,0 +1,45 @@
+#pragma once
+// Hard self-contact in the SQP steps of `taut adsorb` (AdsorbOptions::hard_contact): the element
+// pairs that may come within the tube's diameter during one iteration's trial steps, and the
+// pair forces that keep a trial step's linearized distances at least 2d (src/sqp/adsorb.cpp).
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "taut/fem/contacts.hpp"
+
+namespace taut::sqp {
+
+// The pairs, linearized at the current curve.
+struct ContactRows {
+  std::vector<fem::ElementContact> pairs;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> jacobian;  // pairs × 3n: d distance / dX
+  std::vector<std::vector<int>> neighbours;              // of each pair (fem::neighbouring_contacts)
+  double target = 0;                                      // 2d
+  bool empty() const { return pairs.empty(); }
+  // Σ max(0, target − distance) over the pairs, measured on `curve`.
+  double violation(const fem::P2Curve& curve) const;
+  double row_dot(int i, const Eigen::VectorXd& v) const;
+};
+
+// The pairs at least πd apart along the curve within 2d + 2 step_bound (two nodes approach each
+// other by at most twice the step bound per trial step).
+ContactRows contact_rows(const fem::P2Curve& curve, double thickness, double step_bound);
+
+// K⁻¹ [f; 0] of the trial step's system (66) for forces f on the nodes (columns, 3n rows).
+using VelocityResponse = std::function<Eigen::MatrixXd(const Eigen::MatrixXd&)>;
+
+// A trial step's contact part: the displacement the pair forces add, the merit weight of the
+// violation (above the forces that hold the energy part: an exact penalty), and the violation the
+// step removes to first order. Nothing when the conditions cannot be met at this β.
+struct ContactStep {
+  Eigen::VectorXd displacement;
+  double weight = 0, removed = 0;
+};
+std::optional<ContactStep> contact_step(const ContactRows& c, const VelocityResponse& respond, double beta,
+                                        const Eigen::VectorXd& step, double max_correction);
+
+}  // namespace taut::sqp
