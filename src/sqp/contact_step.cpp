@@ -48,6 +48,30 @@ struct ContactForces {
   double max_force = 0;
 };
 
+// The forces of the active pairs that bring their linearized slacks to zero, dropping (from
+// `active` and the columns of `response`) the pair with the most negative force until all push.
+VectorXd active_forces(const ContactRows& c, const VectorXd& slack0, std::vector<int>& active, Eigen::MatrixXd& response) {
+  for (;;) {
+    const int m = static_cast<int>(active.size());
+    Eigen::MatrixXd s(m, m);
+    VectorXd rhs(m);
+    for (int i = 0; i < m; ++i) {
+      rhs[i] = -slack0[active[i]];
+      for (int j = 0; j < m; ++j) s(i, j) = c.row_dot(active[i], response.col(j));
+    }
+    s.diagonal().array() += 1e-12 * s.diagonal().cwiseAbs().maxCoeff();  // repeated rows
+    const VectorXd mu = s.colPivHouseholderQr().solve(rhs);
+    int worst = -1;
+    for (int i = 0; i < m; ++i)
+      if (mu[i] < 0 && (worst < 0 || mu[i] < mu[worst])) worst = i;
+    if (worst < 0 || m == 1) return mu.cwiseMax(0.0);
+    active.erase(active.begin() + worst);
+    const int last = static_cast<int>(response.cols()) - 1;
+    if (worst < last) response.block(0, worst, response.rows(), last - worst) = response.rightCols(last - worst).eval();
+    response.conservativeResize(Eigen::NoChange, last);
+  }
+}
+
 std::optional<ContactForces> contact_forces(const ContactRows& c, const VelocityResponse& respond, double beta,
                                             const VectorXd& step, const VectorXd& r) {
   const int k = static_cast<int>(c.pairs.size());
@@ -82,26 +106,7 @@ std::optional<ContactForces> contact_forces(const ContactRows& c, const Velocity
     response.conservativeResize(n3, response.cols() + u.cols());
     response.rightCols(u.cols()) = u;
     active.insert(active.end(), add.begin(), add.end());
-    for (;;) {  // solve on the active set, dropping the most negative force until all push
-      const int m = static_cast<int>(active.size());
-      Eigen::MatrixXd s(m, m);
-      VectorXd rhs(m);
-      for (int i = 0; i < m; ++i) {
-        rhs[i] = -slack0[active[i]];
-        for (int j = 0; j < m; ++j) s(i, j) = c.row_dot(active[i], response.col(j));
-      }
-      s.diagonal().array() += 1e-12 * s.diagonal().cwiseAbs().maxCoeff();
-      mu = s.colPivHouseholderQr().solve(rhs);
-      int worst = -1;
-      for (int i = 0; i < m; ++i)
-        if (mu[i] < 0 && (worst < 0 || mu[i] < mu[worst])) worst = i;
-      if (worst < 0 || m == 1) break;
-      active.erase(active.begin() + worst);
-      const int last = static_cast<int>(response.cols()) - 1;
-      if (worst < last) response.block(0, worst, n3, last - worst) = response.block(0, worst + 1, n3, last - worst).eval();
-      response.conservativeResize(n3, last);
-    }
-    mu = mu.cwiseMax(0.0);
+    mu = active_forces(c, slack0, active, response);
     out.displacement = response * mu;
   }
   if (!out.displacement.allFinite()) return std::nullopt;
@@ -110,7 +115,6 @@ std::optional<ContactForces> contact_forces(const ContactRows& c, const Velocity
   out.max_force = mu.size() ? mu.maxCoeff() : 0.0;  // in units of the energy gradient
   return out;
 }
-
 
 }  // namespace
 
