@@ -82,15 +82,17 @@ std::array<double, 3> closest(const Quadratic& p, const Quadratic& q) {
   return {u, v, std::sqrt(best)};
 }
 
+ElementContact contact_of(const Quadratic& p, const Quadratic& q, int e1, int e2) {
+  const auto [u, v, dist] = closest(p, q);
+  ElementContact c{e1, e2, u, v, dist, Vec3::Zero()};
+  if (dist > 0) c.normal = (p.at(u) - q.at(v)) / dist;
+  return c;
+}
+
 }  // namespace
 
 ElementContact closest_points(const P2Curve& curve, int e1, int e2) {
-  const Quadratic p = element_quadratic(curve, e1), q = element_quadratic(curve, e2);
-  const auto [u, v, dist] = closest(p, q);
-  ElementContact c{e1, e2, u, v, dist, Vec3::Zero()};
-  const Vec3 r = p.at(u) - q.at(v);
-  if (dist > 0) c.normal = r / dist;
-  return c;
+  return contact_of(element_quadratic(curve, e1), element_quadratic(curve, e2), e1, e2);
 }
 
 std::vector<ElementContact> element_contacts(const P2Curve& curve, double reach, double min_arc) {
@@ -129,11 +131,8 @@ std::vector<ElementContact> element_contacts(const P2Curve& curve, double reach,
                      [&](int i, int j) {
                        const int e1 = std::min(i, j), e2 = std::max(i, j);
                        if (geom::box_distance(boxes[e1], boxes[e2]) >= reach || !far_apart(e1, e2)) return;
-                       const auto [u, v, dist] = closest(quads[e1], quads[e2]);
-                       if (!(dist < reach)) return;
-                       ElementContact c{e1, e2, u, v, dist, Vec3::Zero()};
-                       if (dist > 0) c.normal = (quads[e1].at(u) - quads[e2].at(v)) / dist;
-                       out.push_back(c);
+                       const ElementContact c = contact_of(quads[e1], quads[e2], e1, e2);
+                       if (c.distance < reach) out.push_back(c);
                      });
   std::sort(out.begin(), out.end(), [](const ElementContact& a, const ElementContact& b) {
     return a.e1 != b.e1 ? a.e1 < b.e1 : a.e2 < b.e2;

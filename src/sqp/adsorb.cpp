@@ -237,10 +237,7 @@ class TrialSolver {
     Eigen::MatrixXd permuted = Eigen::MatrixXd::Zero(L_.size(), force.cols());
     for (int k = 0; k < 3 * L_.n; ++k)
       if (k / 3 != L_.fixed_node) permuted.row(order_[k]) = force.row(k);
-    const Eigen::MatrixXd solved = lu_.solve(permuted);
-    Eigen::MatrixXd v(3 * L_.n, force.cols());
-    for (int k = 0; k < 3 * L_.n; ++k) v.row(k) = solved.row(order_[k]);
-    return v;
+    return velocities(permuted);
   }
 
   /// The velocity of the correction part for other constraint residuals, with the last
@@ -251,13 +248,19 @@ class TrialSolver {
       permuted(order_[L_.p_offset() + e], 0) = -length_residual[e];
       if (L_.surface_rows) permuted(order_[L_.lambda_offset() + e], 0) = -(*surface_residual)[e];
     }
-    const Eigen::MatrixXd solved = lu_.solve(permuted);
-    VectorXd v(3 * L_.n);
-    for (int k = 0; k < 3 * L_.n; ++k) v[k] = solved(order_[k], 0);
-    return v;
+    return velocities(permuted).col(0);
   }
 
  private:
+  // The velocity rows, in the original numbering, of the last factorization's solution for a
+  // right side given in the banded numbering.
+  Eigen::MatrixXd velocities(const Eigen::MatrixXd& permuted_rhs) const {
+    const Eigen::MatrixXd solved = lu_.solve(permuted_rhs);
+    Eigen::MatrixXd v(3 * L_.n, permuted_rhs.cols());
+    for (int k = 0; k < 3 * L_.n; ++k) v.row(k) = solved.row(order_[k]);
+    return v;
+  }
+
   const Linearization& L_;
   std::vector<int> order_;  // new index of each unknown
   int border_ = 0;
@@ -382,6 +385,8 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
                     const VectorXd& gradient, double& beta, double& zeta, long& factorizations) {
   const double e0 = ls.energy(s), l0 = ls.residual_l1(s);
   const double first_beta = beta;
+  const bool with_contacts = ls.contacts && !ls.contacts->empty();
+  const double violation0 = with_contacts ? ls.contacts->violation(curve) : 0.0;
   for (;; beta /= 2) {
     if (beta < ls.o.beta_min) return SearchResult::step_too_small;
     const auto sol = solver.solve(beta, factorizations);
@@ -393,10 +398,10 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
                    : beta;
     // With hard contacts a rejected step also shortens the correction (damped Newton): pressed
     // strands cannot follow a whole correction that drives them into each other.
-    if (ls.o.newton_constraints && ls.contacts && !ls.contacts->empty()) t *= beta / first_beta;
+    if (ls.o.newton_constraints && with_contacts) t *= beta / first_beta;
     VectorXd displacement = beta * sol->energy_velocity + t * sol->correction_velocity;
     std::optional<ContactStep> contact;
-    if (ls.contacts && !ls.contacts->empty()) {
+    if (with_contacts) {
       contact = contact_step(*ls.contacts, [&](const Eigen::MatrixXd& f) { return solver.velocity_response(f); }, beta,
                              displacement, 0.25 * ls.step_bound);
       if (!contact) continue;
@@ -431,7 +436,7 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
       }
     }
     State ts = evaluate(trial, ls.surface, ls.o, ls.reference, ls.stage, true, ls.penalty_thickness, ls.weights);
-    const double contact_terms = contact ? zc * (ls.contacts->violation(trial) - ls.contacts->violation(curve)) : 0.0;
+    const double contact_terms = contact ? zc * (ls.contacts->violation(trial) - violation0) : 0.0;
     if (ls.energy(ts) + z * ls.residual_l1(ts) + contact_terms <= e0 + z * l0 + ls.o.xi * std::min(predicted, 0.0)) {
       curve = std::move(trial);
       s = std::move(ts);
