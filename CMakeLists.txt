@@ -28,7 +28,7 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CHOLMOD REQUIRED)
 find_package(UMFPACK REQUIRED)
-find_package(LAPACK REQUIRED)
+find_package(KLU REQUIRED)
 find_package(muparser REQUIRED CONFIG)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -66,5 +66,5 @@ configure_package_config_file(cmake/tautConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/tautConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/tautConfig.cmake ${PROJECT_BINARY_DIR}/tautConfigVersion.cmake
-              cmake/FindCHOLMOD.cmake cmake/FindUMFPACK.cmake
+              cmake/FindCHOLMOD.cmake cmake/FindUMFPACK.cmake cmake/FindKLU.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/taut)

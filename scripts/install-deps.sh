@@ -6,8 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake make pkg-config
   libeigen3-dev        # vectors and sparse matrices
-  libsuitesparse-dev   # CHOLMOD sparse Cholesky (NNLS of the tightening engine), UMFPACK
-  liblapack-dev        # banded LU of the SQP saddle-point systems (taut adsorb)
+  libsuitesparse-dev   # CHOLMOD sparse Cholesky (NNLS of the tightening engine), UMFPACK, KLU (taut adsorb)
   libcli11-dev         # command-line parsing
   nlohmann-json3-dev   # JSON curve files and --json output
   libfmt-dev           # formatting of tables and messages

@@ -50,7 +50,7 @@ add_library(taut
   fem/proximity.cpp
   fem/global_curvature.cpp
   fem/contacts.cpp
-  sqp/banded_lu.cpp
+  sqp/trial_lu.cpp
   sqp/adsorb.cpp
   sqp/contact_step.cpp
   sqp/scenes.cpp
@@ -86,7 +86,7 @@ find_path(HOMFLY_INCLUDE_DIR homfly.h REQUIRED)
 target_include_directories(taut PRIVATE ${HOMFLY_INCLUDE_DIR})
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
-target_link_libraries(taut PUBLIC Eigen3::Eigen Threads::Threads PRIVATE SQLite::SQLite3 SuiteSparse::CHOLMOD SuiteSparse::UMFPACK muparser::muparser ${LAPACK_LIBRARIES} fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(taut PUBLIC Eigen3::Eigen Threads::Threads PRIVATE SQLite::SQLite3 SuiteSparse::CHOLMOD SuiteSparse::UMFPACK SuiteSparse::KLU muparser::muparser fmt::fmt nlohmann_json::nlohmann_json
                       ${HOMFLY_LIBRARY} ${GC_LIBRARY})
 target_compile_options(taut PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(taut PROPERTIES POSITION_INDEPENDENT_CODE ON)

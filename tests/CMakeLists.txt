@@ -53,7 +53,7 @@ add_executable(taut_tests
   fem/proximity_test.cpp
   fem/global_curvature_test.cpp
   fem/contacts_test.cpp
-  sqp/banded_lu_test.cpp
+  sqp/trial_lu_test.cpp
   sqp/adsorb_test.cpp
   sqp/inflate_test.cpp
   cli/adsorb_cli_test.cpp

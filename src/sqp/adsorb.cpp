@@ -13,7 +13,7 @@
 #include "taut/fem/bending.hpp"
 #include "taut/fem/constraints.hpp"
 #include "taut/fem/proximity.hpp"
-#include "taut/sqp/banded_lu.hpp"
+#include "taut/sqp/trial_lu.hpp"
 #include "contact_step.hpp"
 #include "taut/thickness/critical_pairs.hpp"
 
@@ -100,7 +100,18 @@ struct Linearization {
   int size() const { return lambda_offset() + (surface_rows ? ne : 0); }
 };
 
-Linearization linearize(const P2Curve& curve, const VectorXd& forcing, const SparseMatrix& length_rows,
+// The explicit forcing of system (66) and the gradient the line search predicts with. (66)
+// keeps the bending force D κ^{k+1} on the left (semi-implicit). With exact_bending_gradient
+// the difference between the exact gradient of the discrete J_b and D κ^k joins the explicit
+// forcing, so that the step at β → 0 descends the energy the line search evaluates; with (42)
+// alone the two disagree node by node and the search crawls at tiny steps near an equilibrium.
+struct Forcing {
+  VectorXd explicit_part, gradient;
+  SparseMatrix bending_operator;  // D of (66), shared with the system
+};
+
+// System (66) with the right side −F.explicit_part on the velocity rows.
+Linearization linearize(const P2Curve& curve, const Forcing& F, const SparseMatrix& length_rows,
                         const VectorXd& length_residual, const SparseMatrix* surface_rows,
                         const VectorXd* surface_residual, const Dirichlet& dirichlet) {
   Linearization L;
@@ -114,7 +125,7 @@ Linearization linearize(const P2Curve& curve, const VectorXd& forcing, const Spa
 
   const SparseMatrix mass = fem::scalar_mass(curve);
   const SparseMatrix stiff = fem::scalar_stiffness(curve);
-  const SparseMatrix bend = fem::bending_operator(curve);
+  const SparseMatrix& bend = F.bending_operator;
   Triplets t, tb;
   t.reserve(static_cast<size_t>(mass.nonZeros() * 6 + bend.nonZeros() + length_rows.nonZeros() * 4));
   for (int k = 0; k < mass.outerSize(); ++k)
@@ -158,7 +169,7 @@ Linearization linearize(const P2Curve& curve, const VectorXd& forcing, const Spa
   L.beta_block.setFromTriplets(tb.begin(), tb.end());
 
   L.rhs = VectorXd::Zero(L.size());
-  L.rhs.head(3 * L.n) = forcing;
+  L.rhs.head(3 * L.n) = -F.explicit_part;
   if (dirichlet.node >= 0) L.rhs.segment<3>(3 * dirichlet.node) = dirichlet.velocity;
   const VectorXd load = fem::tangent_load(curve);
   for (int i = 0; i < L.n; ++i) {
@@ -179,45 +190,20 @@ struct Solution {
   VectorXd correction_p, correction_lambda;  // and of the correction part
 };
 
-// Solves (66) for one trial step. The unknowns are renumbered along the curve (each node's V
-// and κ, then each element's multipliers), which makes the matrix banded; on a closed curve
-// node 0 couples to both ends, so its unknowns go last, into the border of a bordered banded LU.
+// Solves (66) for one trial step with the sparse LU kept across iterations (the pattern of (66)
+// is the mesh's, so the ordering and, while the pivots stay small, the pivot sequence are reused).
 class TrialSolver {
  public:
-  TrialSolver(const Linearization& L, const P2Curve& curve, BorderedBandedLU& lu)
-      : L_(L), order_(L.size()), lu_(lu) {
-    int next = 0;
-    auto place = [&](int old_index) { order_[old_index] = next++; };
-    auto place_node = [&](int i) {
-      for (int c = 0; c < 3; ++c) place(3 * i + c);
-      const int ci = fem::curvature_index(curve, i);
-      if (ci >= 0)
-        for (int c = 0; c < 3; ++c) place(L.kappa_offset() + 3 * ci + c);
-    };
-    for (int e = 0; e < L.ne; ++e) {
-      if (e > 0 || !curve.closed) place_node(2 * e);
-      place_node(2 * e + 1);
-      if (!curve.closed && e == L.ne - 1) place_node(2 * e + 2);
-      place(L.p_offset() + e);
-      if (L.surface_rows) place(L.lambda_offset() + e);
-    }
-    border_ = 0;
-    if (curve.closed) {
-      const int before = next;
-      place_node(0);
-      border_ = next - before;
-    }
-  }
+  TrialSolver(const Linearization& L, TrialLU& lu) : L_(L), lu_(lu) { lu_.set_matrices(L.base, L.beta_block); }
 
   std::optional<Solution> solve(double beta, long& factorizations) {
     ++factorizations;
-    if (!lu_.factorize(L_.base, L_.beta_block, beta, order_, border_)) return std::nullopt;
+    if (!lu_.factorize(beta)) return std::nullopt;
     // Column 0: the energy part of the right side; column 1: the constraint part.
-    Eigen::MatrixXd permuted = Eigen::MatrixXd::Zero(L_.size(), 2);
-    for (int k = 0; k < L_.size(); ++k) permuted(order_[k], k < L_.p_offset() ? 0 : 1) = L_.rhs[k];
-    const Eigen::MatrixXd solved = lu_.solve(permuted);
-    Eigen::MatrixXd z(L_.size(), 2);
-    for (int k = 0; k < L_.size(); ++k) z.row(k) = solved.row(order_[k]);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(L_.size(), 2);
+    rhs.col(0).head(L_.p_offset()) = L_.rhs.head(L_.p_offset());
+    rhs.col(1).tail(L_.size() - L_.p_offset()) = L_.rhs.tail(L_.size() - L_.p_offset());
+    const Eigen::MatrixXd z = lu_.solve(rhs);
     if (!z.allFinite()) return std::nullopt;
     Solution s;
     s.energy_velocity = z.col(0).head(3 * L_.n);
@@ -234,37 +220,27 @@ class TrialSolver {
   /// The velocities K⁻¹ [f; 0] for forces f on the nodes (columns of `force`, 3n rows), with the
   /// last factorization; a node with a prescribed velocity does not move.
   Eigen::MatrixXd velocity_response(const Eigen::MatrixXd& force) const {
-    Eigen::MatrixXd permuted = Eigen::MatrixXd::Zero(L_.size(), force.cols());
-    for (int k = 0; k < 3 * L_.n; ++k)
-      if (k / 3 != L_.fixed_node) permuted.row(order_[k]) = force.row(k);
-    return velocities(permuted);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(L_.size(), force.cols());
+    rhs.topRows(3 * L_.n) = force;
+    if (L_.fixed_node >= 0) rhs.middleRows(3 * L_.fixed_node, 3).setZero();
+    return velocities(rhs);
   }
 
   /// The velocity of the correction part for other constraint residuals, with the last
   /// factorization (a second-order correction).
   VectorXd correction(const VectorXd& length_residual, const VectorXd* surface_residual) const {
-    Eigen::MatrixXd permuted = Eigen::MatrixXd::Zero(L_.size(), 1);
-    for (int e = 0; e < L_.ne; ++e) {
-      permuted(order_[L_.p_offset() + e], 0) = -length_residual[e];
-      if (L_.surface_rows) permuted(order_[L_.lambda_offset() + e], 0) = -(*surface_residual)[e];
-    }
-    return velocities(permuted).col(0);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(L_.size(), 1);
+    rhs.col(0).segment(L_.p_offset(), L_.ne) = -length_residual;
+    if (L_.surface_rows) rhs.col(0).segment(L_.lambda_offset(), L_.ne) = -*surface_residual;
+    return velocities(rhs).col(0);
   }
 
  private:
-  // The velocity rows, in the original numbering, of the last factorization's solution for a
-  // right side given in the banded numbering.
-  Eigen::MatrixXd velocities(const Eigen::MatrixXd& permuted_rhs) const {
-    const Eigen::MatrixXd solved = lu_.solve(permuted_rhs);
-    Eigen::MatrixXd v(3 * L_.n, permuted_rhs.cols());
-    for (int k = 0; k < 3 * L_.n; ++k) v.row(k) = solved.row(order_[k]);
-    return v;
-  }
+  // The velocity rows of the last factorization's solution.
+  Eigen::MatrixXd velocities(const Eigen::MatrixXd& rhs) const { return lu_.solve(rhs).topRows(3 * L_.n); }
 
   const Linearization& L_;
-  std::vector<int> order_;  // new index of each unknown
-  int border_ = 0;
-  BorderedBandedLU& lu_;    // kept across iterations, so its storage is reused
+  TrialLU& lu_;  // kept across iterations: its analysis and pivot sequence are reused
 };
 
 // The energies and constraint residuals of one curve.
@@ -308,6 +284,21 @@ double max_node_distance(const P2Curve& curve, const surface::Surface& surface) 
   return m;
 }
 
+// Whether every node lies within `tolerance` of the surface. The exact distance is a projection
+// per node, so the scan stops at the first node outside, and starts at the last one found (the
+// nodes still off the surface change little from one iteration to the next).
+bool nodes_within(const P2Curve& curve, const surface::Surface& surface, double tolerance, int& start) {
+  const int n = curve.node_count();
+  for (int k = 0; k < n; ++k) {
+    const int i = (start + k) % n;
+    if (!(std::abs(surface.signed_distance(curve.node(i)).value) <= tolerance)) {
+      start = i;
+      return false;
+    }
+  }
+  return true;
+}
+
 AdsorbIteration report(int stage, int iteration, const State& s, double step, double zeta, const P2Curve& curve) {
   AdsorbIteration r;
   r.curve = &curve;
@@ -345,20 +336,12 @@ struct LineSearch {
 
 enum class SearchResult { accepted, step_too_small, solver_failed };
 
-// The explicit forcing of system (66) and the gradient the line search predicts with. (66)
-// keeps the bending force D κ^{k+1} on the left (semi-implicit). With exact_bending_gradient
-// the difference between the exact gradient of the discrete J_b and D κ^k joins the explicit
-// forcing, so that the step at β → 0 descends the energy the line search evaluates; with (42)
-// alone the two disagree node by node and the search crawls at tiny steps near an equilibrium.
-struct Forcing {
-  VectorXd explicit_part, gradient;
-};
-
 Forcing forcing(const P2Curve& curve, const State& s, const AdsorbOptions& o, VectorXd explicit_part) {
-  const VectorXd semi_implicit = fem::bending_operator(curve) * s.kappa;
+  SparseMatrix bend = fem::bending_operator(curve);
+  const VectorXd semi_implicit = bend * s.kappa;
   if (o.exact_bending_gradient) explicit_part += fem::bending_gradient(curve, s.kappa) - semi_implicit;
   VectorXd gradient = semi_implicit + explicit_part;
-  return {std::move(explicit_part), std::move(gradient)};
+  return {std::move(explicit_part), std::move(gradient), std::move(bend)};
 }
 
 // "The energy no longer moves": over the last `window` accepted iterations it varied by at most
@@ -460,12 +443,13 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
   ContactRows contacts;
   if (o.hard_contact) ls.contacts = &contacts;
   State s = evaluate(curve, &surface, o, reference, 1, true);
-  BorderedBandedLU lu;
+  TrialLU lu;
   StallDetector stall(o.pre_stall_tolerance, o.stall_window);
   double beta = o.beta_max / 2, zeta = 0;
   bool pulling = false;  // the far end is being pulled: the energy may stall while it travels
+  int outside = 0;  // a node not yet within the tolerance (where the next check starts)
   for (int it = 0;; ++it) {
-    if (max_node_distance(curve, surface) <= o.pre_tolerance) return AdsorbTermination::converged;
+    if (nodes_within(curve, surface, o.pre_tolerance, outside)) return AdsorbTermination::converged;
     if (it > 0 && !pulling && stall.stalled(ls.energy(s))) return AdsorbTermination::step_too_small;
     if (it >= o.max_pre_iterations) return AdsorbTermination::max_iterations;
     if (it % o.zeta_reset == 0) zeta = 0;
@@ -482,8 +466,8 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
         dir.velocity = -(d > 0 ? 1.0 : -1.0) * surface.gradient(curve.node(far));
       }
     }
-    const Linearization L = linearize(curve, -F.explicit_part, fem::length_jacobian(curve), s.b, nullptr, nullptr, dir);
-    TrialSolver solver(L, curve, lu);
+    const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, nullptr, nullptr, dir);
+    TrialSolver solver(L, lu);
     if (o.hard_contact) contacts = contact_rows(curve, o.thickness, ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
@@ -502,7 +486,7 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
   ContactRows contacts;
   if (o.hard_contact) ls.contacts = &contacts;
   State s = evaluate(curve, &surface, o, reference, 2, true, ls.penalty_thickness);
-  BorderedBandedLU lu;
+  TrialLU lu;
   double beta = o.beta_max / 2, zeta = 0;
   StallDetector stall(o.stall_tolerance, o.stall_window);
   double previous_margin = -1, previous_distance = 0;
@@ -511,8 +495,8 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
     if (it % o.zeta_reset == 0) zeta = 0;
     const Forcing F = forcing(curve, s, o, o.eta * s.proximity_gradient);
     const fem::ElementConstraint sc = fem::surface_constraint(curve, surface, true);
-    const Linearization L = linearize(curve, -F.explicit_part, fem::length_jacobian(curve), s.b, &sc.jacobian, &sc.values, Dirichlet{});
-    TrialSolver solver(L, curve, lu);
+    const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, &sc.jacobian, &sc.values, Dirichlet{});
+    TrialSolver solver(L, lu);
     if (o.hard_contact) contacts = contact_rows(curve, o.thickness, ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
@@ -596,7 +580,7 @@ RelaxSummary relax(P2Curve& curve, const VectorXd& reference, const AdsorbOption
                 [eta](const State& s) { return s.bending + eta * s.proximity; }};
   ls.weights = weights;
   State s = evaluate(curve, nullptr, o, reference, 0, true, 0, weights);
-  BorderedBandedLU lu;
+  TrialLU lu;
   StallDetector stall(o.stall_tolerance, o.stall_window);
   double beta = o.beta_max / 2, zeta = 0;
   for (int it = 0;; ++it) {
@@ -610,8 +594,8 @@ RelaxSummary relax(P2Curve& curve, const VectorXd& reference, const AdsorbOption
     }
     if (it % o.zeta_reset == 0) zeta = 0;
     const Forcing F = forcing(curve, s, o, eta * s.proximity_gradient);
-    const Linearization L = linearize(curve, -F.explicit_part, fem::length_jacobian(curve), s.b, nullptr, nullptr, Dirichlet{});
-    TrialSolver solver(L, curve, lu);
+    const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, nullptr, nullptr, Dirichlet{});
+    TrialSolver solver(L, lu);
     beta = std::min(2 * beta, o.beta_max);
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r != SearchResult::accepted) {

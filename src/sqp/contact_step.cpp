@@ -35,6 +35,41 @@ namespace {
 // linearization's second-order error moves them a little either way), and violations are removed.
 constexpr double kContactCushion = 1e-3;
 
+// U's columns β K⁻¹ Cᵀ e_i, solved once per trial step for each pair that needs one (the holding
+// and the pushing forces mostly involve the same pairs).
+class PairResponses {
+ public:
+  PairResponses(const ContactRows& c, const VelocityResponse& respond, double beta, int n3)
+      : c_(c), respond_(respond), beta_(beta), column_(c.pairs.size(), -1), solved_(n3, 0) {}
+
+  Eigen::MatrixXd of(const std::vector<int>& pairs) {
+    std::vector<int> missing;
+    for (int i : pairs)
+      if (column_[i] < 0) missing.push_back(i);
+    if (!missing.empty()) {
+      Eigen::MatrixXd force = Eigen::MatrixXd::Zero(solved_.rows(), static_cast<int>(missing.size()));
+      for (size_t a = 0; a < missing.size(); ++a)
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(c_.jacobian, missing[a]); it; ++it)
+          force(it.col(), static_cast<int>(a)) = it.value();
+      const Eigen::MatrixXd u = beta_ * respond_(force);
+      const int first = static_cast<int>(solved_.cols());
+      solved_.conservativeResize(Eigen::NoChange, first + u.cols());
+      solved_.rightCols(u.cols()) = u;
+      for (size_t a = 0; a < missing.size(); ++a) column_[missing[a]] = first + static_cast<int>(a);
+    }
+    Eigen::MatrixXd out(solved_.rows(), static_cast<int>(pairs.size()));
+    for (size_t a = 0; a < pairs.size(); ++a) out.col(static_cast<int>(a)) = solved_.col(column_[pairs[a]]);
+    return out;
+  }
+
+ private:
+  const ContactRows& c_;
+  const VelocityResponse& respond_;
+  double beta_;
+  std::vector<int> column_;
+  Eigen::MatrixXd solved_;
+};
+
 // The pair forces μ ≥ 0 for a trial step δ: with U = β K⁻¹ Cᵀ the displacement they cause
 // through the trial system,
 //   C (δ + U μ) ≥ r,  μ ≥ 0,  μ · (C (δ + U μ) − r) = 0.
@@ -72,8 +107,8 @@ VectorXd active_forces(const ContactRows& c, const VectorXd& slack0, std::vector
   }
 }
 
-std::optional<ContactForces> contact_forces(const ContactRows& c, const VelocityResponse& respond, double beta,
-                                            const VectorXd& step, const VectorXd& r) {
+std::optional<ContactForces> contact_forces(const ContactRows& c, PairResponses& responses, const VectorXd& step,
+                                            const VectorXd& r) {
   const int k = static_cast<int>(c.pairs.size());
   const int n3 = static_cast<int>(step.size());
   VectorXd slack0(k);
@@ -98,11 +133,7 @@ std::optional<ContactForces> contact_forces(const ContactRows& c, const Velocity
       if (deepest) add.push_back(i);
     }
     if (add.empty()) break;
-    Eigen::MatrixXd force = Eigen::MatrixXd::Zero(n3, static_cast<int>(add.size()));
-    for (size_t a = 0; a < add.size(); ++a)
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(c.jacobian, add[a]); it; ++it)
-        force(it.col(), static_cast<int>(a)) = it.value();
-    const Eigen::MatrixXd u = beta * respond(force);
+    const Eigen::MatrixXd u = responses.of(add);
     response.conservativeResize(n3, response.cols() + u.cols());
     response.rightCols(u.cols()) = u;
     active.insert(active.end(), add.begin(), add.end());
@@ -134,14 +165,15 @@ std::optional<ContactStep> contact_step(const ContactRows& c, const VelocityResp
     hold[i] = std::min(r[i], 0.0);
   }
   // The holding forces of the energy part alone give the multipliers (the removal's grow like 1/β).
-  const auto held = contact_forces(c, respond, beta, step, hold);
+  PairResponses responses(c, respond, beta, static_cast<int>(step.size()));
+  const auto held = contact_forces(c, responses, step, hold);
   if (!held) return std::nullopt;
   out.weight = 2 * held->max_force;
   if (out.removed == 0) {
     out.displacement = held->displacement;
     return out;
   }
-  const auto pushed = contact_forces(c, respond, beta, step, r);
+  const auto pushed = contact_forces(c, responses, step, r);
   if (!pushed) return std::nullopt;
   out.displacement = pushed->displacement;
   return out;

@@ -1,0 +1,47 @@
+#pragma once
+// Sparse LU of the SQP trial systems a + β b (66): many matrices, one sparsity pattern (the mesh
+// does not change), solved for a few right sides each. SuiteSparse's KLU orders and analyses the
+// pattern once; later matrices of the same pattern are refactorized with the last pivot sequence,
+// and factorized afresh (with partial pivoting) when that sequence lets the pivots grow.
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <memory>
+
+namespace taut::sqp {
+
+class TrialLU {
+ public:
+  TrialLU();
+  ~TrialLU();
+  TrialLU(const TrialLU&) = delete;
+  TrialLU& operator=(const TrialLU&) = delete;
+
+  /// The pair (a, b) of the following factorizations; a and b are not kept.
+  void set_matrices(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& b);
+  /// Factorizes a + beta b. False when the matrix is singular (or not finite).
+  bool factorize(double beta);
+  bool factorize(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& b, double beta) {
+    set_matrices(a, b);
+    return factorize(beta);
+  }
+  /// Solves (a + beta b) X = B with the last factorization.
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
+
+  /// How the factorizations were made: pattern analyses, factorizations with pivoting, and
+  /// refactorizations that kept the last pivot sequence.
+  long analyses() const { return analyses_; }
+  long pivoting_factorizations() const { return pivoting_; }
+  long refactorizations() const { return refactorizations_; }
+
+ private:
+  struct Klu;
+  bool factor_with_pivoting();
+  std::unique_ptr<Klu> klu_;
+  Eigen::SparseMatrix<double> matrix_;  // a + beta b; its pattern is that of a + b
+  Eigen::VectorXd a_values_, b_values_;  // a and b on that pattern
+  double pivot_growth_ = 0;  // KLU's reciprocal pivot growth of the last pivoting factorization
+  long analyses_ = 0, pivoting_ = 0, refactorizations_ = 0;
+};
+
+}  // namespace taut::sqp
