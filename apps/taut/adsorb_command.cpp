@@ -204,7 +204,7 @@ int run_adsorb(AdsorbArgs& a) {
   const double length_initial = fem::element_lengths(curve).sum();
   sqp::AdsorbSummary s;
   try {
-    s = sqp::adsorb(curve, surface, options, progress);
+    s = sqp::adsorb(curve, surface, options, progress, &g_stop);
   } catch (const std::invalid_argument& e) {
     std::cerr << "taut adsorb: " << e.what() << "\n";
     return kExitBadInput;

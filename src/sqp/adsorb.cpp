@@ -329,12 +329,13 @@ struct LineSearch {
   double penalty_thickness = 0;
   const VectorXd* weights = nullptr;
   const ContactRows* contacts = nullptr;  // hard self-contact, when on
+  const std::atomic<bool>* stop = nullptr;  // checked before every trial step
   double residual_l1(const State& s) const {
     return fem::l1_norm(s.b) + (stage == 2 ? fem::l1_norm(s.c) : 0.0);
   }
 };
 
-enum class SearchResult { accepted, step_too_small, solver_failed };
+enum class SearchResult { accepted, step_too_small, solver_failed, interrupted };
 
 Forcing forcing(const P2Curve& curve, const State& s, const AdsorbOptions& o, VectorXd explicit_part) {
   SparseMatrix bend = fem::bending_operator(curve);
@@ -371,6 +372,7 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
   const bool with_contacts = ls.contacts && !ls.contacts->empty();
   const double violation0 = with_contacts ? ls.contacts->violation(curve) : 0.0;
   for (;; beta /= 2) {
+    if (ls.stop && ls.stop->load(std::memory_order_relaxed)) return SearchResult::interrupted;
     if (beta < ls.o.beta_min) return SearchResult::step_too_small;
     const auto sol = solver.solve(beta, factorizations);
     if (!sol) return SearchResult::solver_failed;
@@ -430,16 +432,22 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
 }
 
 AdsorbTermination termination_of(SearchResult r) {
-  return r == SearchResult::solver_failed ? AdsorbTermination::solver_failed : AdsorbTermination::step_too_small;
+  switch (r) {
+    case SearchResult::solver_failed: return AdsorbTermination::solver_failed;
+    case SearchResult::interrupted: return AdsorbTermination::interrupted;
+    default: return AdsorbTermination::step_too_small;
+  }
 }
 
 // Step (1): descent on J_b + η₁ J_p + η_φ J_φ with the length constraint (and the pulled far
 // end). Its line search is the merit search with ‖B‖₁ only: an energy-only search accepts large
 // steps that wreck the element lengths when η_φ is large.
 AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
-                             const VectorXd& reference, const AdsorbProgress& progress, AdsorbSummary& sum) {
+                             const VectorXd& reference, const AdsorbProgress& progress,
+                             const std::atomic<bool>* stop, AdsorbSummary& sum) {
   LineSearch ls{o, 1, &surface, reference, o.max_displacement * o.thickness,
                 [&o](const State& s) { return s.bending + o.eta_pre * s.proximity + o.eta_phi * s.attraction; }};
+  ls.stop = stop;
   ContactRows contacts;
   if (o.hard_contact) ls.contacts = &contacts;
   State s = evaluate(curve, &surface, o, reference, 1, true);
@@ -479,10 +487,12 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
 
 // Step (2): Algorithm 1 with the merit line search of Algorithm 2, then overlap control.
 AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
-                            const VectorXd& reference, const AdsorbProgress& progress, AdsorbSummary& sum) {
+                            const VectorXd& reference, const AdsorbProgress& progress,
+                            const std::atomic<bool>* stop, AdsorbSummary& sum) {
   LineSearch ls{o, 2, &surface, reference, o.max_displacement * o.thickness,
                 [&o](const State& s) { return s.bending + o.eta * s.proximity; }, o.thickness};
   sum.penalty_thickness = ls.penalty_thickness;
+  ls.stop = stop;
   ContactRows contacts;
   if (o.hard_contact) ls.contacts = &contacts;
   State s = evaluate(curve, &surface, o, reference, 2, true, ls.penalty_thickness);
@@ -500,7 +510,7 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
     if (o.hard_contact) contacts = contact_rows(curve, o.thickness, ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
-    if (r == SearchResult::solver_failed) return AdsorbTermination::solver_failed;
+    if (r == SearchResult::solver_failed || r == SearchResult::interrupted) return termination_of(r);
     bool converged = r == SearchResult::step_too_small;
     if (!converged) {
       sum.iterations_step2 = it + 1;
@@ -624,12 +634,12 @@ double min_self_distance(const P2Curve& curve) {
 }
 
 AdsorbSummary adsorb(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& options,
-                     const AdsorbProgress& progress) {
+                     const AdsorbProgress& progress, const std::atomic<bool>* stop) {
   options.validate();
   if (!curve.x.allFinite()) throw std::invalid_argument("adsorb: the curve has non-finite coordinates");
   AdsorbSummary sum;
   const VectorXd reference = fem::element_lengths(curve);
-  sum.pre_termination = pre_adsorb(curve, surface, options, reference, progress, sum);
+  sum.pre_termination = pre_adsorb(curve, surface, options, reference, progress, stop, sum);
   sum.pre_phi_max = max_node_distance(curve, surface);
   if (sum.pre_termination == AdsorbTermination::interrupted || sum.pre_termination == AdsorbTermination::solver_failed) {
     sum.termination = sum.pre_termination;
@@ -637,7 +647,7 @@ AdsorbSummary adsorb(P2Curve& curve, const surface::Surface& surface, const Adso
     sum.termination = AdsorbTermination::not_near_surface;
     return sum;
   } else {
-    sum.termination = merit_sqp(curve, surface, options, reference, progress, sum);
+    sum.termination = merit_sqp(curve, surface, options, reference, progress, stop, sum);
   }
   State s = evaluate(curve, &surface, options, reference, 2, false);
   sum.b_inf_sqp = fem::linf_norm(s.b);

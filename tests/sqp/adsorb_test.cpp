@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <limits>
 
 #include "taut/fem/constraints.hpp"
@@ -97,6 +98,26 @@ TEST(Adsorb, ProgressCanStopTheRun) {
   EXPECT_EQ(r.termination, AdsorbTermination::interrupted);
   EXPECT_EQ(calls, 3);
   EXPECT_EQ(r.iterations_step1, 3);
+}
+
+TEST(Adsorb, StopFlagEndsTheRunInsideALineSearch) {
+  // The flag is read before every trial step, not only between iterations: set from the second
+  // iteration's first trial on, the run stops before that trial, with the first iteration's curve.
+  AdsorbScene s = adsorb_scene("tennis-ball", 60);
+  std::atomic<bool> stop{false};
+  Eigen::VectorXd after_first;
+  int calls = 0;
+  const AdsorbSummary r = adsorb(s.curve, *s.surface, s.options, [&](const AdsorbIteration& it) {
+    ++calls;
+    after_first = it.curve->x;
+    stop = true;
+    return true;  // the progress callback itself never asks to stop
+  }, &stop);
+  EXPECT_EQ(r.termination, AdsorbTermination::interrupted);
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(r.iterations_step1, 1);
+  ASSERT_EQ(after_first.size(), s.curve.x.size());
+  EXPECT_EQ((s.curve.x - after_first).norm(), 0.0);  // interrupted runs are not projected
 }
 
 TEST(Adsorb, RefusesCurvesFarFromTheSurface) {

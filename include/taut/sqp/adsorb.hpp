@@ -10,6 +10,7 @@
 // Every trial step solves (66) with a sparse LU factorization (UMFPACK). The inner product a(·,·)
 // is the L² one, m(V, Y).
 
+#include <atomic>
 #include <functional>
 #include <string>
 
@@ -111,7 +112,7 @@ enum class AdsorbTermination {
   converged,         ///< the energy stalled with the constraints met (or step (1) got near Γ)
   step_too_small,    ///< Walker's stop: the line search needed β < β_min
   max_iterations,
-  interrupted,       ///< the progress callback asked to stop
+  interrupted,       ///< the progress callback or the stop flag asked to stop
   solver_failed,     ///< a singular saddle-point system
   not_near_surface,  ///< after step (1) some node is farther than max_start_distance from Γ
 };
@@ -138,9 +139,11 @@ double min_self_distance(const fem::P2Curve& curve);
 using AdsorbProgress = std::function<bool(const AdsorbIteration&)>;
 
 /// Runs the schedule on `curve` (changed in place). The reference lengths of the local
-/// inextensibility constraint are those of the curve as given.
+/// inextensibility constraint are those of the curve as given. `stop` (set by a signal handler,
+/// say) is read before every trial step, so that a long line search ends promptly too: the run
+/// ends "interrupted" with the curve of the last accepted iteration.
 AdsorbSummary adsorb(fem::P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& options,
-                     const AdsorbProgress& progress = {});
+                     const AdsorbProgress& progress = {}, const std::atomic<bool>* stop = nullptr);
 
 /// Walker's step-(1) descent without a surface (§4.6 step (1), §4.7): minimizes J_b + η J̃_p
 /// (69), (71), with `weights` the nodal f of J̃_p (nullptr: f = 1), under the local length
