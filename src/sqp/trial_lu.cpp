@@ -36,17 +36,55 @@ bool same_pattern(const Eigen::SparseMatrix<double>& m, const std::vector<int>& 
 
 }  // namespace
 
+TrialLU::Scatter TrialLU::scatter_into(const Eigen::SparseMatrix<double>& m, const Eigen::SparseMatrix<double>& u) {
+  Scatter s;
+  s.outer.assign(m.outerIndexPtr(), m.outerIndexPtr() + m.outerSize() + 1);
+  s.inner.assign(m.innerIndexPtr(), m.innerIndexPtr() + m.nonZeros());
+  s.position.resize(m.nonZeros());
+  for (int j = 0; j < m.outerSize(); ++j) {
+    int k = u.outerIndexPtr()[j];
+    for (int e = m.outerIndexPtr()[j]; e < m.outerIndexPtr()[j + 1]; ++e) {
+      while (u.innerIndexPtr()[k] != m.innerIndexPtr()[e]) ++k;  // rows sorted, m's within u's
+      s.position[e] = k;
+    }
+  }
+  return s;
+}
+
+Eigen::VectorXd TrialLU::Scatter::values(const Eigen::SparseMatrix<double>& m, long size) const {
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(size);
+  for (size_t e = 0; e < position.size(); ++e) v[position[e]] = m.valuePtr()[e];
+  return v;
+}
+
 TrialLU::TrialLU() : klu_(std::make_unique<Klu>()) {}
 TrialLU::~TrialLU() = default;
 
 void TrialLU::set_matrices(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& b) {
-  // The union pattern, once: a + 0 b and 0 a + b keep every stored entry of either.
-  matrix_ = a + 0.0 * b;
-  matrix_.makeCompressed();
-  a_values_ = Eigen::Map<const Eigen::VectorXd>(matrix_.valuePtr(), matrix_.nonZeros());
-  Eigen::SparseMatrix<double> b_on_pattern = 0.0 * a + b;
-  b_on_pattern.makeCompressed();
-  b_values_ = Eigen::Map<const Eigen::VectorXd>(b_on_pattern.valuePtr(), b_on_pattern.nonZeros());
+  const Eigen::SparseMatrix<double>* pa = &a;
+  const Eigen::SparseMatrix<double>* pb = &b;
+  Eigen::SparseMatrix<double> ca, cb;  // compressed copies, only when needed
+  if (!a.isCompressed()) {
+    ca = a;
+    ca.makeCompressed();
+    pa = &ca;
+  }
+  if (!b.isCompressed()) {
+    cb = b;
+    cb.makeCompressed();
+    pb = &cb;
+  }
+  // The union pattern and where each matrix's entries go in it, once per pattern (every
+  // iteration of a run assembles the same one).
+  if (!same_pattern(*pa, a_scatter_.outer, a_scatter_.inner) || !same_pattern(*pb, b_scatter_.outer, b_scatter_.inner) ||
+      matrix_.rows() != a.rows()) {
+    matrix_ = *pa + 0.0 * *pb;
+    matrix_.makeCompressed();
+    a_scatter_ = scatter_into(*pa, matrix_);
+    b_scatter_ = scatter_into(*pb, matrix_);
+  }
+  a_values_ = a_scatter_.values(*pa, matrix_.nonZeros());
+  b_values_ = b_scatter_.values(*pb, matrix_.nonZeros());
 }
 
 bool TrialLU::factorize(double beta) {

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <memory>
+#include <vector>
 
 namespace taut::sqp {
 
@@ -36,10 +37,17 @@ class TrialLU {
 
  private:
   struct Klu;
+  // A matrix's pattern (compressed columns) and the position of each of its entries in matrix_.
+  struct Scatter {
+    std::vector<int> outer, inner, position;
+    Eigen::VectorXd values(const Eigen::SparseMatrix<double>& m, long size) const;
+  };
+  static Scatter scatter_into(const Eigen::SparseMatrix<double>& m, const Eigen::SparseMatrix<double>& u);
   bool factor_with_pivoting();
   std::unique_ptr<Klu> klu_;
   Eigen::SparseMatrix<double> matrix_;  // a + beta b; its pattern is that of a + b
   Eigen::VectorXd a_values_, b_values_;  // a and b on that pattern
+  Scatter a_scatter_, b_scatter_;
   double pivot_growth_ = 0;  // KLU's reciprocal pivot growth of the last pivoting factorization
   long analyses_ = 0, pivoting_ = 0, refactorizations_ = 0;
 };
