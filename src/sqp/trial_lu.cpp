@@ -12,7 +12,6 @@ struct TrialLU::Klu {
   klu_common common;
   klu_symbolic* symbolic = nullptr;
   klu_numeric* numeric = nullptr;
-  std::vector<int> outer, inner;  // the analysed pattern
   Klu() { klu_defaults(&common); }
   ~Klu() { clear(); }
   void clear() {
@@ -75,13 +74,13 @@ void TrialLU::set_matrices(const Eigen::SparseMatrix<double>& a, const Eigen::Sp
     pb = &cb;
   }
   // The union pattern and where each matrix's entries go in it, once per pattern (every
-  // iteration of a run assembles the same one).
-  if (!same_pattern(*pa, a_scatter_.outer, a_scatter_.inner) || !same_pattern(*pb, b_scatter_.outer, b_scatter_.inner) ||
-      matrix_.rows() != a.rows()) {
+  // iteration of a run assembles the same one); a new pattern is analysed again.
+  if (!same_pattern(*pa, a_scatter_.outer, a_scatter_.inner) || !same_pattern(*pb, b_scatter_.outer, b_scatter_.inner)) {
     matrix_ = *pa + 0.0 * *pb;
     matrix_.makeCompressed();
     a_scatter_ = scatter_into(*pa, matrix_);
     b_scatter_ = scatter_into(*pb, matrix_);
+    klu_->clear();
   }
   a_values_ = a_scatter_.values(*pa, matrix_.nonZeros());
   b_values_ = b_scatter_.values(*pb, matrix_.nonZeros());
@@ -93,19 +92,17 @@ bool TrialLU::factorize(double beta) {
   values = a_values_ + beta * b_values_;
   if (n != matrix_.cols() || !values.allFinite()) return false;
   Klu& k = *klu_;
-  if (!k.symbolic || !same_pattern(matrix_, k.outer, k.inner)) {
-    k.clear();
-    k.outer.assign(matrix_.outerIndexPtr(), matrix_.outerIndexPtr() + n + 1);
-    k.inner.assign(matrix_.innerIndexPtr(), matrix_.innerIndexPtr() + matrix_.nonZeros());
-    k.symbolic = klu_analyze(n, k.outer.data(), k.inner.data(), &k.common);
+  int* outer = matrix_.outerIndexPtr();
+  int* inner = matrix_.innerIndexPtr();
+  if (!k.symbolic) {
+    k.symbolic = klu_analyze(n, outer, inner, &k.common);
     ++analyses_;
     if (!k.symbolic) return false;
     return factor_with_pivoting();
   }
   const bool refactored =
-      k.numeric && klu_refactor(k.outer.data(), k.inner.data(), matrix_.valuePtr(), k.symbolic, k.numeric, &k.common) &&
-      k.common.status == KLU_OK &&
-      klu_rgrowth(k.outer.data(), k.inner.data(), matrix_.valuePtr(), k.symbolic, k.numeric, &k.common) &&
+      k.numeric && klu_refactor(outer, inner, matrix_.valuePtr(), k.symbolic, k.numeric, &k.common) &&
+      k.common.status == KLU_OK && klu_rgrowth(outer, inner, matrix_.valuePtr(), k.symbolic, k.numeric, &k.common) &&
       k.common.rgrowth * kAllowedGrowth >= pivot_growth_;
   if (refactored) {
     ++refactorizations_;
@@ -117,10 +114,12 @@ bool TrialLU::factorize(double beta) {
 bool TrialLU::factor_with_pivoting() {
   Klu& k = *klu_;
   if (k.numeric) klu_free_numeric(&k.numeric, &k.common);
-  k.numeric = klu_factor(k.outer.data(), k.inner.data(), matrix_.valuePtr(), k.symbolic, &k.common);
+  int* outer = matrix_.outerIndexPtr();
+  int* inner = matrix_.innerIndexPtr();
+  k.numeric = klu_factor(outer, inner, matrix_.valuePtr(), k.symbolic, &k.common);
   ++pivoting_;
   if (!k.numeric || k.common.status != KLU_OK) return false;
-  if (!klu_rgrowth(k.outer.data(), k.inner.data(), matrix_.valuePtr(), k.symbolic, k.numeric, &k.common)) return false;
+  if (!klu_rgrowth(outer, inner, matrix_.valuePtr(), k.symbolic, k.numeric, &k.common)) return false;
   pivot_growth_ = k.common.rgrowth;
   return true;
 }

@@ -7,7 +7,7 @@
 //  step (2) the merit-function SQP on J_b + η₂ J_p under local inextensibility and surface
 //           attachment, merit θ = A + ζ (‖B‖₁ + ‖C‖₁) (57), ζ raised to the multipliers' size
 //           and reset every `zeta_reset` iterations, first trial step twice the last (capped).
-// Every trial step solves (66) with a sparse LU factorization (UMFPACK). The inner product a(·,·)
+// Every trial step solves (66) with a sparse LU factorization (KLU, sqp/trial_lu.hpp). The inner product a(·,·)
 // is the L² one, m(V, Y).
 
 #include <atomic>
