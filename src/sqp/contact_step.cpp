@@ -35,6 +35,9 @@ namespace {
 // linearization's second-order error moves them a little either way), and violations are removed.
 constexpr double kContactCushion = 1e-3;
 
+// Active-set rounds after which a trial's pair forces count as not found (contact_forces).
+constexpr int kMaxRounds = 20;
+
 // U's columns β K⁻¹ Cᵀ e_i, solved once per trial step for each pair that needs one (the holding
 // and the pushing forces mostly involve the same pairs).
 class PairResponses {
@@ -77,7 +80,13 @@ class PairResponses {
 // negative; only the pushing pairs' responses are solved for. Of neighbouring violated pairs
 // only the most violated is added in a round (their rows nearly repeat; pushing one usually
 // satisfies the others, and nearly dependent rows make the active set churn). Returns U μ and
-// max μ, or nothing when the conditions could not be met.
+// max μ, or nothing when the conditions could not be met, or the rounds did not settle.
+//
+// The scenes settle in at most 5 rounds. In dense coils (a thousand pairs within reach) the
+// rounds can cycle, adding and dropping the same pairs: U's pair matrix C U is then indefinite
+// (the implicit bending operator of (66) is), so pushing a pair can bring another closer, and the
+// conditions may have no solution at all. Such a trial is refused after kMaxRounds, and the line
+// search tries a shorter step (it was refused after k + 10 rounds before, minutes per trial).
 struct ContactForces {
   VectorXd displacement;
   double max_force = 0;
@@ -119,7 +128,8 @@ std::optional<ContactForces> contact_forces(const ContactRows& c, PairResponses&
   VectorXd mu;
   ContactForces out;
   out.displacement = VectorXd::Zero(n3);
-  for (int round = 0; round < k + 10; ++round) {
+  bool settled = false;
+  for (int round = 0; round < std::min(k + 10, kMaxRounds); ++round) {
     VectorXd slack(k);
     for (int i = 0; i < k; ++i) slack[i] = slack0[i] + c.row_dot(i, out.displacement);
     std::vector<char> is_active(k, 0);
@@ -132,7 +142,10 @@ std::optional<ContactForces> contact_forces(const ContactRows& c, PairResponses&
         if (!is_active[j] && (slack[j] < slack[i] || (slack[j] == slack[i] && j < i))) deepest = false;
       if (deepest) add.push_back(i);
     }
-    if (add.empty()) break;
+    if (add.empty()) {
+      settled = true;
+      break;
+    }
     const Eigen::MatrixXd u = responses.of(add);
     response.conservativeResize(n3, response.cols() + u.cols());
     response.rightCols(u.cols()) = u;
@@ -140,6 +153,7 @@ std::optional<ContactForces> contact_forces(const ContactRows& c, PairResponses&
     mu = active_forces(c, slack0, active, response);
     out.displacement = response * mu;
   }
+  if (!settled && k + 10 > kMaxRounds) return std::nullopt;
   if (!out.displacement.allFinite()) return std::nullopt;
   for (int i = 0; i < k; ++i)
     if (slack0[i] + c.row_dot(i, out.displacement) < -1e-6 * c.target) return std::nullopt;
