@@ -54,6 +54,7 @@ add_executable(taut_tests
   fem/global_curvature_test.cpp
   fem/contacts_test.cpp
   sqp/trial_lu_test.cpp
+  sqp/contact_step_test.cpp
   sqp/adsorb_test.cpp
   sqp/inflate_test.cpp
   cli/adsorb_cli_test.cpp
@@ -67,7 +68,7 @@ add_executable(taut_tests
   report/report_test.cpp
   cli/report_cli_test.cpp
 )
-target_include_directories(taut_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/apps/taut)
+target_include_directories(taut_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/apps/taut ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(taut_tests PRIVATE taut GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(taut_tests PRIVATE
   TAUT_DEFAULT_SHARED="${PROJECT_SOURCE_DIR}/../shared"
