@@ -86,7 +86,7 @@ class PairResponses {
 // rounds can cycle, adding and dropping the same pairs: U's pair matrix C U is then indefinite
 // (the implicit bending operator of (66) is), so pushing a pair can bring another closer, and the
 // conditions may have no solution at all. Such a trial is refused after kMaxRounds, and the line
-// search tries a shorter step (it was refused after k + 10 rounds before, minutes per trial).
+// search tries a shorter step (k + 10 rounds of a thousand pairs took minutes per trial).
 struct ContactForces {
   VectorXd displacement;
   double max_force = 0;
@@ -153,6 +153,7 @@ std::optional<ContactForces> contact_forces(const ContactRows& c, PairResponses&
     mu = active_forces(c, slack0, active, response);
     out.displacement = response * mu;
   }
+  // Few pairs: k + 10 rounds bound the loop, and the check below decides as it always has.
   if (!settled && k + 10 > kMaxRounds) return std::nullopt;
   if (!out.displacement.allFinite()) return std::nullopt;
   for (int i = 0; i < k; ++i)

@@ -36,7 +36,8 @@ TEST(ContactStep, PushesViolatedPairsApartWhenForcesSeparateThem) {
 
 TEST(ContactStep, RefusesATrialWhosePairForcesCannotSeparate) {
   // A response that moves every pushed pair closer (an indefinite trial system): the active-set
-  // rounds add and drop the same pairs; the trial is refused after a bounded number of rounds.
+  // rounds add and drop the same pairs, and the trial is refused (the number of rounds spent is
+  // not observable here).
   const int k = 40;
   const ContactRows c = separate_pairs(k);
   const VelocityResponse respond = [](const Eigen::MatrixXd& f) { return Eigen::MatrixXd(-f); };
