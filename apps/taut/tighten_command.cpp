@@ -143,17 +143,23 @@ struct Stages {
 
 // A checkpoint: the curve exactly as it is (17 digits round-trip doubles), the counters and
 // step size, and the log so far, so that a resumed run repeats the uninterrupted one.
+// checkpoint.json alone is what a resume reads, and it is replaced in one rename: it carries the
+// curve and the length of the log it belongs to, so a kill between the files' writes cannot pair
+// a newer curve or log with older counters. checkpoint.vect is the same curve, for viewers.
 void write_checkpoint(const fs::path& dir, const tighten::TightenProgress& p,
                       const std::string& log, const Stages& stages) {
   fs::create_directories(dir);
-  write_text(dir / "checkpoint.vect", io::write_vect(*p.link));
+  const std::string curve = io::write_vect(*p.link);
   nlohmann::json j = p.checkpoint();
   j["stage"] = stages.current;
   j["stage_first_step"] = stages.first_step;
   j["stage_first_cpu"] = stages.first_cpu;
   j["stages"] = stages.records;
+  j["curve_vect"] = curve;
+  j["log_bytes"] = log.size();
   write_text(dir / "log.csv", log);
   write_text(dir / "checkpoint.json", j.dump(2) + "\n");
+  write_text(dir / "checkpoint.vect", curve);
 }
 
 // Loads the checkpoint of a run directory into link, start and log; "" or what is wrong.
@@ -161,9 +167,14 @@ std::string read_checkpoint(const fs::path& dir, geom::Link& link, tighten::Tigh
                             std::string& log, Stages& stages) {
   const fs::path cp = dir / "checkpoint.json";
   if (!fs::exists(cp)) return dir.string() + ": no checkpoint to resume from (checkpoint.json)";
+  size_t log_bytes = std::string::npos;
   try {
-    link = io::read_curve_file((dir / "checkpoint.vect").string());
     const auto j = nlohmann::json::parse(read_text(cp));
+    // Checkpoints written before the curve moved into checkpoint.json still resume.
+    link = j.contains("curve_vect")
+               ? io::read_vect(j["curve_vect"].get<std::string>(), cp.string() + " (curve_vect)")
+               : io::read_curve_file((dir / "checkpoint.vect").string());
+    log_bytes = j.value("log_bytes", std::string::npos);
     start = j.get<tighten::TightenStart>();
     stages.current = j.value("stage", 0);
     stages.first_step = j.value("stage_first_step", 0L);
@@ -175,6 +186,8 @@ std::string read_checkpoint(const fs::path& dir, geom::Link& link, tighten::Tigh
     return cp.string() + ": expected a taut checkpoint (" + e.what() + ")";
   }
   log = read_text(dir / "log.csv");
+  // Rows written after the checkpoint (a kill between the two writes) are dropped.
+  if (log_bytes < log.size()) log.resize(log_bytes);
   if (log.rfind(kLogHeader, 0) != 0) log = kLogHeader;
   return "";
 }
