@@ -41,7 +41,7 @@ struct AdsorbArgs {
   bool soft_contact = false;
   sqp::AdsorbOptions options;
   // Overrides, applied over the scene's Table 1 parameters when given.
-  std::optional<double> thickness, eta, eta_pre, eta_phi, eps0, xi, beta_max, beta_min, max_overlap;
+  std::optional<double> thickness, eta, eta_pre, eta_phi, eps0, xi, beta_max, beta_min, max_overlap, momentum;
   std::optional<int> max_iterations;
 };
 
@@ -121,6 +121,7 @@ void apply_overrides(const AdsorbArgs& a, sqp::AdsorbOptions& o) {
   if (a.beta_min) o.beta_min = *a.beta_min;
   if (a.max_overlap) o.max_overlap = *a.max_overlap;
   if (a.max_iterations) o.max_iterations = *a.max_iterations;
+  if (a.momentum) o.momentum = *a.momentum;
   if (a.walker_constraints) o.newton_constraints = false;
   if (a.walker_bending) o.exact_bending_gradient = false;
   if (a.soft_contact) o.hard_contact = false;
@@ -310,6 +311,8 @@ std::function<int()> add_adsorb_command(CLI::App& app) {
   cmd->add_option("--max-overlap", args->max_overlap,
                   "Overlap control: allowed tube overlap as a fraction of 2d (default 0.03; 0: Walker's plain penalty)");
   cmd->add_option("--max-iterations", args->max_iterations, "Iteration limit of step (2) (default 3000)");
+  cmd->add_option("--momentum", args->momentum,
+                  "Heavy-ball momentum with hard contacts: fraction of the last step added to the next trial (default 0.95; 0: plain SQP steps)");
   cmd->add_flag("--report", args->report, "Also write RUNDIR/report.html (as taut report)");
   cmd->add_flag("--walker-constraints", args->walker_constraints,
                 "Walker's damped constraint rows b(q,V) = -B instead of Newton corrections -B/beta");

@@ -41,6 +41,7 @@ void AdsorbOptions::validate() const {
   positive(max_displacement, "max_displacement");
   positive(max_start_distance, "max_start_distance");
   if (!(max_overlap >= 0 && max_overlap < 1)) throw std::invalid_argument("AdsorbOptions.max_overlap must lie in [0, 1)");
+  if (!(momentum >= 0 && momentum < 1)) throw std::invalid_argument("AdsorbOptions.momentum must lie in [0, 1)");
   non_negative(max_margin, "max_margin");
   non_negative(stall_tolerance, "stall_tolerance");
   non_negative(pre_stall_tolerance, "pre_stall_tolerance");
@@ -58,10 +59,10 @@ std::string AdsorbOptions::to_string() const {
       "thickness={} eta_pre={} eta={} eta_phi={} eps0={} xi={} beta_max={} beta_min={} "
       "walker_sensitivity={} exact_bending_gradient={} max_displacement={} newton_constraints={} pre_tolerance={} pull_far_end={} max_pre_iterations={} max_iterations={} zeta_reset={} "
       "stall_tolerance={} pre_stall_tolerance={} stall_window={} constraint_tolerance={} max_overlap={} max_margin={} "
-      "final_projection={} hard_contact={}",
+      "final_projection={} hard_contact={} momentum={}",
       thickness, eta_pre, eta, eta_phi, eps0, xi, beta_max, beta_min, walker_sensitivity, exact_bending_gradient, max_displacement, newton_constraints, pre_tolerance, pull_far_end,
       max_pre_iterations, max_iterations, zeta_reset, stall_tolerance, pre_stall_tolerance, stall_window,
-      constraint_tolerance, max_overlap, max_margin, final_projection, hard_contact);
+      constraint_tolerance, max_overlap, max_margin, final_projection, hard_contact, momentum);
 }
 
 const char* termination_name(AdsorbTermination t) {
@@ -330,6 +331,7 @@ struct LineSearch {
   const VectorXd* weights = nullptr;
   const ContactRows* contacts = nullptr;  // hard self-contact, when on
   const std::atomic<bool>* stop = nullptr;  // checked before every trial step
+  const VectorXd* momentum = nullptr;  // heavy-ball term added to the first trial's displacement
   double residual_l1(const State& s) const {
     return fem::l1_norm(s.b) + (stage == 2 ? fem::l1_norm(s.c) : 0.0);
   }
@@ -371,10 +373,22 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
   const double first_beta = beta;
   const bool with_contacts = ls.contacts && !ls.contacts->empty();
   const double violation0 = with_contacts ? ls.contacts->violation(curve) : 0.0;
-  for (;; beta /= 2) {
+  // A trial with momentum that is refused is tried again at the same β without it (the
+  // factorization is reused) before β is halved.
+  bool momentum_trial = ls.momentum && ls.momentum->size() == curve.x.size();
+  std::optional<Solution> sol;
+  double solved_beta = -1;
+  for (bool first = true;; first = false) {
+    if (!first) {
+      if (momentum_trial) momentum_trial = false;
+      else beta /= 2;
+    }
     if (ls.stop && ls.stop->load(std::memory_order_relaxed)) return SearchResult::interrupted;
     if (beta < ls.o.beta_min) return SearchResult::step_too_small;
-    const auto sol = solver.solve(beta, factorizations);
+    if (beta != solved_beta) {
+      sol = solver.solve(beta, factorizations);
+      solved_beta = beta;
+    }
     if (!sol) return SearchResult::solver_failed;
     // Newton steps take the whole correction unless it alone would exceed the step bound (near
     // dependent constraints make it large): then a fraction of it.
@@ -385,6 +399,7 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
     // strands cannot follow a whole correction that drives them into each other.
     if (ls.o.newton_constraints && with_contacts) t *= beta / first_beta;
     VectorXd displacement = beta * sol->energy_velocity + t * sol->correction_velocity;
+    if (momentum_trial) displacement += *ls.momentum;
     std::optional<ContactStep> contact;
     if (with_contacts) {
       contact = contact_step(*ls.contacts, [&](const Eigen::MatrixXd& f) { return solver.velocity_response(f); }, beta,
@@ -454,6 +469,8 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
   TrialLU lu;
   StallDetector stall(o.pre_stall_tolerance, o.stall_window);
   double beta = o.beta_max / 2, zeta = 0;
+  VectorXd momentum;  // o.momentum times the last accepted displacement
+  const bool with_momentum = o.momentum > 0 && o.hard_contact;
   bool pulling = false;  // the far end is being pulled: the energy may stall while it travels
   int outside = 0;  // a node not yet within the tolerance (where the next check starts)
   for (int it = 0;; ++it) {
@@ -478,8 +495,11 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
     TrialSolver solver(L, lu);
     if (o.hard_contact) contacts = contact_rows(curve, o.thickness, ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
+    const VectorXd before = curve.x;
+    ls.momentum = with_momentum ? &momentum : nullptr;
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r != SearchResult::accepted) return termination_of(r);
+    if (ls.momentum) momentum = o.momentum * (curve.x - before);
     sum.iterations_step1 = it + 1;
     if (progress && !progress(report(1, it + 1, s, beta, zeta, curve))) return AdsorbTermination::interrupted;
   }
@@ -499,6 +519,8 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
   TrialLU lu;
   double beta = o.beta_max / 2, zeta = 0;
   StallDetector stall(o.stall_tolerance, o.stall_window);
+  VectorXd momentum;  // o.momentum times the last accepted displacement
+  const bool with_momentum = o.momentum > 0 && o.hard_contact;
   double previous_margin = -1, previous_distance = 0;
   for (int it = 0;; ++it) {
     if (it >= o.max_iterations) return AdsorbTermination::max_iterations;
@@ -509,8 +531,11 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
     TrialSolver solver(L, lu);
     if (o.hard_contact) contacts = contact_rows(curve, o.thickness, ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
+    const VectorXd before = curve.x;
+    ls.momentum = with_momentum ? &momentum : nullptr;
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r == SearchResult::solver_failed || r == SearchResult::interrupted) return termination_of(r);
+    if (r == SearchResult::accepted && ls.momentum) momentum = o.momentum * (curve.x - before);
     bool converged = r == SearchResult::step_too_small;
     if (!converged) {
       sum.iterations_step2 = it + 1;

@@ -29,6 +29,7 @@ TEST(AdsorbOptions, ValidateNamesTheBadField) {
   expect_bad([](AdsorbOptions& o) { o.beta_min = 1; }, "beta_min");
   expect_bad([](AdsorbOptions& o) { o.max_overlap = 1; }, "max_overlap");
   expect_bad([](AdsorbOptions& o) { o.eps0 = 0; }, "eps0");
+  expect_bad([](AdsorbOptions& o) { o.momentum = 1; }, "momentum");
   EXPECT_NE(AdsorbOptions{}.to_string().find("beta_max=0.03"), std::string::npos);
 }
 
@@ -69,11 +70,12 @@ TEST(Adsorb, RoundedCubeScene) { expect_reproduced("rounded-cube"); }
 // Walker's penalty alone, with taut's overlap control (--soft-contact).
 TEST(Adsorb, TennisBallSceneWithThePenaltyAlone) { expect_reproduced("tennis-ball", false); }
 
-TEST(Adsorb, HardContactsStopStrandsPassingThroughEachOther) {
-  // genus2 with the penalty alone: strands slide through each other (closest approach 0.16-0.29
-  // within the first 400 iterations); with hard contacts they stay 2d apart throughout.
+// genus2 reconfigures on the surface for hundreds of iterations: with the penalty alone its strands
+// slid through each other (closest approach 0.16-0.29); with hard contacts they stay 2d apart
+// throughout, and with momentum it ends within Table 1's iterations (1777 without). It ends on
+// Walker's own rule, the step size falling below β_min.
+TEST(Adsorb, Genus2SceneKeepsItsStrandsApartThroughout) {
   AdsorbScene s = adsorb_scene("genus2");
-  s.options.max_iterations = 400;
   double closest = std::numeric_limits<double>::infinity();
   int measured = 0;
   const AdsorbSummary r = adsorb(s.curve, *s.surface, s.options, [&](const AdsorbIteration& it) {
@@ -83,9 +85,45 @@ TEST(Adsorb, HardContactsStopStrandsPassingThroughEachOther) {
     }
     return true;
   });
-  EXPECT_EQ(r.iterations_step2, 400);
-  EXPECT_EQ(measured, 20);
+  EXPECT_TRUE(r.termination == AdsorbTermination::step_too_small || r.termination == AdsorbTermination::converged)
+      << termination_name(r.termination);
+  EXPECT_GE(measured, 10);
   EXPECT_GE(closest, 0.999 * 2 * s.options.thickness);
+  EXPECT_GE(r.min_self_distance, 0.999 * 2 * s.options.thickness);
+  EXPECT_LE(r.b_inf, s.paper_b_inf);
+  EXPECT_LE(r.c_inf, s.paper_c_inf);
+  EXPECT_LE(r.iterations_step1 + r.iterations_step2, s.paper_iterations_step1 + s.paper_iterations_step2);
+  ::testing::Test::RecordProperty("iterations", r.iterations_step1 + r.iterations_step2);
+}
+
+// Momentum is for hard contacts only: with the penalty alone the run is the plain one, step for step.
+TEST(Adsorb, MomentumIsOffWithThePenaltyAlone) {
+  auto run = [](double momentum) {
+    AdsorbScene s = adsorb_scene("tennis-ball", 60);
+    s.options.hard_contact = false;
+    s.options.momentum = momentum;
+    s.options.max_pre_iterations = 15;
+    s.options.max_iterations = 15;
+    const AdsorbSummary r = adsorb(s.curve, *s.surface, s.options);
+    return std::make_pair(r.iterations_step1 + r.iterations_step2, Eigen::VectorXd(s.curve.x));
+  };
+  const auto plain = run(0), with = run(0.95);
+  EXPECT_GT(plain.first, 10);
+  EXPECT_EQ(plain.first, with.first);
+  EXPECT_EQ(plain.second, with.second);
+}
+
+// With hard contacts momentum changes the path (and shortens it): the same short run differs.
+TEST(Adsorb, MomentumChangesTheStepsWithHardContacts) {
+  auto run = [](double momentum) {
+    AdsorbScene s = adsorb_scene("tennis-ball", 60);
+    s.options.momentum = momentum;
+    s.options.max_pre_iterations = 15;
+    s.options.max_iterations = 0;
+    adsorb(s.curve, *s.surface, s.options);
+    return Eigen::VectorXd(s.curve.x);
+  };
+  EXPECT_GT((run(0) - run(0.95)).norm(), 1e-6);
 }
 
 TEST(Adsorb, ProgressCanStopTheRun) {

@@ -52,6 +52,13 @@ struct AdsorbOptions {
   /// removes the whole constraint error to first order (a Newton correction); false is Walker's
   /// b(q, V) = −B, c(μ, V) = −C, which removes the fraction β per step.
   bool newton_constraints = true;
+  /// Heavy-ball momentum (taut's addition), both steps, with hard self-contact only: the first
+  /// trial of an iteration adds this fraction of the last accepted displacement; when that trial
+  /// is refused, the same β is tried without it before β is halved. Gradient steps bounded by
+  /// β_max crawl along the long valleys of the reconfiguring scenes (genus2: 1777 iterations
+  /// without, 353 with). 0 disables it. With the penalty alone it is off: a carried displacement
+  /// can push strands through the penalty's explicit barrier (the sphere coil overlapped).
+  double momentum = 0.95;
   /// Step (1) ends once every node is within this distance of Γ.
   double pre_tolerance = 0.05;
   /// Step (2) is not started (termination not_near_surface) when after step (1) a node is farther
