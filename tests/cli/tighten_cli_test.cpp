@@ -108,9 +108,10 @@ TEST_F(TightenCli, KilledRunResumedFromItsCheckpointEndsLikeAnUninterruptedOne) 
   const fs::path whole = dir_ / "whole", killed = dir_ / "killed";
   ASSERT_EQ(run("tighten builtin:trefoil:80 -o '" + whole.string() + "'" + args), 0);
   // Start the same run, SIGKILL it once a checkpoint exists (at a moment that varies), resume.
+  // The wait for the first checkpoint (at most 60 s) also covers a sanitizer build: 4 s did not.
   const std::string script =
       "'" TAUT_CLI "' tighten builtin:trefoil:80 -o '" + killed.string() + "'" + args +
-      " > /dev/null 2>&1 & pid=$!; for i in $(seq 1 400); do [ -e '" + killed.string() +
+      " > /dev/null 2>&1 & pid=$!; for i in $(seq 1 6000); do [ -e '" + killed.string() +
       "/checkpoint.json' ] && break; sleep 0.01; done; sleep 0.$((RANDOM % 5)); kill -9 $pid; "
       "wait $pid 2> /dev/null; true";
   const fs::path script_file = dir_ / "kill.sh";
