@@ -499,7 +499,11 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
     ls.momentum = with_momentum ? &momentum : nullptr;
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r != SearchResult::accepted) return termination_of(r);
-    if (ls.momentum) momentum = o.momentum * (curve.x - before);
+    if (ls.momentum) {
+      momentum = o.momentum * (curve.x - before);
+      // The pulled end moves at its prescribed velocity, momentum or not.
+      if (dir.node >= 0) momentum.segment(3 * dir.node, 3).setZero();
+    }
     sum.iterations_step1 = it + 1;
     if (progress && !progress(report(1, it + 1, s, beta, zeta, curve))) return AdsorbTermination::interrupted;
   }

@@ -113,6 +113,28 @@ TEST(Adsorb, MomentumIsOffWithThePenaltyAlone) {
   EXPECT_EQ(plain.second, with.second);
 }
 
+// §5.1.1's pulled far end keeps its prescribed velocity (unit speed along −∇φ) with momentum on:
+// it moves by exactly β per iteration.
+TEST(Adsorb, PulledEndMovesAtItsPrescribedSpeedWithMomentum) {
+  AdsorbScene s = adsorb_scene("sphere-coil", 60);
+  s.options.hard_contact = true;
+  s.options.momentum = 0.95;
+  s.options.max_pre_iterations = 8;
+  s.options.max_iterations = 0;
+  const int far = s.curve.node_count() - 1;
+  Eigen::Vector3d last = s.curve.node(far);
+  int checked = 0;
+  adsorb(s.curve, *s.surface, s.options, [&](const AdsorbIteration& it) {
+    if (it.stage != 1) return true;
+    const Eigen::Vector3d now = it.curve->node(far);
+    EXPECT_NEAR((now - last).norm(), it.step, 1e-9) << "iteration " << it.iteration;
+    last = now;
+    ++checked;
+    return true;
+  });
+  EXPECT_EQ(checked, 8);
+}
+
 // With hard contacts momentum changes the path (and shortens it): the same short run differs.
 TEST(Adsorb, MomentumChangesTheStepsWithHardContacts) {
   auto run = [](double momentum) {
