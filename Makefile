@@ -30,8 +30,8 @@ check: build
 check-asan: deps
 	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DTAUT_SANITIZE=ON > /dev/null
 	@cmake --build $(ASAN_BUILD) -j$(JOBS)
-	@# Left out: the slow-labelled tests and the rounded-cube scene (18 min under ASan; 4 s in make check).
-	@cd $(ASAN_BUILD) && ctest --output-on-failure -j$(JOBS) -LE slow -E '^Adsorb\.RoundedCubeScene$$'
+	@# Left out: the slow-labelled tests and the rounded-cube and genus2 scenes (18 min for the cube under ASan; 4-5 s each in make check).
+	@cd $(ASAN_BUILD) && ctest --output-on-failure -j$(JOBS) -LE slow -E '^Adsorb\.(RoundedCubeScene|Genus2SceneKeepsItsStrandsApartThroughout)$$'
 
 bench: build
 	@$(BUILD)/bin/taut_bench
