@@ -218,6 +218,9 @@ class TrialSolver {
     return s;
   }
 
+  /// The node with a prescribed velocity, or -1.
+  int fixed_node() const { return L_.fixed_node; }
+
   /// The velocities K⁻¹ [f; 0] for forces f on the nodes (columns of `force`, 3n rows), with the
   /// last factorization; a node with a prescribed velocity does not move.
   Eigen::MatrixXd velocity_response(const Eigen::MatrixXd& force) const {
@@ -315,6 +318,13 @@ AdsorbIteration report(int stage, int iteration, const State& s, double step, do
   return r;
 }
 
+// Heavy-ball memory of one schedule step (AdsorbOptions::momentum): `fraction` times the last
+// accepted displacement, with the node of a prescribed velocity left out (it moves as prescribed).
+struct Momentum {
+  double fraction = 0;
+  VectorXd term;  // empty until a step has been accepted
+};
+
 // One iteration's merit line search (Algorithm 2), shared by both steps. The merit is
 // energy + ζ ‖residuals‖₁; the predicted change of a step with displacement β V_e + t V_c
 // (t = 1 for Newton steps, β for Walker's) is β δE(V_e) + t δE(V_c) − ζ ‖residuals‖₁ (60), and ζ
@@ -331,13 +341,14 @@ struct LineSearch {
   const VectorXd* weights = nullptr;
   const ContactRows* contacts = nullptr;  // hard self-contact, when on
   const std::atomic<bool>* stop = nullptr;  // checked before every trial step
-  const VectorXd* momentum = nullptr;  // heavy-ball term added to the first trial's displacement
+  Momentum* momentum = nullptr;  // with momentum: added to the first trial, updated on acceptance
   double residual_l1(const State& s) const {
     return fem::l1_norm(s.b) + (stage == 2 ? fem::l1_norm(s.c) : 0.0);
   }
 };
 
 enum class SearchResult { accepted, step_too_small, solver_failed, interrupted };
+
 
 Forcing forcing(const P2Curve& curve, const State& s, const AdsorbOptions& o, VectorXd explicit_part) {
   SparseMatrix bend = fem::bending_operator(curve);
@@ -375,7 +386,7 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
   const double violation0 = with_contacts ? ls.contacts->violation(curve) : 0.0;
   // A trial with momentum that is refused is tried again at the same β without it (the
   // factorization is reused) before β is halved.
-  bool momentum_trial = ls.momentum && ls.momentum->size() == curve.x.size();
+  bool momentum_trial = ls.momentum && ls.momentum->term.size() == curve.x.size();
   std::optional<Solution> sol;
   double solved_beta = -1;
   for (bool first = true;; first = false) {
@@ -399,7 +410,7 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
     // strands cannot follow a whole correction that drives them into each other.
     if (ls.o.newton_constraints && with_contacts) t *= beta / first_beta;
     VectorXd displacement = beta * sol->energy_velocity + t * sol->correction_velocity;
-    if (momentum_trial) displacement += *ls.momentum;
+    if (momentum_trial) displacement += ls.momentum->term;
     std::optional<ContactStep> contact;
     if (with_contacts) {
       contact = contact_step(*ls.contacts, [&](const Eigen::MatrixXd& f) { return solver.velocity_response(f); }, beta,
@@ -438,6 +449,10 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
     State ts = evaluate(trial, ls.surface, ls.o, ls.reference, ls.stage, true, ls.penalty_thickness, ls.weights);
     const double contact_terms = contact ? zc * (ls.contacts->violation(trial) - violation0) : 0.0;
     if (ls.energy(ts) + z * ls.residual_l1(ts) + contact_terms <= e0 + z * l0 + ls.o.xi * std::min(predicted, 0.0)) {
+      if (ls.momentum) {
+        ls.momentum->term = ls.momentum->fraction * (trial.x - curve.x);
+        if (const int fixed = solver.fixed_node(); fixed >= 0) ls.momentum->term.segment(3 * fixed, 3).setZero();
+      }
       curve = std::move(trial);
       s = std::move(ts);
       zeta = z;
@@ -469,8 +484,8 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
   TrialLU lu;
   StallDetector stall(o.pre_stall_tolerance, o.stall_window);
   double beta = o.beta_max / 2, zeta = 0;
-  VectorXd momentum;  // o.momentum times the last accepted displacement
-  const bool with_momentum = o.momentum > 0 && o.hard_contact;
+  Momentum momentum{o.momentum, {}};
+  if (o.momentum > 0 && o.hard_contact) ls.momentum = &momentum;
   bool pulling = false;  // the far end is being pulled: the energy may stall while it travels
   int outside = 0;  // a node not yet within the tolerance (where the next check starts)
   for (int it = 0;; ++it) {
@@ -495,15 +510,8 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
     TrialSolver solver(L, lu);
     if (o.hard_contact) contacts = contact_rows(curve, o.thickness, ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
-    const VectorXd before = curve.x;
-    ls.momentum = with_momentum ? &momentum : nullptr;
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r != SearchResult::accepted) return termination_of(r);
-    if (ls.momentum) {
-      momentum = o.momentum * (curve.x - before);
-      // The pulled end moves at its prescribed velocity, momentum or not.
-      if (dir.node >= 0) momentum.segment(3 * dir.node, 3).setZero();
-    }
     sum.iterations_step1 = it + 1;
     if (progress && !progress(report(1, it + 1, s, beta, zeta, curve))) return AdsorbTermination::interrupted;
   }
@@ -523,8 +531,8 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
   TrialLU lu;
   double beta = o.beta_max / 2, zeta = 0;
   StallDetector stall(o.stall_tolerance, o.stall_window);
-  VectorXd momentum;  // o.momentum times the last accepted displacement
-  const bool with_momentum = o.momentum > 0 && o.hard_contact;
+  Momentum momentum{o.momentum, {}};
+  if (o.momentum > 0 && o.hard_contact) ls.momentum = &momentum;
   double previous_margin = -1, previous_distance = 0;
   for (int it = 0;; ++it) {
     if (it >= o.max_iterations) return AdsorbTermination::max_iterations;
@@ -535,11 +543,8 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
     TrialSolver solver(L, lu);
     if (o.hard_contact) contacts = contact_rows(curve, o.thickness, ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
-    const VectorXd before = curve.x;
-    ls.momentum = with_momentum ? &momentum : nullptr;
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r == SearchResult::solver_failed || r == SearchResult::interrupted) return termination_of(r);
-    if (r == SearchResult::accepted && ls.momentum) momentum = o.momentum * (curve.x - before);
     bool converged = r == SearchResult::step_too_small;
     if (!converged) {
       sum.iterations_step2 = it + 1;
