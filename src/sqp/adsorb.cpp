@@ -52,17 +52,20 @@ void AdsorbOptions::validate() const {
   if (max_iterations < 0) throw std::invalid_argument("AdsorbOptions.max_iterations must be >= 0");
   if (zeta_reset < 1) throw std::invalid_argument("AdsorbOptions.zeta_reset must be >= 1");
   if (stall_window < 1) throw std::invalid_argument("AdsorbOptions.stall_window must be >= 1");
+  if (crawl_window < 0) throw std::invalid_argument("AdsorbOptions.crawl_window must be >= 0");
+  if (!(crawl_step_ratio >= 1) || !std::isfinite(crawl_step_ratio))
+    throw std::invalid_argument("AdsorbOptions.crawl_step_ratio must be finite and >= 1");
 }
 
 std::string AdsorbOptions::to_string() const {
   return fmt::format(
       "thickness={} eta_pre={} eta={} eta_phi={} eps0={} xi={} beta_max={} beta_min={} "
       "walker_sensitivity={} exact_bending_gradient={} max_displacement={} newton_constraints={} pre_tolerance={} pull_far_end={} max_pre_iterations={} max_iterations={} zeta_reset={} "
-      "stall_tolerance={} pre_stall_tolerance={} stall_window={} constraint_tolerance={} max_overlap={} max_margin={} "
+      "stall_tolerance={} pre_stall_tolerance={} stall_window={} crawl_window={} crawl_step_ratio={} constraint_tolerance={} max_overlap={} max_margin={} "
       "final_projection={} hard_contact={} momentum={}",
       thickness, eta_pre, eta, eta_phi, eps0, xi, beta_max, beta_min, walker_sensitivity, exact_bending_gradient, max_displacement, newton_constraints, pre_tolerance, pull_far_end,
       max_pre_iterations, max_iterations, zeta_reset, stall_tolerance, pre_stall_tolerance, stall_window,
-      constraint_tolerance, max_overlap, max_margin, final_projection, hard_contact, momentum);
+      crawl_window, crawl_step_ratio, constraint_tolerance, max_overlap, max_margin, final_projection, hard_contact, momentum);
 }
 
 const char* termination_name(AdsorbTermination t) {
@@ -531,6 +534,7 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
   TrialLU lu;
   double beta = o.beta_max / 2, zeta = 0;
   StallDetector stall(o.stall_tolerance, o.stall_window);
+  StallDetector crawl(o.stall_tolerance, o.crawl_window);
   Momentum momentum{o.momentum, {}};
   if (o.momentum > 0 && o.hard_contact) ls.momentum = &momentum;
   double previous_margin = -1, previous_distance = 0;
@@ -549,9 +553,12 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
     if (!converged) {
       sum.iterations_step2 = it + 1;
       if (progress && !progress(report(2, it + 1, s, beta, zeta, curve))) return AdsorbTermination::interrupted;
-      // Stalled: the energy no longer moves and the constraints hold.
-      converged = stall.stalled(ls.energy(s)) &&
-                  std::max(fem::linf_norm(s.b), fem::linf_norm(s.c)) <= o.constraint_tolerance;
+      // Stalled: the energy no longer moves and the constraints hold; a crawl of tiny steps is
+      // judged over a shorter window.
+      const bool stalled = stall.stalled(ls.energy(s));
+      const bool crawled = o.crawl_window > 0 && beta <= o.beta_max / o.crawl_step_ratio && crawl.stalled(ls.energy(s));
+      if (!(beta <= o.beta_max / o.crawl_step_ratio)) crawl.clear();
+      converged = (stalled || crawled) && std::max(fem::linf_norm(s.b), fem::linf_norm(s.c)) <= o.constraint_tolerance;
     }
     if (!converged) continue;
     const double allowed = (1 - o.max_overlap) * 2 * o.thickness;
@@ -572,6 +579,7 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
     sum.penalty_thickness = ls.penalty_thickness;
     s = evaluate(curve, &surface, o, reference, 2, true, ls.penalty_thickness);
     stall.clear();
+    crawl.clear();
     beta = o.beta_max / 2;
   }
 }

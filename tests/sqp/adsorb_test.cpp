@@ -30,6 +30,8 @@ TEST(AdsorbOptions, ValidateNamesTheBadField) {
   expect_bad([](AdsorbOptions& o) { o.max_overlap = 1; }, "max_overlap");
   expect_bad([](AdsorbOptions& o) { o.eps0 = 0; }, "eps0");
   expect_bad([](AdsorbOptions& o) { o.momentum = 1; }, "momentum");
+  expect_bad([](AdsorbOptions& o) { o.crawl_window = -1; }, "crawl_window");
+  expect_bad([](AdsorbOptions& o) { o.crawl_step_ratio = 0.5; }, "crawl_step_ratio");
   EXPECT_NE(AdsorbOptions{}.to_string().find("beta_max=0.03"), std::string::npos);
 }
 
@@ -94,6 +96,32 @@ TEST(Adsorb, Genus2SceneKeepsItsStrandsApartThroughout) {
   EXPECT_LE(r.c_inf, s.paper_c_inf);
   EXPECT_LE(r.iterations_step1 + r.iterations_step2, s.paper_iterations_step1 + s.paper_iterations_step2);
   ::testing::Test::RecordProperty("iterations", r.iterations_step1 + r.iterations_step2);
+}
+
+// The equipotential scene ends step (2) with a crawl: after the full steps only β ≈ β_max / 2048
+// is accepted. The crawl rule ends it three such iterations in, where the stall rule alone waits
+// for its 20-iteration window; the energy the crawl would still remove is below 1e-6 of itself.
+TEST(Adsorb, StepTwoEndsAfterThreeCrawlingSteps) {
+  auto run = [](int crawl_window, std::vector<double>& steps) {
+    AdsorbScene s = adsorb_scene("equipotential");
+    s.options.crawl_window = crawl_window;
+    const AdsorbSummary r = adsorb(s.curve, *s.surface, s.options, [&](const AdsorbIteration& it) {
+      if (it.stage == 2) steps.push_back(it.step);
+      return true;
+    });
+    EXPECT_EQ(r.termination, AdsorbTermination::converged);
+    return r;
+  };
+  std::vector<double> crawl_steps, stall_steps;
+  const AdsorbSummary crawl = run(3, crawl_steps), stall = run(0, stall_steps);
+  const double tiny = adsorb_scene("equipotential").options.beta_max / 1024;
+  ASSERT_GE(crawl_steps.size(), 3u);
+  for (size_t k = crawl_steps.size() - 3; k < crawl_steps.size(); ++k) EXPECT_LE(crawl_steps[k], tiny);
+  EXPECT_GT(crawl_steps[crawl_steps.size() - 4], tiny);  // the crawl had just begun
+  EXPECT_GE(stall.iterations_step2, crawl.iterations_step2 + 10);
+  EXPECT_NEAR(crawl.bending_energy, stall.bending_energy, 1e-6 * stall.bending_energy);
+  EXPECT_LE(crawl.b_inf, 1e-12);
+  EXPECT_LE(crawl.c_inf, 1e-12);
 }
 
 // Momentum is for hard contacts only: with the penalty alone the run is the plain one, step for step.

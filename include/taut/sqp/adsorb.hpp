@@ -80,6 +80,13 @@ struct AdsorbOptions {
   /// corrections large and poorly determined.
   double pre_stall_tolerance = 1e-6;
   int stall_window = 20;
+  /// While the line search of step (2) accepts only steps at or below β_max / crawl_step_ratio,
+  /// the stall rule looks at the last `crawl_window` iterations instead of `stall_window`
+  /// (taut's addition; 0 disables). Near a minimum the velocity of (66) stops being a descent
+  /// direction except at such tiny steps (its implicit bending operator is indefinite), and the
+  /// crawl that follows changes the energy by about 1e-7 of itself over the whole stall window.
+  int crawl_window = 3;
+  double crawl_step_ratio = 1024;
   double constraint_tolerance = 1e-6;
   /// Overlap control (taut's addition). Walker's penalty is soft: with Table 1's η the tubes of
   /// the converged scenes overlap by 10-20 %, and raising η enough to stop that makes the
