@@ -14,7 +14,7 @@ double ContactRows::violation(const fem::P2Curve& curve) const {
   return v;
 }
 
-double ContactRows::row_dot(int i, const VectorXd& v) const {
+double ContactRows::row_dot(int i, const Eigen::Ref<const VectorXd>& v) const {
   double sum = 0;
   for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(jacobian, i); it; ++it) sum += it.value() * v[it.col()];
   return sum;

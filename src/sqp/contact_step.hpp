@@ -22,7 +22,8 @@ struct ContactRows {
   bool empty() const { return pairs.empty(); }
   // Σ max(0, target − distance) over the pairs, measured on `curve`.
   double violation(const fem::P2Curve& curve) const;
-  double row_dot(int i, const Eigen::VectorXd& v) const;
+  // Row i of the jacobian times v (a Ref: matrix columns are not copied).
+  double row_dot(int i, const Eigen::Ref<const Eigen::VectorXd>& v) const;
 };
 
 // The pairs at least πd apart along the curve within 2d + 2 step_bound (two nodes approach each
