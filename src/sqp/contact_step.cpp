@@ -1,6 +1,6 @@
 #include "contact_step.hpp"
 
-#include <Eigen/QR>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
@@ -39,38 +39,43 @@ constexpr double kContactCushion = 1e-3;
 constexpr int kMaxRounds = 20;
 
 // U's columns β K⁻¹ Cᵀ e_i, solved once per trial step for each pair that needs one (the holding
-// and the pushing forces mostly involve the same pairs).
+// and the pushing forces mostly involve the same pairs), and the pair matrix's columns C U e_i.
+// Kept as separate vectors: the active set adds and drops them without copying the others.
 class PairResponses {
  public:
   PairResponses(const ContactRows& c, const VelocityResponse& respond, double beta, int n3)
-      : c_(c), respond_(respond), beta_(beta), column_(c.pairs.size(), -1), solved_(n3, 0) {}
+      : c_(c), respond_(respond), beta_(beta), n3_(n3), column_(c.pairs.size(), -1) {}
 
-  Eigen::MatrixXd of(const std::vector<int>& pairs) {
+  // Solves for the pairs that have no column yet.
+  void solve(const std::vector<int>& pairs) {
     std::vector<int> missing;
     for (int i : pairs)
       if (column_[i] < 0) missing.push_back(i);
-    if (!missing.empty()) {
-      Eigen::MatrixXd force = Eigen::MatrixXd::Zero(solved_.rows(), static_cast<int>(missing.size()));
-      for (size_t a = 0; a < missing.size(); ++a)
-        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(c_.jacobian, missing[a]); it; ++it)
-          force(it.col(), static_cast<int>(a)) = it.value();
-      const Eigen::MatrixXd u = beta_ * respond_(force);
-      const int first = static_cast<int>(solved_.cols());
-      solved_.conservativeResize(Eigen::NoChange, first + u.cols());
-      solved_.rightCols(u.cols()) = u;
-      for (size_t a = 0; a < missing.size(); ++a) column_[missing[a]] = first + static_cast<int>(a);
+    if (missing.empty()) return;
+    Eigen::MatrixXd force = Eigen::MatrixXd::Zero(n3_, static_cast<int>(missing.size()));
+    for (size_t a = 0; a < missing.size(); ++a)
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(c_.jacobian, missing[a]); it; ++it)
+        force(it.col(), static_cast<int>(a)) = it.value();
+    const Eigen::MatrixXd u = beta_ * respond_(force);
+    const int k = static_cast<int>(c_.pairs.size());
+    for (size_t a = 0; a < missing.size(); ++a) {
+      column_[missing[a]] = static_cast<int>(response_.size());
+      response_.push_back(u.col(static_cast<int>(a)));
+      VectorXd pair(k);
+      for (int i = 0; i < k; ++i) pair[i] = c_.row_dot(i, response_.back());
+      pair_.push_back(std::move(pair));
     }
-    Eigen::MatrixXd out(solved_.rows(), static_cast<int>(pairs.size()));
-    for (size_t a = 0; a < pairs.size(); ++a) out.col(static_cast<int>(a)) = solved_.col(column_[pairs[a]]);
-    return out;
   }
+  const VectorXd& response(int i) const { return response_[column_[i]]; }  // U e_i
+  double pair(int row, int i) const { return pair_[column_[i]][row]; }       // (C U)_{row, i}
 
  private:
   const ContactRows& c_;
   const VelocityResponse& respond_;
   double beta_;
+  int n3_;
   std::vector<int> column_;
-  Eigen::MatrixXd solved_;
+  std::vector<VectorXd> response_, pair_;
 };
 
 // The pair forces μ ≥ 0 for a trial step δ: with U = β K⁻¹ Cᵀ the displacement they cause
@@ -92,27 +97,24 @@ struct ContactForces {
   double max_force = 0;
 };
 
-// The forces of the active pairs that bring their linearized slacks to zero, dropping (from
-// `active` and the columns of `response`) the pair with the most negative force until all push.
-VectorXd active_forces(const ContactRows& c, const VectorXd& slack0, std::vector<int>& active, Eigen::MatrixXd& response) {
+// The forces of the active pairs that bring their linearized slacks to zero, dropping from
+// `active` the pair with the most negative force until all push.
+VectorXd active_forces(const VectorXd& slack0, std::vector<int>& active, const PairResponses& responses) {
   for (;;) {
     const int m = static_cast<int>(active.size());
     Eigen::MatrixXd s(m, m);
     VectorXd rhs(m);
     for (int i = 0; i < m; ++i) {
       rhs[i] = -slack0[active[i]];
-      for (int j = 0; j < m; ++j) s(i, j) = c.row_dot(active[i], response.col(j));
+      for (int j = 0; j < m; ++j) s(i, j) = responses.pair(active[i], active[j]);
     }
     s.diagonal().array() += 1e-12 * s.diagonal().cwiseAbs().maxCoeff();  // repeated rows
-    const VectorXd mu = s.colPivHouseholderQr().solve(rhs);
+    const VectorXd mu = s.partialPivLu().solve(rhs);
     int worst = -1;
     for (int i = 0; i < m; ++i)
       if (mu[i] < 0 && (worst < 0 || mu[i] < mu[worst])) worst = i;
     if (worst < 0 || m == 1) return mu.cwiseMax(0.0);
     active.erase(active.begin() + worst);
-    const int last = static_cast<int>(response.cols()) - 1;
-    if (worst < last) response.block(0, worst, response.rows(), last - worst) = response.rightCols(last - worst).eval();
-    response.conservativeResize(Eigen::NoChange, last);
   }
 }
 
@@ -124,7 +126,6 @@ std::optional<ContactForces> contact_forces(const ContactRows& c, PairResponses&
   for (int i = 0; i < k; ++i) slack0[i] = c.row_dot(i, step) - r[i];
   const double tolerance = 1e-9 * c.target;
   std::vector<int> active;
-  Eigen::MatrixXd response(n3, 0);  // U's columns of the active pairs
   VectorXd mu;
   ContactForces out;
   out.displacement = VectorXd::Zero(n3);
@@ -146,12 +147,11 @@ std::optional<ContactForces> contact_forces(const ContactRows& c, PairResponses&
       settled = true;
       break;
     }
-    const Eigen::MatrixXd u = responses.of(add);
-    response.conservativeResize(n3, response.cols() + u.cols());
-    response.rightCols(u.cols()) = u;
+    responses.solve(add);
     active.insert(active.end(), add.begin(), add.end());
-    mu = active_forces(c, slack0, active, response);
-    out.displacement = response * mu;
+    mu = active_forces(slack0, active, responses);
+    out.displacement.setZero();
+    for (size_t j = 0; j < active.size(); ++j) out.displacement += mu[static_cast<int>(j)] * responses.response(active[j]);
   }
   // Few pairs: k + 10 rounds bound the loop, and the check below decides as it always has.
   if (!settled && k + 10 > kMaxRounds) return std::nullopt;
