@@ -38,7 +38,7 @@ struct AdsorbArgs {
   bool force = false, report = false;
   bool walker_constraints = false;
   bool walker_bending = false;
-  bool soft_contact = false;
+  bool soft_contact = false, contact_after_penalty = false;
   sqp::AdsorbOptions options;
   // Overrides, applied over the scene's Table 1 parameters when given.
   std::optional<double> thickness, eta, eta_pre, eta_phi, eps0, xi, beta_max, beta_min, max_overlap, momentum;
@@ -124,7 +124,11 @@ void apply_overrides(const AdsorbArgs& a, sqp::AdsorbOptions& o) {
   if (a.momentum) o.momentum = *a.momentum;
   if (a.walker_constraints) o.newton_constraints = false;
   if (a.walker_bending) o.exact_bending_gradient = false;
-  if (a.soft_contact) o.hard_contact = false;
+  if (a.soft_contact) o.hard_contact = o.contact_after_penalty = false;
+  if (a.contact_after_penalty) {
+    o.hard_contact = false;
+    o.contact_after_penalty = true;
+  }
 }
 
 int run_adsorb(AdsorbArgs& a) {
@@ -230,6 +234,8 @@ int run_adsorb(AdsorbArgs& a) {
       {"thickness", options.thickness},
       {"penalty_thickness", s.penalty_thickness},
       {"hard_contact", options.hard_contact},
+      {"contact_after_penalty", options.contact_after_penalty},
+      {"iterations_step2_hard", s.iterations_step2_hard},
       {"B_inf", s.b_inf},
       {"C_inf", s.c_inf},
       {"B_inf_sqp", s.b_inf_sqp},
@@ -318,6 +324,9 @@ std::function<int()> add_adsorb_command(CLI::App& app) {
                 "Walker's damped constraint rows b(q,V) = -B instead of Newton corrections -B/beta");
   cmd->add_flag("--soft-contact", args->soft_contact,
                 "Walker's proximity penalty alone, without the hard self-contact constraints (strands 2d apart)");
+  cmd->add_flag("--contact-after-penalty", args->contact_after_penalty,
+                "Step (2) with the penalty alone, then continued with hard self-contact (the sphere-coil scene's schedule)")
+      ->excludes("--soft-contact");
   cmd->add_flag("--walker-bending", args->walker_bending,
                 "Walker's bending sensitivity (42) alone as the explicit force instead of the exact gradient of "
                 "the discrete J_b");

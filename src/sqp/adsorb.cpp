@@ -62,10 +62,10 @@ std::string AdsorbOptions::to_string() const {
       "thickness={} eta_pre={} eta={} eta_phi={} eps0={} xi={} beta_max={} beta_min={} "
       "walker_sensitivity={} exact_bending_gradient={} max_displacement={} newton_constraints={} pre_tolerance={} pull_far_end={} max_pre_iterations={} max_iterations={} zeta_reset={} "
       "stall_tolerance={} pre_stall_tolerance={} stall_window={} crawl_window={} crawl_step_ratio={} constraint_tolerance={} max_overlap={} max_margin={} "
-      "final_projection={} hard_contact={} momentum={}",
+      "final_projection={} hard_contact={} contact_after_penalty={} momentum={}",
       thickness, eta_pre, eta, eta_phi, eps0, xi, beta_max, beta_min, walker_sensitivity, exact_bending_gradient, max_displacement, newton_constraints, pre_tolerance, pull_far_end,
       max_pre_iterations, max_iterations, zeta_reset, stall_tolerance, pre_stall_tolerance, stall_window,
-      crawl_window, crawl_step_ratio, constraint_tolerance, max_overlap, max_margin, final_projection, hard_contact, momentum);
+      crawl_window, crawl_step_ratio, constraint_tolerance, max_overlap, max_margin, final_projection, hard_contact, contact_after_penalty, momentum);
 }
 
 const char* termination_name(AdsorbTermination t) {
@@ -521,9 +521,10 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
 }
 
 // Step (2): Algorithm 1 with the merit line search of Algorithm 2, then overlap control.
+// Step (2); `done` iterations of it came before (numbering and the iteration limit go on).
 AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
                             const VectorXd& reference, const AdsorbProgress& progress,
-                            const std::atomic<bool>* stop, AdsorbSummary& sum) {
+                            const std::atomic<bool>* stop, AdsorbSummary& sum, int done = 0) {
   LineSearch ls{o, 2, &surface, reference, o.max_displacement * o.thickness,
                 [&o](const State& s) { return s.bending + o.eta * s.proximity; }, o.thickness};
   sum.penalty_thickness = ls.penalty_thickness;
@@ -539,7 +540,7 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
   if (o.momentum > 0 && o.hard_contact) ls.momentum = &momentum;
   double previous_margin = -1, previous_distance = 0;
   for (int it = 0;; ++it) {
-    if (it >= o.max_iterations) return AdsorbTermination::max_iterations;
+    if (done + it >= o.max_iterations) return AdsorbTermination::max_iterations;
     if (it % o.zeta_reset == 0) zeta = 0;
     const Forcing F = forcing(curve, s, o, o.eta * s.proximity_gradient);
     const fem::ElementConstraint sc = fem::surface_constraint(curve, surface, true);
@@ -551,8 +552,8 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
     if (r == SearchResult::solver_failed || r == SearchResult::interrupted) return termination_of(r);
     bool converged = r == SearchResult::step_too_small;
     if (!converged) {
-      sum.iterations_step2 = it + 1;
-      if (progress && !progress(report(2, it + 1, s, beta, zeta, curve))) return AdsorbTermination::interrupted;
+      sum.iterations_step2 = done + it + 1;
+      if (progress && !progress(report(2, done + it + 1, s, beta, zeta, curve))) return AdsorbTermination::interrupted;
       // Stalled: the energy no longer moves and the constraints hold; a crawl of tiny steps is
       // judged over a shorter window.
       const bool stalled = stall.stalled(ls.energy(s));
@@ -690,6 +691,14 @@ AdsorbSummary adsorb(P2Curve& curve, const surface::Surface& surface, const Adso
     return sum;
   } else {
     sum.termination = merit_sqp(curve, surface, options, reference, progress, stop, sum);
+    const bool ended = sum.termination == AdsorbTermination::converged || sum.termination == AdsorbTermination::step_too_small;
+    if (options.contact_after_penalty && !options.hard_contact && ended) {
+      AdsorbOptions hard = options;
+      hard.hard_contact = true;
+      const int soft = sum.iterations_step2;
+      sum.termination = merit_sqp(curve, surface, hard, reference, progress, stop, sum, soft);
+      sum.iterations_step2_hard = sum.iterations_step2 - soft;
+    }
   }
   State s = evaluate(curve, &surface, options, reference, 2, false);
   sum.b_inf_sqp = fem::linf_norm(s.b);

@@ -42,8 +42,10 @@ AdsorbScene adsorb_scene(const std::string& name, int elements) {
     s.options.pull_far_end = true;
     // 45 units of tube 2d wide on a sphere of area 21.2 cover 85 % of it: dragged down by one
     // end, the coil cannot pack that tightly without overlap, and with hard contacts step (1)
-    // jams before the curve reaches the sphere. Walker's penalty (soft) is used here.
+    // jams before the curve reaches the sphere. Walker's penalty (soft) winds the coil; step (2)
+    // then goes on with hard contacts, which push its overlapping turns 2d apart.
     s.options.hard_contact = false;
+    s.options.contact_after_penalty = true;
     s.paper_length = 45.055;
     s.paper_iterations_step1 = 434;
     s.paper_iterations_step2 = 587;

@@ -24,7 +24,7 @@ TEST(AdsorbCli, SceneWritesTheRunDirectory) {
   const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
   for (const char* key : {"B_inf", "C_inf", "iterations_step1", "iterations_step2", "bending_energy",
                           "proximity_energy", "min_self_distance", "rho_g_min", "thickness", "wall_seconds",
-                          "termination"})
+                          "termination", "hard_contact", "contact_after_penalty", "iterations_step2_hard"})
     EXPECT_TRUE(summary.contains(key)) << key;
   // Either stop rule: the energy stalled, or Walker's β < β_min.
   EXPECT_TRUE(summary["termination"] == "converged" || summary["termination"] == "step_too_small") << summary["termination"];
@@ -80,6 +80,7 @@ TEST(AdsorbCli, BadInputIsExitTwoAndWritesNothing) {
       {"--scene no-such-scene", "unknown scene"},
       {"--surface sphere:1", "go together"},
       {"--surface sphere:1 --curve 'param:cos(t);sin(t)'", "param:X;Y;Z"},
+      {"--scene tennis-ball --soft-contact --contact-after-penalty", "excludes"},
   };
   for (const Case& c : cases) {
     const CliResult r = run_cli("adsorb " + c.args + " -o '" + dir.string() + "'", "", 300);

@@ -124,6 +124,36 @@ TEST(Adsorb, StepTwoEndsAfterThreeCrawlingSteps) {
   EXPECT_LE(crawl.c_inf, 1e-12);
 }
 
+// With Walker's plain penalty the tennis ball's strands overlap by a fifth of 2d; continuing step (2)
+// with hard contacts from there pushes them 2d apart. The penalty part is the plain run, step for
+// step, and the iterations go on being numbered after it.
+TEST(Adsorb, ContactAfterPenaltyPushesTheOverlappingStrandsApart) {
+  auto run = [](bool after, std::vector<int>& numbers) {
+    AdsorbScene s = adsorb_scene("tennis-ball");
+    s.options.hard_contact = false;
+    s.options.max_overlap = 0;
+    s.options.contact_after_penalty = after;
+    const AdsorbSummary r = adsorb(s.curve, *s.surface, s.options, [&](const AdsorbIteration& it) {
+      if (it.stage == 2) numbers.push_back(it.iteration);
+      return true;
+    });
+    EXPECT_EQ(r.termination, AdsorbTermination::converged);
+    EXPECT_LE(r.b_inf, s.paper_b_inf);
+    EXPECT_LE(r.c_inf, s.paper_c_inf);
+    return r;
+  };
+  std::vector<int> soft_numbers, numbers;
+  const AdsorbSummary soft = run(false, soft_numbers), after = run(true, numbers);
+  const double two_d = 2 * adsorb_scene("tennis-ball").options.thickness;
+  EXPECT_LT(soft.min_self_distance, 0.85 * two_d);
+  EXPECT_EQ(soft.iterations_step2_hard, 0);
+  EXPECT_GE(after.min_self_distance, 0.999 * two_d);
+  EXPECT_GT(after.iterations_step2_hard, 0);
+  EXPECT_EQ(after.iterations_step2, soft.iterations_step2 + after.iterations_step2_hard);
+  ASSERT_EQ(static_cast<int>(numbers.size()), after.iterations_step2);
+  for (size_t k = 0; k < numbers.size(); ++k) EXPECT_EQ(numbers[k], static_cast<int>(k) + 1);
+}
+
 // Momentum is for hard contacts only: with the penalty alone the run is the plain one, step for step.
 TEST(Adsorb, MomentumIsOffWithThePenaltyAlone) {
   auto run = [](double momentum) {

@@ -106,6 +106,11 @@ struct AdsorbOptions {
   /// the penalty's weight. The penalty stays (it acts where the tube bends back on itself).
   /// false: Walker's penalty alone (with the overlap control). Not used by relax().
   bool hard_contact = true;
+  /// With hard_contact false: once step (2) with the penalty alone has ended, it continues from
+  /// that curve with hard self-contact until it ends again (taut's addition; the sphere-coil
+  /// scene). Where hard contacts from the start jam (a dense coil still being wound) the penalty
+  /// winds it, overlapping, and the contacts then push the strands 2d apart.
+  bool contact_after_penalty = false;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
@@ -136,6 +141,7 @@ struct AdsorbSummary {
   AdsorbTermination termination = AdsorbTermination::max_iterations;
   AdsorbTermination pre_termination = AdsorbTermination::max_iterations;
   int iterations_step1 = 0, iterations_step2 = 0;
+  int iterations_step2_hard = 0;  ///< of iterations_step2, those after the penalty (contact_after_penalty)
   double bending_energy = 0, proximity_energy = 0;
   double b_inf = 0, c_inf = 0;          ///< (74) at the end
   double b_inf_sqp = 0, c_inf_sqp = 0;  ///< at the last SQP iterate (before the projection)
