@@ -520,8 +520,8 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
   }
 }
 
-// Step (2): Algorithm 1 with the merit line search of Algorithm 2, then overlap control.
-// Step (2); `done` iterations of it came before (numbering and the iteration limit go on).
+// Step (2): Algorithm 1 with the merit line search of Algorithm 2, then overlap control. `done`
+// iterations of step (2) came before (their numbering and the iteration limit go on).
 AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, const AdsorbOptions& o,
                             const VectorXd& reference, const AdsorbProgress& progress,
                             const std::atomic<bool>* stop, AdsorbSummary& sum, int done = 0) {
@@ -557,8 +557,9 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
       // Stalled: the energy no longer moves and the constraints hold; a crawl of tiny steps is
       // judged over a shorter window.
       const bool stalled = stall.stalled(ls.energy(s));
-      const bool crawled = o.crawl_window > 0 && beta <= o.beta_max / o.crawl_step_ratio && crawl.stalled(ls.energy(s));
-      if (!(beta <= o.beta_max / o.crawl_step_ratio)) crawl.clear();
+      const bool tiny = beta <= o.beta_max / o.crawl_step_ratio;
+      if (!tiny) crawl.clear();
+      const bool crawled = o.crawl_window > 0 && tiny && crawl.stalled(ls.energy(s));
       converged = (stalled || crawled) && std::max(fem::linf_norm(s.b), fem::linf_norm(s.c)) <= o.constraint_tolerance;
     }
     if (!converged) continue;
