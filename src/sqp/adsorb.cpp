@@ -352,7 +352,6 @@ struct LineSearch {
 
 enum class SearchResult { accepted, step_too_small, solver_failed, interrupted };
 
-
 Forcing forcing(const P2Curve& curve, const State& s, const AdsorbOptions& o, VectorXd explicit_part) {
   SparseMatrix bend = fem::bending_operator(curve);
   const VectorXd semi_implicit = bend * s.kappa;
@@ -556,10 +555,11 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
       if (progress && !progress(report(2, done + it + 1, s, beta, zeta, curve))) return AdsorbTermination::interrupted;
       // Stalled: the energy no longer moves and the constraints hold; a crawl of tiny steps is
       // judged over a shorter window.
-      const bool stalled = stall.stalled(ls.energy(s));
+      const double energy = ls.energy(s);
+      const bool stalled = stall.stalled(energy);
       const bool tiny = beta <= o.beta_max / o.crawl_step_ratio;
       if (!tiny) crawl.clear();
-      const bool crawled = o.crawl_window > 0 && tiny && crawl.stalled(ls.energy(s));
+      const bool crawled = o.crawl_window > 0 && tiny && crawl.stalled(energy);
       converged = (stalled || crawled) && std::max(fem::linf_norm(s.b), fem::linf_norm(s.c)) <= o.constraint_tolerance;
     }
     if (!converged) continue;

@@ -147,6 +147,7 @@ TEST(Adsorb, ContactAfterPenaltyPushesTheOverlappingStrandsApart) {
   const double two_d = 2 * adsorb_scene("tennis-ball").options.thickness;
   EXPECT_LT(soft.min_self_distance, 0.85 * two_d);
   EXPECT_EQ(soft.iterations_step2_hard, 0);
+  EXPECT_EQ(static_cast<int>(soft_numbers.size()), soft.iterations_step2);
   EXPECT_GE(after.min_self_distance, 0.999 * two_d);
   EXPECT_GT(after.iterations_step2_hard, 0);
   EXPECT_EQ(after.iterations_step2, soft.iterations_step2 + after.iterations_step2_hard);
