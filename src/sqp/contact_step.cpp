@@ -57,13 +57,10 @@ class PairResponses {
       for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(c_.jacobian, missing[a]); it; ++it)
         force(it.col(), static_cast<int>(a)) = it.value();
     const Eigen::MatrixXd u = beta_ * respond_(force);
-    const int k = static_cast<int>(c_.pairs.size());
     for (size_t a = 0; a < missing.size(); ++a) {
       column_[missing[a]] = static_cast<int>(response_.size());
       response_.push_back(u.col(static_cast<int>(a)));
-      VectorXd pair(k);
-      for (int i = 0; i < k; ++i) pair[i] = c_.row_dot(i, response_.back());
-      pair_.push_back(std::move(pair));
+      pair_.push_back(c_.jacobian * response_.back());
     }
   }
   const VectorXd& response(int i) const { return response_[column_[i]]; }  // U e_i
