@@ -223,7 +223,7 @@ int run_adsorb(AdsorbArgs& a) {
     return kExitBadInput;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const Eigen::VectorXd rho = fem::global_radius_of_curvature(curve);
+  const double rho_g_min = fem::min_global_radius_of_curvature(curve);
   nlohmann::json summary = {
       {"input", input},
       {"surface", surface_name},
@@ -248,7 +248,7 @@ int run_adsorb(AdsorbArgs& a) {
       {"proximity_energy", s.proximity_energy},
       {"min_self_distance", std::isfinite(s.min_self_distance) ? nlohmann::json(s.min_self_distance) : nlohmann::json(nullptr)},
       {"tube_overlap", std::isfinite(s.min_self_distance) ? nlohmann::json(std::max(0.0, 2 * options.thickness - s.min_self_distance) / (2 * options.thickness)) : nlohmann::json(0.0)},
-      {"rho_g_min", rho.minCoeff()},
+      {"rho_g_min", rho_g_min},
       {"factorizations", s.factorizations},
       {"wall_seconds", wall},
       {"options", options.to_string()},

@@ -1,12 +1,77 @@
 #include "taut/fem/global_curvature.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "taut/fem/bending.hpp"
+#include "taut/geom/chain_tree.hpp"
 #include "taut/thickness/rho_g.hpp"
 
 namespace taut::fem {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = std::numbers::pi;
+// Slack of the lower bounds, so that rounding never prunes a node that holds the minimum.
+constexpr double kAngleSlack = 1e-9;
+constexpr double kBoundSlack = 1e-9;
+
+// The nodes of a tree over the curve's nodes: a bounding sphere and a cone holding the tangents
+// of the nodes under it (half angle pi when the tangents spread too far or one is undefined).
+struct NodeGroup {
+  Vec3 centre = Vec3::Zero();
+  double radius = 0;
+  Vec3 axis = Vec3::Zero();
+  double half_angle = kPi;
+};
+
+NodeGroup group_of(const geom::ChainNode& n, const std::vector<Vec3>& tau) {
+  NodeGroup g;
+  g.centre = 0.5 * (n.box.lo + n.box.hi);
+  g.radius = 0.5 * (n.box.hi - n.box.lo).norm();
+  Vec3 sum = Vec3::Zero();
+  for (int j = n.first; j < n.last; ++j) {
+    if (!tau[j].allFinite() || tau[j].squaredNorm() == 0) return g;
+    sum += tau[j];
+  }
+  if (!(sum.norm() > 1e-9)) return g;
+  g.axis = sum.normalized();
+  double widest = 0;
+  for (int j = n.first; j < n.last; ++j)
+    widest = std::max(widest, std::acos(std::clamp(g.axis.dot(tau[j]), -1.0, 1.0)));
+  g.half_angle = widest;
+  return g;
+}
+
+// A lower bound of R_pt(x - y, τ(y)) = |x - y| / (2 sin θ), θ the angle between x - y and τ(y),
+// over the nodes y of a group: the distance to its box over twice the largest sin θ that the
+// chord's and the tangents' cones allow.
+double lower_bound(const Vec3& x, const geom::ChainNode& n, const NodeGroup& g) {
+  const Vec3 gap = (n.box.lo - x).cwiseMax(x - n.box.hi).cwiseMax(0.0);
+  const double near = gap.norm();
+  if (near == 0) return 0;
+  double sin_max = 1;
+  const Vec3 c = x - g.centre;
+  const double length = c.norm();
+  if (g.half_angle < kPi / 2 && length > g.radius) {
+    const double spread = g.half_angle + std::asin(g.radius / length) + kAngleSlack;
+    const double theta = std::acos(std::clamp(g.axis.dot(c) / length, -1.0, 1.0));
+    const double lo = theta - spread, hi = theta + spread;
+    if (hi < kPi / 2 || lo > kPi / 2)
+      sin_max = std::max(std::sin(std::clamp(lo, 0.0, kPi)), std::sin(std::clamp(hi, 0.0, kPi)));
+  }
+  return near / (2 * sin_max) * (1 - kBoundSlack);
+}
+
+std::vector<geom::Aabb> node_boxes(const P2Curve& curve) {
+  std::vector<geom::Aabb> boxes(curve.node_count());
+  for (int i = 0; i < curve.node_count(); ++i) boxes[i].extend(curve.node(i));
+  return boxes;
+}
+
+}  // namespace
 
 std::vector<Vec3> node_tangents(const P2Curve& curve) {
   std::vector<Vec3> t(curve.node_count(), Vec3::Zero());
@@ -22,21 +87,95 @@ std::vector<Vec3> node_tangents(const P2Curve& curve) {
   return t;
 }
 
+namespace {
+
+// The tree search for ρ_G at one node, shared by the per-node values and their minimum.
+class RhoSearch {
+ public:
+  explicit RhoSearch(const P2Curve& curve)
+      : curve_(curve),
+        tau_(node_tangents(curve)),
+        kappa_(weak_curvature(curve)),
+        tree_(node_boxes(curve), std::vector<int>(curve.node_count(), 0)) {
+    groups_.reserve(tree_.nodes().size());
+    for (const auto& node : tree_.nodes()) groups_.push_back(group_of(node, tau_));
+  }
+
+  double curvature_radius(int i) const {
+    const double k = kappa_.segment<3>(3 * i).norm();
+    return k > 0 ? 1 / k : kInf;
+  }
+
+  // ρ_G at node i, or some value >= cap when ρ_G(x_i) >= cap.
+  double at(int i, double cap) {
+    const auto& nodes = tree_.nodes();
+    const Vec3 x = curve_.node(i);
+    double best = std::min(cap, curvature_radius(i));
+    // Depth first, the nearer child first; a subtree whose bound is not below the best is cut.
+    stack_.assign(1, {0.0, 0});
+    while (!stack_.empty()) {
+      const auto [bound, id] = stack_.back();
+      stack_.pop_back();
+      if (bound >= best) continue;
+      const geom::ChainNode& node = nodes[id];
+      if (node.leaf()) {
+        for (int j = node.first; j < node.last; ++j)
+          if (j != i) best = std::min(best, thickness::point_tangent_radius(x - curve_.node(j), tau_[j]));
+        continue;
+      }
+      const double left = lower_bound(x, nodes[node.left], groups_[node.left]);
+      const double right = lower_bound(x, nodes[node.right], groups_[node.right]);
+      if (left <= right) {
+        stack_.emplace_back(right, node.right);
+        stack_.emplace_back(left, node.left);
+      } else {
+        stack_.emplace_back(left, node.left);
+        stack_.emplace_back(right, node.right);
+      }
+    }
+    return best;
+  }
+
+ private:
+  const P2Curve& curve_;
+  std::vector<Vec3> tau_;
+  Eigen::VectorXd kappa_;
+  geom::ChainTree tree_;
+  std::vector<NodeGroup> groups_;
+  std::vector<std::pair<double, int>> stack_;
+};
+
+}  // namespace
+
 Eigen::VectorXd global_radius_of_curvature(const P2Curve& curve) {
+  RhoSearch search(curve);
+  Eigen::VectorXd rho(curve.node_count());
+  for (int i = 0; i < curve.node_count(); ++i) rho[i] = search.at(i, kInf);
+  return rho;
+}
+
+double min_global_radius_of_curvature(const P2Curve& curve) {
+  RhoSearch search(curve);
+  // The most curved nodes first: their bound 1 / |κ| starts the cut low.
+  std::vector<int> order(curve.node_count());
+  for (int i = 0; i < curve.node_count(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return search.curvature_radius(a) < search.curvature_radius(b); });
+  double best = kInf;
+  for (const int i : order) best = std::min(best, search.at(i, best));
+  return best;
+}
+
+Eigen::VectorXd global_radius_of_curvature_brute_force(const P2Curve& curve) {
   const int n = curve.node_count();
   const std::vector<Vec3> tau = node_tangents(curve);
   const Eigen::VectorXd kappa = weak_curvature(curve);
   Eigen::VectorXd rho(n);
   for (int i = 0; i < n; ++i) {
     const double k = kappa.segment<3>(3 * i).norm();
-    double best = k > 0 ? 1 / k : std::numeric_limits<double>::infinity();
-    const Vec3 x = curve.node(i);
-    for (int j = 0; j < n; ++j) {
-      if (j == i) continue;
-      const Vec3 a = x - curve.node(j);
-      if (0.5 * a.norm() >= best) continue;  // R_pt >= |a| / 2
-      best = std::min(best, thickness::point_tangent_radius(a, tau[j]));
-    }
+    double best = k > 0 ? 1 / k : kInf;
+    for (int j = 0; j < n; ++j)
+      if (j != i) best = std::min(best, thickness::point_tangent_radius(curve.node(i) - curve.node(j), tau[j]));
     rho[i] = best;
   }
   return rho;

@@ -102,6 +102,92 @@ bool pair_may_be_critical(const geom::EdgeTree& tree, const ArcData& arcs, int i
   return arcs.may_turn(ca, ea, ea + 1, eb, eb + 1, kPi);
 }
 
+// Bounding cones of the edge directions of the tree's nodes. A point p of a node's run is the end
+// of a critical chord only if the chord is perpendicular to the edge there (interior) or lies
+// between the two edges' half-spaces (a vertex, decided by the edge before or after the run,
+// which the cone includes). When every chord between two nodes makes an angle other than 90°
+// with every direction of one node's cone, the pair holds no critical chord. Nodes with an open
+// end of the curve, mixed components or a wide cone are never pruned.
+class TangentCones {
+ public:
+  TangentCones(const geom::Link& link, const geom::EdgeTree& tree);
+  bool may_hold_critical(const geom::ChainNode& a, const geom::ChainNode& b) const;
+
+ private:
+  struct Cone {
+    Vec3 axis = Vec3::Zero();
+    double half_angle = kPi;  // >= pi/2: no pruning
+    Vec3 centre = Vec3::Zero();
+    double radius = 0;
+  };
+  Cone cone_of(const geom::Link& link, const geom::EdgeTree& tree, const geom::ChainNode& n) const;
+
+  std::vector<std::vector<Vec3>> directions_;  // unit edge directions (zero when degenerate)
+  const geom::ChainNode* base_;
+  std::vector<Cone> cones_;
+};
+
+// Angular slack: rounding never prunes a genuine pair (the wedge test's is far smaller).
+constexpr double kConeSlack = 1e-9;
+
+TangentCones::TangentCones(const geom::Link& link, const geom::EdgeTree& tree)
+    : base_(tree.tree().nodes().data()) {
+  for (const auto& c : link.components) {
+    std::vector<Vec3> d(c.edge_count());
+    for (int e = 0; e < c.edge_count(); ++e) {
+      const Vec3 v = c.vertex(c.edge_end(e)) - c.vertex(e);
+      const double len = v.norm();
+      d[e] = len > 0 ? Vec3(v / len) : Vec3::Zero();
+    }
+    directions_.push_back(std::move(d));
+  }
+  for (const auto& n : tree.tree().nodes()) cones_.push_back(cone_of(link, tree, n));
+}
+
+TangentCones::Cone TangentCones::cone_of(const geom::Link& link, const geom::EdgeTree& tree,
+                                         const geom::ChainNode& n) const {
+  Cone cone;
+  cone.centre = 0.5 * (n.box.lo + n.box.hi);
+  cone.radius = 0.5 * (n.box.hi - n.box.lo).norm();
+  if (n.component < 0) return cone;
+  const geom::Component& c = link.components[n.component];
+  const int m = c.edge_count();
+  const int first = n.first - tree.offsets()[n.component], last = n.last - tree.offsets()[n.component];
+  if (!c.closed && (first == 0 || last == m)) return cone;
+  if (last - first + 2 > m) return cone;
+  const auto& d = directions_[n.component];
+  auto edge = [&](int e) -> const Vec3& { return d[(e + m) % m]; };
+  Vec3 sum = Vec3::Zero();
+  for (int e = first - 1; e <= last; ++e) {
+    if (edge(e).squaredNorm() == 0) return cone;
+    sum += edge(e);
+  }
+  if (!(sum.norm() > 1e-9)) return cone;
+  cone.axis = sum.normalized();
+  double widest = 0;
+  for (int e = first - 1; e <= last; ++e)
+    widest = std::max(widest, std::acos(std::clamp(cone.axis.dot(edge(e)), -1.0, 1.0)));
+  cone.half_angle = widest;
+  return cone;
+}
+
+bool TangentCones::may_hold_critical(const geom::ChainNode& a, const geom::ChainNode& b) const {
+  const Cone& A = cones_[&a - base_];
+  const Cone& B = cones_[&b - base_];
+  if (A.half_angle >= kPi / 2 && B.half_angle >= kPi / 2) return true;
+  const Vec3 c = B.centre - A.centre;
+  const double length = c.norm(), reach = A.radius + B.radius;
+  if (length <= reach) return true;
+  // Every chord q - p (p in a, q in b) lies within gamma of c.
+  const double gamma = std::asin(reach / length);
+  auto all_oblique = [&](const Cone& k) {
+    if (k.half_angle >= kPi / 2) return false;
+    const double theta = std::acos(std::clamp(k.axis.dot(c) / length, -1.0, 1.0));
+    return std::abs(theta - kPi / 2) > k.half_angle + gamma + kConeSlack;
+  };
+  return !all_oblique(A) && !all_oblique(B);
+}
+
 }  // namespace
 
 ArcData::ArcData(const geom::Link& link) {
@@ -184,7 +270,9 @@ std::optional<CriticalPair> shortest_critical_pair(const geom::Link& link,
                                                    const ArcData& arcs) {
   double best = std::numeric_limits<double>::infinity();
   std::optional<CriticalPair> found;
+  const TangentCones cones(link, tree);
   auto keep = [&](const geom::ChainNode& a, const geom::ChainNode& b, double /*dist*/) {
+    if (!cones.may_hold_critical(a, b)) return false;
     if (!same_component(a, b)) return true;
     const Ranges r = local_ranges(tree, a, b);
     return arcs.may_turn(r.comp, r.a0, r.a1, r.b0, r.b1, kPi);
@@ -222,8 +310,9 @@ std::vector<CriticalPair> critical_pairs_within(const geom::Link& link, const ge
                                                 int min_gap) {
   std::vector<CriticalPair> out;
   std::set<PairKey> seen;
+  const TangentCones cones(link, tree);
   auto keep = [&](const geom::ChainNode& a, const geom::ChainNode& b, double dist) {
-    if (dist > max_distance) return false;
+    if (dist > max_distance || !cones.may_hold_critical(a, b)) return false;
     if (!same_component(a, b)) return true;
     const Ranges r = local_ranges(tree, a, b);
     return arcs.may_have_gap(r.comp, r.a0, r.a1, r.b0, r.b1, min_gap) &&

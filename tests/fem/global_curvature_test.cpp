@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 
 namespace taut::fem {
@@ -40,6 +42,32 @@ TEST(GlobalCurvature, NearbyStrandsGiveHalfTheirDistance) {
   // overshoots: the minimum is a little below h / 2 there.
   EXPECT_LE(rho.minCoeff(), h / 2 + 1e-3);
   EXPECT_GT(rho.minCoeff(), 0.7 * h / 2);
+}
+
+TEST(GlobalCurvature, TreeSearchEqualsTheQuadraticOne) {
+  // Smooth closed and open curves (where the cones cut most of the search) and rough random
+  // ones, turned at random: every node's value must be the brute force's, bit for bit.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int nodes = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const int q = 3 + trial % 4;
+    const bool closed = trial % 3 != 2, rough = trial % 4 == 3;
+    const double a = u(rng), b = u(rng);
+    const P2Curve c = interpolate([&](double t) {
+      const double s = 2 * M_PI * t;
+      const Vec3 x((2 + 0.7 * std::cos(q * s)) * std::cos(2 * s), (2 + 0.7 * std::cos(q * s)) * std::sin(2 * s),
+                   0.7 * std::sin(q * s) + a * std::sin(5 * s + b));
+      return rough ? Vec3(x + 0.05 * Vec3(std::sin(97 * s), std::cos(89 * s), std::sin(101 * s))) : x;
+    }, 60 + 20 * (trial % 5), closed);
+    const Eigen::VectorXd fast = global_radius_of_curvature(c);
+    const Eigen::VectorXd slow = global_radius_of_curvature_brute_force(c);
+    ASSERT_EQ(fast.size(), slow.size());
+    for (int i = 0; i < fast.size(); ++i) EXPECT_EQ(fast[i], slow[i]) << "trial " << trial << " node " << i;
+    EXPECT_EQ(min_global_radius_of_curvature(c), slow.minCoeff()) << "trial " << trial;
+    nodes += static_cast<int>(fast.size());
+  }
+  EXPECT_GT(nodes, 3000);
 }
 
 }  // namespace

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
+
+#include <Eigen/Geometry>
 
 #include "support/finite_difference.hpp"
 #include "support/random_curves.hpp"
@@ -42,6 +46,62 @@ TEST(CriticalPairs, TreeAndBruteForceAgreeOnRandomPolygonsAndLinks) {
   }
   EXPECT_GE(curves, 1000);
   EXPECT_GT(pairs, 1000);
+}
+
+// Smooth, finely sampled curves (where the tangent cones prune most node pairs): torus knots and
+// open arcs cut from them, turned at random.
+geom::Link smooth_link(std::mt19937& rng, int trial) {
+  const int p = 2 + trial % 2, q = 3 + 2 * (trial % 3), n = 150 + 37 * (trial % 5);
+  std::uniform_real_distribution<double> angle(0, 2 * M_PI);
+  const Eigen::Matrix3d turn = (Eigen::AngleAxisd(angle(rng), Vec3::UnitZ()) *
+                                Eigen::AngleAxisd(angle(rng), Vec3::UnitX())).toRotationMatrix();
+  const bool closed = trial % 4 != 3;
+  const int count = closed ? n : n / 2 + 3;
+  geom::Component c;
+  c.closed = closed;
+  c.vertices.resize(count, 3);
+  for (int i = 0; i < count; ++i) {
+    const double t = 2 * M_PI * i / n;
+    const double r = 2 + 0.8 * std::cos(q * t);
+    const Vec3 x(r * std::cos(p * t), r * std::sin(p * t), 0.8 * std::sin(q * t));
+    c.vertices.row(i) = (turn * x).transpose();
+  }
+  geom::Link link;
+  link.components.push_back(c);
+  return link;
+}
+
+TEST(CriticalPairs, ShortestChordIsTheShortestOfAllCriticalChords) {
+  std::mt19937 rng(7);
+  int compared = 0;
+  for (int trial = 0; trial < 640; ++trial) {
+    const bool smooth = trial % 16 == 0;
+    const geom::Link link = smooth ? smooth_link(rng, trial / 16) : test::random_link(rng, 1 + trial % 3, trial % 3 == 0);
+    const geom::EdgeTree tree(link, 1 + trial % 8);
+    const auto best = shortest_critical_pair(link, tree, ArcData(link));
+    const auto all = critical_pairs_within_brute_force(link, std::numeric_limits<double>::infinity(), 0);
+    ASSERT_EQ(best.has_value(), !all.empty()) << "trial " << trial;
+    if (all.empty()) continue;
+    double shortest = std::numeric_limits<double>::infinity();
+    for (const auto& cp : all) shortest = std::min(shortest, cp.distance);
+    EXPECT_NEAR(best->distance, shortest, 1e-14 * shortest) << "trial " << trial;
+    ++compared;
+  }
+  EXPECT_GT(compared, 500);
+}
+
+TEST(CriticalPairs, TreeAndBruteForceAgreeOnSmoothCurves) {
+  std::mt19937 rng(11);
+  int pairs = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const geom::Link link = smooth_link(rng, trial);
+    const geom::EdgeTree tree(link, 1 + trial % 8);
+    const auto fast = critical_pairs_within(link, tree, ArcData(link), 2.0, trial % 2 == 0 ? 0 : 3);
+    const auto slow = critical_pairs_within_brute_force(link, 2.0, trial % 2 == 0 ? 0 : 3);
+    EXPECT_TRUE(same_pairs(fast, slow)) << "trial " << trial << ": tree " << fast.size() << " vs brute force " << slow.size();
+    pairs += static_cast<int>(slow.size());
+  }
+  EXPECT_GT(pairs, 100);
 }
 
 TEST(CriticalPairs, ParallelEdgesGiveTheEndChordsOfTheFamily) {

@@ -11,7 +11,16 @@ namespace taut::fem {
 /// Unit tangent of the curve at every node.
 std::vector<Vec3> node_tangents(const P2Curve& curve);
 
-/// ρ_G at every node (quadratic in the number of nodes).
+/// ρ_G at every node. A tree over the nodes with bounding cones of their tangents cuts the
+/// search for each node: R_pt(x − y, τ(y)) = |x − y| / (2 sin θ) is bounded below for a whole
+/// subtree by its distance and the angles its chords can make with its tangents.
 Eigen::VectorXd global_radius_of_curvature(const P2Curve& curve);
+
+/// The smallest ρ_G over the nodes (the same value as the minimum of the above, faster: each
+/// node's search stops at the smallest value found so far).
+double min_global_radius_of_curvature(const P2Curve& curve);
+
+/// The same by comparing every node with every other (quadratic); for tests.
+Eigen::VectorXd global_radius_of_curvature_brute_force(const P2Curve& curve);
 
 }  // namespace taut::fem
