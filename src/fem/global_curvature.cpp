@@ -25,6 +25,7 @@ struct NodeGroup {
   double radius = 0;
   Vec3 axis = Vec3::Zero();
   double half_angle = kPi;
+  double sin_half = 1, cos_half = 0;
 };
 
 NodeGroup group_of(const geom::ChainNode& n, const std::vector<Vec3>& tau) {
@@ -42,26 +43,33 @@ NodeGroup group_of(const geom::ChainNode& n, const std::vector<Vec3>& tau) {
   for (int j = n.first; j < n.last; ++j)
     widest = std::max(widest, std::acos(std::clamp(g.axis.dot(tau[j]), -1.0, 1.0)));
   g.half_angle = widest;
+  g.sin_half = std::sin(widest);
+  g.cos_half = std::cos(widest);
   return g;
 }
 
 // A lower bound of R_pt(x - y, τ(y)) = |x - y| / (2 sin θ), θ the angle between x - y and τ(y),
 // over the nodes y of a group: the distance to its box over twice the largest sin θ that the
-// chord's and the tangents' cones allow.
-double lower_bound(const Vec3& x, const geom::ChainNode& n, const NodeGroup& g) {
+// chord's and the tangents' cones allow. With θ_c the angle between the axis and x - centre and
+// the spread σ = α + γ (α the tangents' half angle, sin γ = radius / |x - centre|), θ stays off
+// π/2 when |cos θ_c| > sin σ, and then sin θ <= cos(|θ_c - π/2| - σ)
+// = sin θ_c cos σ + |cos θ_c| sin σ. Cheap tests first: trigonometric functions are half the cost.
+double lower_bound(const Vec3& x, const geom::ChainNode& n, const NodeGroup& g, double best) {
   const Vec3 gap = (n.box.lo - x).cwiseMax(x - n.box.hi).cwiseMax(0.0);
   const double near = gap.norm();
-  if (near == 0) return 0;
-  double sin_max = 1;
+  if (near == 0 || g.half_angle >= kPi / 2) return near / 2;
+  if (near / 2 >= best) return near / 2;
   const Vec3 c = x - g.centre;
   const double length = c.norm();
-  if (g.half_angle < kPi / 2 && length > g.radius) {
-    const double spread = g.half_angle + std::asin(g.radius / length) + kAngleSlack;
-    const double theta = std::acos(std::clamp(g.axis.dot(c) / length, -1.0, 1.0));
-    const double lo = theta - spread, hi = theta + spread;
-    if (hi < kPi / 2 || lo > kPi / 2)
-      sin_max = std::max(std::sin(std::clamp(lo, 0.0, kPi)), std::sin(std::clamp(hi, 0.0, kPi)));
-  }
+  if (!(length > g.radius)) return near / 2;
+  const double sin_g = g.radius / length, cos_g = std::sqrt(1 - sin_g * sin_g);
+  const double sin_s = g.sin_half * cos_g + g.cos_half * sin_g;
+  const double cos_s = g.cos_half * cos_g - g.sin_half * sin_g;
+  if (cos_s <= 0) return near / 2;  // σ >= π/2
+  const double cos_t = std::abs(g.axis.dot(c)) / length;
+  if (cos_t <= sin_s) return near / 2;
+  const double sin_t = std::sqrt(std::max(0.0, 1 - cos_t * cos_t));
+  const double sin_max = std::min(1.0, sin_t * cos_s + cos_t * sin_s + kAngleSlack);
   return near / (2 * sin_max) * (1 - kBoundSlack);
 }
 
@@ -123,8 +131,8 @@ class RhoSearch {
           if (j != i) best = std::min(best, thickness::point_tangent_radius(x - curve_.node(j), tau_[j]));
         continue;
       }
-      const double left = lower_bound(x, nodes[node.left], groups_[node.left]);
-      const double right = lower_bound(x, nodes[node.right], groups_[node.right]);
+      const double left = lower_bound(x, nodes[node.left], groups_[node.left], best);
+      const double right = lower_bound(x, nodes[node.right], groups_[node.right], best);
       if (left <= right) {
         stack_.emplace_back(right, node.right);
         stack_.emplace_back(left, node.left);
