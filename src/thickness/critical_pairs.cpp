@@ -120,9 +120,10 @@ class TangentCones {
     Vec3 centre = Vec3::Zero();
     double radius = 0;
   };
-  Cone cone_of(const geom::Link& link, const geom::EdgeTree& tree, const geom::ChainNode& n) const;
+  // directions[k][e]: unit direction of edge e of component k (zero when degenerate).
+  static Cone cone_of(const geom::Link& link, const geom::EdgeTree& tree, const geom::ChainNode& n,
+                      const std::vector<std::vector<Vec3>>& directions);
 
-  std::vector<std::vector<Vec3>> directions_;  // unit edge directions (zero when degenerate)
   const geom::ChainNode* base_;
   std::vector<Cone> cones_;
 };
@@ -132,6 +133,7 @@ constexpr double kConeSlack = 1e-9;
 
 TangentCones::TangentCones(const geom::Link& link, const geom::EdgeTree& tree)
     : base_(tree.tree().nodes().data()) {
+  std::vector<std::vector<Vec3>> directions;
   for (const auto& c : link.components) {
     std::vector<Vec3> d(c.edge_count());
     for (int e = 0; e < c.edge_count(); ++e) {
@@ -139,13 +141,15 @@ TangentCones::TangentCones(const geom::Link& link, const geom::EdgeTree& tree)
       const double len = v.norm();
       d[e] = len > 0 ? Vec3(v / len) : Vec3::Zero();
     }
-    directions_.push_back(std::move(d));
+    directions.push_back(std::move(d));
   }
-  for (const auto& n : tree.tree().nodes()) cones_.push_back(cone_of(link, tree, n));
+  cones_.reserve(tree.tree().nodes().size());
+  for (const auto& n : tree.tree().nodes()) cones_.push_back(cone_of(link, tree, n, directions));
 }
 
 TangentCones::Cone TangentCones::cone_of(const geom::Link& link, const geom::EdgeTree& tree,
-                                         const geom::ChainNode& n) const {
+                                         const geom::ChainNode& n,
+                                         const std::vector<std::vector<Vec3>>& directions) {
   Cone cone;
   cone.centre = 0.5 * (n.box.lo + n.box.hi);
   cone.radius = 0.5 * (n.box.hi - n.box.lo).norm();
@@ -155,7 +159,7 @@ TangentCones::Cone TangentCones::cone_of(const geom::Link& link, const geom::Edg
   const int first = n.first - tree.offsets()[n.component], last = n.last - tree.offsets()[n.component];
   if (!c.closed && (first == 0 || last == m)) return cone;
   if (last - first + 2 > m) return cone;
-  const auto& d = directions_[n.component];
+  const auto& d = directions[n.component];
   auto edge = [&](int e) -> const Vec3& { return d[(e + m) % m]; };
   Vec3 sum = Vec3::Zero();
   for (int e = first - 1; e <= last; ++e) {
