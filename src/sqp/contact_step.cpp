@@ -94,24 +94,82 @@ struct ContactForces {
   double max_force = 0;
 };
 
+// The pair matrix of the active pairs (with a tiny diagonal shift for nearly repeated rows) and
+// the right-hand side that brings their linearized slacks to zero.
+void active_system(const VectorXd& slack0, const std::vector<int>& active, const PairResponses& responses,
+                   Eigen::MatrixXd& s, VectorXd& rhs) {
+  const int m = static_cast<int>(active.size());
+  s.resize(m, m);
+  rhs.resize(m);
+  for (int i = 0; i < m; ++i) {
+    rhs[i] = -slack0[active[i]];
+    for (int j = 0; j < m; ++j) s(i, j) = responses.pair(active[i], active[j]);
+  }
+  s.diagonal().array() += 1e-12 * s.diagonal().cwiseAbs().maxCoeff();  // repeated rows
+}
+
+// Solves the system with the pairs at `dropped` (positions) removed, from the factorization of
+// the whole one: μ = S⁻¹ (b + E w) with E the dropped unit columns and w chosen so that μ_D = 0
+// (the capacitance system (Eᵀ S⁻¹ E) w = −Eᵀ S⁻¹ b, one more column of S⁻¹ E per drop). Returns
+// false when the result does not solve the reduced system to working accuracy (S nearly singular).
+bool solve_without(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, const Eigen::MatrixXd& s, const VectorXd& rhs,
+                   const std::vector<int>& dropped, const Eigen::MatrixXd& z, VectorXd& mu) {
+  VectorXd b = rhs;
+  for (int d : dropped) b[d] = 0;
+  mu = lu.solve(b);
+  const int k = static_cast<int>(dropped.size());
+  Eigen::MatrixXd g(k, k);
+  VectorXd h(k);
+  for (int a = 0; a < k; ++a) {
+    h[a] = -mu[dropped[a]];
+    for (int c = 0; c < k; ++c) g(a, c) = z(dropped[a], c);
+  }
+  mu += z * g.partialPivLu().solve(h);
+  for (int d : dropped) mu[d] = 0;
+  VectorXd residual = s * mu - rhs;
+  for (int d : dropped) residual[d] = 0;
+  return mu.allFinite() && residual.lpNorm<Eigen::Infinity>() <= 1e-8 * (rhs.lpNorm<Eigen::Infinity>() + 1e-300);
+}
+
 // The forces of the active pairs that bring their linearized slacks to zero, dropping from
-// `active` the pair with the most negative force until all push.
+// `active` the pair with the most negative force until all push. The active block is factorized
+// once; each drop costs one more solve with it (a dense coil drops hundreds of pairs from a block
+// of a thousand), and the block is factorized afresh only when that fails.
 VectorXd active_forces(const VectorXd& slack0, std::vector<int>& active, const PairResponses& responses) {
+  Eigen::MatrixXd s;
+  VectorXd rhs, mu;
   for (;;) {
+    active_system(slack0, active, responses, s, rhs);
     const int m = static_cast<int>(active.size());
-    Eigen::MatrixXd s(m, m);
-    VectorXd rhs(m);
-    for (int i = 0; i < m; ++i) {
-      rhs[i] = -slack0[active[i]];
-      for (int j = 0; j < m; ++j) s(i, j) = responses.pair(active[i], active[j]);
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(s);
+    mu = lu.solve(rhs);
+    std::vector<int> dropped;
+    std::vector<char> is_dropped(m, 0);
+    Eigen::MatrixXd z(m, 0);
+    bool fresh = false;  // the reduced system needs its own factorization
+    for (;;) {
+      int worst = -1;
+      for (int i = 0; i < m; ++i)
+        if (!is_dropped[i] && mu[i] < 0 && (worst < 0 || mu[i] < mu[worst])) worst = i;
+      if (worst < 0 || m - static_cast<int>(dropped.size()) == 1) break;
+      dropped.push_back(worst);
+      is_dropped[worst] = 1;
+      z.conservativeResize(m, z.cols() + 1);
+      z.col(z.cols() - 1) = lu.solve(VectorXd::Unit(m, worst));
+      if (!solve_without(lu, s, rhs, dropped, z, mu)) {
+        fresh = true;
+        break;
+      }
     }
-    s.diagonal().array() += 1e-12 * s.diagonal().cwiseAbs().maxCoeff();  // repeated rows
-    const VectorXd mu = s.partialPivLu().solve(rhs);
-    int worst = -1;
+    std::vector<int> kept;
+    VectorXd kept_mu(m - static_cast<int>(dropped.size()));
     for (int i = 0; i < m; ++i)
-      if (mu[i] < 0 && (worst < 0 || mu[i] < mu[worst])) worst = i;
-    if (worst < 0 || m == 1) return mu.cwiseMax(0.0);
-    active.erase(active.begin() + worst);
+      if (!is_dropped[i]) {
+        kept_mu[static_cast<int>(kept.size())] = mu[i];
+        kept.push_back(active[i]);
+      }
+    active = std::move(kept);
+    if (!fresh) return kept_mu.cwiseMax(0.0);
   }
 }
 

@@ -34,6 +34,29 @@ TEST(ContactStep, PushesViolatedPairsApartWhenForcesSeparateThem) {
   }
 }
 
+TEST(ContactStep, DropsThePairsThatTheOthersPushApart) {
+  // Six deep pairs (0.3 apart, need 0.1) and six shallow ones (0.39, need 0.01); pushing any pair
+  // pushes all: the pair matrix is β (I + J / 2). With all twelve active the shallow pairs' forces
+  // are negative, so the active set drops them one by one (the solves without them reuse the
+  // twelve-pair factorization). The deep pairs' forces then move them by exactly 0.1 and the
+  // shallow ones by β · ½ · Σμ = 0.075, past their target.
+  const int k = 12;
+  ContactRows c = separate_pairs(k);
+  for (int i = 1; i < k; i += 2) c.pairs[i].distance = 0.39;
+  const VelocityResponse respond = [k](const Eigen::MatrixXd& f) {
+    Eigen::MatrixXd u = f;
+    for (int col = 0; col < f.cols(); ++col) {
+      double sum = 0;
+      for (int j = 0; j < k; ++j) sum += f(3 * j, col);
+      for (int i = 0; i < k; ++i) u(3 * i, col) = f(3 * i, col) + 0.5 * sum;
+    }
+    return u;
+  };
+  const auto step = contact_step(c, respond, 0.5, Eigen::VectorXd::Zero(3 * k), 1.0);
+  ASSERT_TRUE(step.has_value());
+  for (int i = 0; i < k; ++i) EXPECT_NEAR(step->displacement[3 * i], i % 2 == 0 ? 0.1 : 0.075, 1e-12) << "pair " << i;
+}
+
 TEST(ContactStep, RefusesATrialWhosePairForcesCannotSeparate) {
   // A response that moves every pushed pair closer (an indefinite trial system): the active-set
   // rounds add and drop the same pairs, and the trial is refused (the number of rounds spent is
