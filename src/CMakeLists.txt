@@ -4,6 +4,7 @@ add_library(taut
   geom/link.cpp
   geom/segment_distance.cpp
   geom/chain_tree.cpp
+  geom/cone.cpp
   geom/resample.cpp
   geom/tube.cpp
   io/parse_error.cpp

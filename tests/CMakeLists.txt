@@ -5,6 +5,7 @@ add_executable(taut_tests
   geom/link_test.cpp
   geom/segment_distance_test.cpp
   geom/chain_tree_test.cpp
+  geom/cone_test.cpp
   geom/resample_test.cpp
   geom/tube_test.cpp
   io/vect_test.cpp

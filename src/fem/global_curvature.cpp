@@ -7,6 +7,7 @@
 
 #include "taut/fem/bending.hpp"
 #include "taut/geom/chain_tree.hpp"
+#include "taut/geom/cone.hpp"
 #include "taut/thickness/rho_g.hpp"
 
 namespace taut::fem {
@@ -19,32 +20,21 @@ constexpr double kAngleSlack = 1e-9;
 constexpr double kBoundSlack = 1e-9;
 
 // The nodes of a tree over the curve's nodes: a bounding sphere and a cone holding the tangents
-// of the nodes under it (half angle pi when the tangents spread too far or one is undefined).
+// of the nodes under it.
 struct NodeGroup {
   Vec3 centre = Vec3::Zero();
   double radius = 0;
-  Vec3 axis = Vec3::Zero();
-  double half_angle = kPi;
-  double sin_half = 1, cos_half = 0;
+  geom::DirectionCone tangents;
+  double sin_half = 0, cos_half = -1;  // of the tangents' half angle
 };
 
 NodeGroup group_of(const geom::ChainNode& n, const std::vector<Vec3>& tau) {
   NodeGroup g;
   g.centre = 0.5 * (n.box.lo + n.box.hi);
   g.radius = 0.5 * (n.box.hi - n.box.lo).norm();
-  Vec3 sum = Vec3::Zero();
-  for (int j = n.first; j < n.last; ++j) {
-    if (!tau[j].allFinite() || tau[j].squaredNorm() == 0) return g;
-    sum += tau[j];
-  }
-  if (!(sum.norm() > 1e-9)) return g;
-  g.axis = sum.normalized();
-  double widest = 0;
-  for (int j = n.first; j < n.last; ++j)
-    widest = std::max(widest, std::acos(std::clamp(g.axis.dot(tau[j]), -1.0, 1.0)));
-  g.half_angle = widest;
-  g.sin_half = std::sin(widest);
-  g.cos_half = std::cos(widest);
+  g.tangents = geom::bounding_cone({tau.begin() + n.first, tau.begin() + n.last});
+  g.sin_half = std::sin(g.tangents.half_angle);
+  g.cos_half = std::cos(g.tangents.half_angle);
   return g;
 }
 
@@ -57,7 +47,7 @@ NodeGroup group_of(const geom::ChainNode& n, const std::vector<Vec3>& tau) {
 double lower_bound(const Vec3& x, const geom::ChainNode& n, const NodeGroup& g, double best) {
   const Vec3 gap = (n.box.lo - x).cwiseMax(x - n.box.hi).cwiseMax(0.0);
   const double near = gap.norm();
-  if (near == 0 || g.half_angle >= kPi / 2) return near / 2;
+  if (near == 0 || !g.tangents.narrow()) return near / 2;
   if (near / 2 >= best) return near / 2;
   const Vec3 c = x - g.centre;
   const double length = c.norm();
@@ -66,7 +56,7 @@ double lower_bound(const Vec3& x, const geom::ChainNode& n, const NodeGroup& g, 
   const double sin_s = g.sin_half * cos_g + g.cos_half * sin_g;
   const double cos_s = g.cos_half * cos_g - g.sin_half * sin_g;
   if (cos_s <= 0) return near / 2;  // σ >= π/2
-  const double cos_t = std::abs(g.axis.dot(c)) / length;
+  const double cos_t = std::abs(g.tangents.axis.dot(c)) / length;
   if (cos_t <= sin_s) return near / 2;
   const double sin_t = std::sqrt(std::max(0.0, 1 - cos_t * cos_t));
   const double sin_max = std::min(1.0, sin_t * cos_s + cos_t * sin_s + kAngleSlack);

@@ -6,6 +6,7 @@
 #include <set>
 #include <tuple>
 
+#include "taut/geom/cone.hpp"
 #include "taut/geom/segment_distance.hpp"
 #include "taut/thickness/minrad.hpp"
 
@@ -115,8 +116,7 @@ class TangentCones {
 
  private:
   struct Cone {
-    Vec3 axis = Vec3::Zero();
-    double half_angle = kPi;  // >= pi/2: no pruning
+    geom::DirectionCone tangents;  // not narrow: no pruning
     Vec3 centre = Vec3::Zero();
     double radius = 0;
   };
@@ -160,34 +160,25 @@ TangentCones::Cone TangentCones::cone_of(const geom::Link& link, const geom::Edg
   if (!c.closed && (first == 0 || last == m)) return cone;
   if (last - first + 2 > m) return cone;
   const auto& d = directions[n.component];
-  auto edge = [&](int e) -> const Vec3& { return d[(e + m) % m]; };
-  Vec3 sum = Vec3::Zero();
-  for (int e = first - 1; e <= last; ++e) {
-    if (edge(e).squaredNorm() == 0) return cone;
-    sum += edge(e);
-  }
-  if (!(sum.norm() > 1e-9)) return cone;
-  cone.axis = sum.normalized();
-  double widest = 0;
-  for (int e = first - 1; e <= last; ++e)
-    widest = std::max(widest, std::acos(std::clamp(cone.axis.dot(edge(e)), -1.0, 1.0)));
-  cone.half_angle = widest;
+  std::vector<Vec3> run;
+  for (int e = first - 1; e <= last; ++e) run.push_back(d[(e + m) % m]);
+  cone.tangents = geom::bounding_cone(run);
   return cone;
 }
 
 bool TangentCones::may_hold_critical(const geom::ChainNode& a, const geom::ChainNode& b) const {
   const Cone& A = cones_[&a - base_];
   const Cone& B = cones_[&b - base_];
-  if (A.half_angle >= kPi / 2 && B.half_angle >= kPi / 2) return true;
+  if (!A.tangents.narrow() && !B.tangents.narrow()) return true;
   const Vec3 c = B.centre - A.centre;
   const double length = c.norm(), reach = A.radius + B.radius;
   if (length <= reach) return true;
   // Every chord q - p (p in a, q in b) lies within gamma of c.
   const double gamma = std::asin(reach / length);
   auto all_oblique = [&](const Cone& k) {
-    if (k.half_angle >= kPi / 2) return false;
-    const double theta = std::acos(std::clamp(k.axis.dot(c) / length, -1.0, 1.0));
-    return std::abs(theta - kPi / 2) > k.half_angle + gamma + kConeSlack;
+    if (!k.tangents.narrow()) return false;
+    const double theta = std::acos(std::clamp(k.tangents.axis.dot(c) / length, -1.0, 1.0));
+    return std::abs(theta - kPi / 2) > k.tangents.half_angle + gamma + kConeSlack;
   };
   return !all_oblique(A) && !all_oblique(B);
 }
