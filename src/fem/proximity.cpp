@@ -24,6 +24,16 @@ ContactValue contact_value(const Vec3& a, const Vec3& tau) {
 
 namespace {
 
+// |a| / N² alone, with the same arithmetic as contact_value (the sweep evaluates it at every
+// quadrature point in reach, and most of them are not in contact).
+double radius_sum(const Vec3& a, const Vec3& tau) {
+  const double r2 = a.squaredNorm();
+  const double c = a.dot(tau);
+  const double den = r2 - c * c;
+  if (!(den > 0)) return std::numeric_limits<double>::infinity();
+  return r2 * std::sqrt(r2) / den;
+}
+
 geom::Aabb element_box(const P2Curve& curve, int e) {
   const auto n = curve.element_nodes(e);
   const Vec3 a = curve.node(n[0]), m = curve.node(n[1]), b = curve.node(n[2]);
@@ -102,35 +112,49 @@ struct Workspace {
   Eigen::VectorXd q;              // Q_p at nodes
   Eigen::VectorXd node_weight;    // μ_i = ∫ f_h φ_i ds
   Eigen::VectorXd grad;
+  // The (node, quadrature point) pairs with S_c < 0, in the order the sweep found them: the
+  // gradient needs μ_i, known only after the sweep, and is then summed over these alone.
+  struct Hit {
+    int node, element, point;
+    double s;  // S_c
+  };
+  std::vector<Hit> hits;
   long active = 0;
-  // Pass 1 accumulates Q_i; pass 2 (gradient) needs μ_i, so each pair is visited twice.
-  int pass = 1;
 
   // Contributions of the quadrature points of element e to node i.
   void node_element(int i, int e) {
     const Vec3 x = curve.node(i);
     if (geom::box_distance(boxes[e], geom::Aabb{x, x}) >= two_d) return;
-    const auto nodes = curve.element_nodes(e);
-    for (const QuadraturePoint& p : quad[e]) {
+    // |a| ≥ 2d gives S_c ≥ 0 (N ≤ 1); the margin keeps that true after rounding, so skipping
+    // these points changes nothing.
+    const double far2 = 1.0001 * two_d * two_d;
+    for (int k = 0; k < kQuadraturePoints; ++k) {
+      const QuadraturePoint& p = quad[e][k];
       const Vec3 a = x - p.position;
-      const ContactValue cv = contact_value(a, p.tangent);
-      const double s = cv.radius_sum - two_d;
+      if (a.squaredNorm() > far2) continue;
+      const double s = radius_sum(a, p.tangent) - two_d;
       if (!(s < 0)) continue;
-      const double psi = 0.5 * s * s;  // ψ(S) and ψ'(S) = S
-      if (pass == 1) {
-        q[i] += p.weight * psi;
-        ++active;
-        continue;
-      }
-      const double mu = node_weight[i];
-      grad.segment<3>(3 * i) += (mu * p.weight * s) * cv.d_a;
-      if (walker_only) continue;
-      const Vec3 d_tau = cv.d_tau - cv.d_tau.dot(p.tangent) * p.tangent;
-      for (int b = 0; b < 3; ++b) {
-        grad.segment<3>(3 * nodes[b]) +=
-            mu * (p.weight * s * (-p.phi[b] * cv.d_a + (p.dphi[b] / p.jacobian) * d_tau) +
-                  (psi * quadrature_weights()[&p - quad[e].data()] * p.dphi[b]) * p.tangent);
-      }
+      q[i] += p.weight * (0.5 * s * s);  // ψ(S)
+      ++active;
+      if (with_gradient) hits.push_back({i, e, k, s});
+    }
+  }
+
+  // The gradient terms of one hit (ψ'(S) = S).
+  void add_gradient(const Hit& h) {
+    const QuadraturePoint& p = quad[h.element][h.point];
+    const Vec3 a = curve.node(h.node) - p.position;
+    const ContactValue cv = contact_value(a, p.tangent);
+    const double s = h.s, psi = 0.5 * s * s;
+    const double mu = node_weight[h.node];
+    grad.segment<3>(3 * h.node) += (mu * p.weight * s) * cv.d_a;
+    if (walker_only) return;
+    const Vec3 d_tau = cv.d_tau - cv.d_tau.dot(p.tangent) * p.tangent;
+    const auto nodes = curve.element_nodes(h.element);
+    for (int b = 0; b < 3; ++b) {
+      grad.segment<3>(3 * nodes[b]) +=
+          mu * (p.weight * s * (-p.phi[b] * cv.d_a + (p.dphi[b] / p.jacobian) * d_tau) +
+                (psi * quadrature_weights()[h.point] * p.dphi[b]) * p.tangent);
     }
   }
 
@@ -152,7 +176,7 @@ ProximityResult proximity(const P2Curve& curve, double thickness, bool with_grad
   const int ne = curve.element_count();
   const int n = curve.node_count();
   if (weights && weights->size() != n) throw std::invalid_argument("proximity: one weight per node");
-  Workspace w{curve, 2 * thickness, with_gradient, kind == ProximityGradient::walker, {}, {}, Eigen::VectorXd::Zero(n), {}, {}, 0, 1};
+  Workspace w{curve, 2 * thickness, with_gradient, kind == ProximityGradient::walker, {}, {}, Eigen::VectorXd::Zero(n), {}, {}, {}, 0};
   w.quad.resize(ne);
   w.boxes.resize(ne);
   for (int e = 0; e < ne; ++e) {
@@ -161,21 +185,18 @@ ProximityResult proximity(const P2Curve& curve, double thickness, bool with_grad
   }
   const geom::ChainTree tree(w.boxes, std::vector<int>(ne, 0));
   const Turning turning = element_turning(curve);
-  auto sweep = [&] {
-    for (int e = 0; e < ne; ++e) w.element_pair(e, e);
-    tree.for_each_pair(
-        [&](const geom::ChainNode& a, const geom::ChainNode& b, double dist) {
-          const bool a_first = a.first <= b.first;
-          const geom::ChainNode& lo = a_first ? a : b;
-          const geom::ChainNode& hi = a_first ? b : a;
-          return may_contact(turning, lo.first, lo.last - 1, hi.first, hi.last - 1, dist, w.two_d);
-        },
-        [&](int i, int j) {
-          const double dist = geom::box_distance(w.boxes[i], w.boxes[j]);
-          if (may_contact(turning, i, i, j, j, dist, w.two_d)) w.element_pair(i, j);
-        });
-  };
-  sweep();
+  for (int e = 0; e < ne; ++e) w.element_pair(e, e);
+  tree.for_each_pair(
+      [&](const geom::ChainNode& a, const geom::ChainNode& b, double dist) {
+        const bool a_first = a.first <= b.first;
+        const geom::ChainNode& lo = a_first ? a : b;
+        const geom::ChainNode& hi = a_first ? b : a;
+        return may_contact(turning, lo.first, lo.last - 1, hi.first, hi.last - 1, dist, w.two_d);
+      },
+      [&](int i, int j) {
+        const double dist = geom::box_distance(w.boxes[i], w.boxes[j]);
+        if (may_contact(turning, i, i, j, j, dist, w.two_d)) w.element_pair(i, j);
+      });
 
   // J = Σ_e Σ_q ds f_h Q_h; μ_i = ∫ f_h φ_i ds.
   ProximityResult out;
@@ -198,10 +219,8 @@ ProximityResult proximity(const P2Curve& curve, double thickness, bool with_grad
     }
   }
   out.active_pairs = w.active;
-  if (with_gradient && w.active > 0) {
-    w.pass = 2;
-    sweep();
-  }
+  if (with_gradient)
+    for (const auto& h : w.hits) w.add_gradient(h);
   out.node_penalty = std::move(w.q);
   if (with_gradient) out.gradient = std::move(w.grad);
   return out;
