@@ -6,11 +6,6 @@
 
 namespace taut::geom {
 
-double box_distance(const Aabb& a, const Aabb& b) {
-  const Vec3 gap = (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0);
-  return gap.norm();
-}
-
 ChainTree::ChainTree(std::vector<Aabb> boxes, std::vector<int> component, int leaf_size)
     : boxes_(std::move(boxes)), component_(std::move(component)) {
   if (boxes_.size() != component_.size())

@@ -35,7 +35,10 @@ struct Aabb {
 };
 
 /// Euclidean distance between two boxes (0 when they overlap).
-double box_distance(const Aabb& a, const Aabb& b);
+inline double box_distance(const Aabb& a, const Aabb& b) {
+  const Vec3 gap = (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0);
+  return gap.norm();
+}
 
 struct ChainNode {
   Aabb box;
