@@ -168,6 +168,24 @@ TEST(Proximity, PruningKeepsEveryContact) {
   EXPECT_GT(compared, 500);
 }
 
+TEST(Proximity, AskingForTheGradientLeavesTheValuesAlone) {
+  // The gradient is summed over the contacts the value sweep recorded: the values, the count of
+  // contacts and (for both kinds) a non-zero gradient come from the one sweep.
+  const P2Curve c = squashed_loop(11);
+  Eigen::VectorXd f(c.node_count());
+  for (int i = 0; i < f.size(); ++i) f[i] = 1 + 0.5 * std::sin(0.3 * i);
+  const ProximityResult plain = proximity(c, 0.2, false, &f);
+  ASSERT_GT(plain.active_pairs, 0);
+  for (ProximityGradient kind : {ProximityGradient::exact, ProximityGradient::walker}) {
+    const ProximityResult r = proximity(c, 0.2, true, &f, kind);
+    EXPECT_EQ(r.energy, plain.energy);
+    EXPECT_EQ(r.active_pairs, plain.active_pairs);
+    EXPECT_EQ(r.node_penalty, plain.node_penalty);
+    EXPECT_GT(r.gradient.norm(), 0);
+  }
+  EXPECT_TRUE(plain.gradient.size() == 0);
+}
+
 }  // namespace
 }  // namespace taut::fem
 
