@@ -38,8 +38,16 @@ Eigen::VectorXd weak_curvature(const P2Curve& curve) {
 }
 
 double bending_energy(const P2Curve& curve, const Eigen::VectorXd& kappa) {
-  const SparseMatrix m = vector_form(scalar_mass(curve));
-  return 0.5 * kappa.dot(m * kappa);
+  // κᵀ M κ with M the vector mass matrix, from the scalar one component by component: the same
+  // sums in the same order as the 3n × 3n product, without assembling it.
+  const SparseMatrix m = scalar_mass(curve);
+  const int n = curve.node_count();
+  Eigen::VectorXd mk(3 * n);
+  for (int c = 0; c < 3; ++c) {
+    const Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<3>> component(kappa.data() + c, n);
+    Eigen::Map<Eigen::VectorXd, 0, Eigen::InnerStride<3>>(mk.data() + c, n) = m * component;
+  }
+  return 0.5 * kappa.dot(mk);
 }
 
 double bending_energy(const P2Curve& curve) { return bending_energy(curve, weak_curvature(curve)); }
