@@ -1,5 +1,6 @@
 #include "taut/fem/assembly.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace taut::fem {
@@ -74,6 +75,40 @@ SparseMatrix vector_form(const SparseMatrix& scalar) {
   SparseMatrix m(3 * scalar.rows(), 3 * scalar.cols());
   m.setFromTriplets(t.begin(), t.end());
   return m;
+}
+
+bool TripletAssembler::same_sequence(int rows, int cols, const Triplets& t) const {
+  if (matrix_.rows() != rows || matrix_.cols() != cols || keys_.size() != 2 * t.size()) return false;
+  for (size_t i = 0; i < t.size(); ++i)
+    if (keys_[2 * i] != t[i].row() || keys_[2 * i + 1] != t[i].col()) return false;
+  return true;
+}
+
+const SparseMatrix& TripletAssembler::assemble(int rows, int cols, const Triplets& t) {
+  if (same_sequence(rows, cols, t)) {
+    double* values = matrix_.valuePtr();
+    for (size_t i = 0; i < t.size(); ++i) {
+      if (first_[i]) values[slot_[i]] = t[i].value();
+      else values[slot_[i]] += t[i].value();
+    }
+    return matrix_;
+  }
+  matrix_.resize(rows, cols);
+  matrix_.setFromTriplets(t.begin(), t.end());  // compressed, rows sorted in each column
+  keys_.resize(2 * t.size());
+  slot_.resize(t.size());
+  first_.assign(t.size(), 0);
+  std::vector<char> taken(static_cast<size_t>(matrix_.nonZeros()), 0);
+  const int* outer = matrix_.outerIndexPtr();
+  const int* inner = matrix_.innerIndexPtr();
+  for (size_t i = 0; i < t.size(); ++i) {
+    keys_[2 * i] = t[i].row();
+    keys_[2 * i + 1] = t[i].col();
+    const int slot = static_cast<int>(std::lower_bound(inner + outer[t[i].col()], inner + outer[t[i].col() + 1], t[i].row()) - inner);
+    slot_[i] = slot;
+    if (!taken[slot]) first_[i] = taken[slot] = 1;
+  }
+  return matrix_;
 }
 
 Eigen::VectorXd tangent_load(const P2Curve& curve) {

@@ -114,10 +114,15 @@ struct Forcing {
   SparseMatrix bending_operator;  // D of (66), shared with the system
 };
 
+// The assemblers of (66)'s two matrices, kept across the iterations of a run (same pattern).
+struct SystemAssembly {
+  fem::TripletAssembler base, beta_block;
+};
+
 // System (66) with the right side −F.explicit_part on the velocity rows.
 Linearization linearize(const P2Curve& curve, const Forcing& F, const SparseMatrix& length_rows,
                         const VectorXd& length_residual, const SparseMatrix* surface_rows,
-                        const VectorXd* surface_residual, const Dirichlet& dirichlet) {
+                        const VectorXd* surface_residual, const Dirichlet& dirichlet, SystemAssembly& assembly) {
   Linearization L;
   L.n = curve.node_count();
   L.nk = fem::curvature_node_count(curve);
@@ -167,10 +172,8 @@ Linearization linearize(const P2Curve& curve, const Forcing& F, const SparseMatr
   if (dirichlet.node >= 0)
     for (int c = 0; c < 3; ++c) t.emplace_back(3 * dirichlet.node + c, 3 * dirichlet.node + c, 1.0);
 
-  L.base.resize(L.size(), L.size());
-  L.base.setFromTriplets(t.begin(), t.end());
-  L.beta_block.resize(L.size(), L.size());
-  L.beta_block.setFromTriplets(tb.begin(), tb.end());
+  L.base = assembly.base.assemble(L.size(), L.size(), t);
+  L.beta_block = assembly.beta_block.assemble(L.size(), L.size(), tb);
 
   L.rhs = VectorXd::Zero(L.size());
   L.rhs.head(3 * L.n) = -F.explicit_part;
@@ -484,6 +487,7 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
   if (o.hard_contact) ls.contacts = &contacts;
   State s = evaluate(curve, &surface, o, reference, 1, true);
   TrialLU lu;
+  SystemAssembly assembly;
   StallDetector stall(o.pre_stall_tolerance, o.stall_window);
   double beta = o.beta_max / 2, zeta = 0;
   Momentum momentum{o.momentum, {}};
@@ -508,7 +512,7 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
         dir.velocity = -(d > 0 ? 1.0 : -1.0) * surface.gradient(curve.node(far));
       }
     }
-    const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, nullptr, nullptr, dir);
+    const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, nullptr, nullptr, dir, assembly);
     TrialSolver solver(L, lu);
     if (o.hard_contact) contacts = contact_rows(curve, o.thickness, ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
@@ -532,6 +536,7 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
   if (o.hard_contact) ls.contacts = &contacts;
   State s = evaluate(curve, &surface, o, reference, 2, true, ls.penalty_thickness);
   TrialLU lu;
+  SystemAssembly assembly;
   double beta = o.beta_max / 2, zeta = 0;
   StallDetector stall(o.stall_tolerance, o.stall_window);
   StallDetector crawl(o.stall_tolerance, o.crawl_window);
@@ -543,7 +548,7 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
     if (it % o.zeta_reset == 0) zeta = 0;
     const Forcing F = forcing(curve, s, o, o.eta * s.proximity_gradient);
     const fem::ElementConstraint sc = fem::surface_constraint(curve, surface, true);
-    const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, &sc.jacobian, &sc.values, Dirichlet{});
+    const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, &sc.jacobian, &sc.values, Dirichlet{}, assembly);
     TrialSolver solver(L, lu);
     if (o.hard_contact) contacts = contact_rows(curve, o.thickness, ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
@@ -635,6 +640,7 @@ RelaxSummary relax(P2Curve& curve, const VectorXd& reference, const AdsorbOption
   ls.weights = weights;
   State s = evaluate(curve, nullptr, o, reference, 0, true, 0, weights);
   TrialLU lu;
+  SystemAssembly assembly;
   StallDetector stall(o.stall_tolerance, o.stall_window);
   double beta = o.beta_max / 2, zeta = 0;
   for (int it = 0;; ++it) {
@@ -648,7 +654,7 @@ RelaxSummary relax(P2Curve& curve, const VectorXd& reference, const AdsorbOption
     }
     if (it % o.zeta_reset == 0) zeta = 0;
     const Forcing F = forcing(curve, s, o, eta * s.proximity_gradient);
-    const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, nullptr, nullptr, Dirichlet{});
+    const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, nullptr, nullptr, Dirichlet{}, assembly);
     TrialSolver solver(L, lu);
     beta = std::min(2 * beta, o.beta_max);
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);

@@ -40,5 +40,46 @@ TEST(Assembly, TangentialStiffnessAndTangentLoad) {
   EXPECT_NEAR(c.x.dot(vector_form(scalar_stiffness(c)) * c.x), length, 1e-10);
 }
 
+// Bit-for-bit equality of two sparse matrices: pattern and values.
+void expect_identical(const SparseMatrix& a, const SparseMatrix& b) {
+  ASSERT_EQ(a.rows(), b.rows());
+  ASSERT_EQ(a.cols(), b.cols());
+  ASSERT_EQ(a.nonZeros(), b.nonZeros());
+  for (int j = 0; j <= a.outerSize(); ++j) ASSERT_EQ(a.outerIndexPtr()[j], b.outerIndexPtr()[j]);
+  for (int k = 0; k < a.nonZeros(); ++k) {
+    ASSERT_EQ(a.innerIndexPtr()[k], b.innerIndexPtr()[k]);
+    ASSERT_EQ(a.valuePtr()[k], b.valuePtr()[k]) << "entry " << k;
+  }
+}
+
+TEST(Assembly, TheTripletAssemblerGivesSetFromTripletsMatrixBitForBit) {
+  // Repeated entries in an unsorted sequence with values whose sums depend on the order: the
+  // cached second call must give setFromTriplets' matrix, and a new sequence a new one.
+  std::vector<Eigen::Triplet<double>> t;
+  auto fill = [&](double scale) {
+    t.clear();
+    for (int k = 0; k < 200; ++k) {
+      const int r = (7 * k) % 13, c = (5 * k + 3) % 11;
+      t.emplace_back(r, c, scale * std::pow(10.0, (k % 9) - 4) * (k % 2 ? 1 : -1) / 3);
+    }
+    t.emplace_back(12, 10, 0.0);  // an explicit zero stays in the pattern
+  };
+  TripletAssembler assembler;
+  int compared = 0;
+  for (double scale : {1.0, 0.7, -2.3}) {
+    fill(scale);
+    SparseMatrix reference(13, 11);
+    reference.setFromTriplets(t.begin(), t.end());
+    expect_identical(assembler.assemble(13, 11, t), reference);
+    ++compared;
+  }
+  t.emplace_back(0, 0, 1.0);  // another sequence
+  SparseMatrix reference(13, 11);
+  reference.setFromTriplets(t.begin(), t.end());
+  expect_identical(assembler.assemble(13, 11, t), reference);
+  expect_identical(assembler.assemble(13, 11, t), reference);
+  EXPECT_EQ(compared, 3);
+}
+
 }  // namespace
 }  // namespace taut::fem

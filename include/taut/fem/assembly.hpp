@@ -4,6 +4,7 @@
 // Vector unknowns are laid out node by node: entry 3 i + c is component c of node i.
 
 #include <Eigen/Sparse>
+#include <vector>
 
 #include "taut/fem/p2_curve.hpp"
 
@@ -19,6 +20,22 @@ SparseMatrix scalar_stiffness(const P2Curve& curve);
 SparseMatrix tangential_stiffness(const P2Curve& curve);
 /// 3n x 3n matrix I_3 ⊗ A for an n x n scalar matrix A.
 SparseMatrix vector_form(const SparseMatrix& scalar);
+
+/// setFromTriplets that remembers the pattern. Every iteration of a run assembles the same
+/// sequence of (row, column) pairs; a call with the sequence of the last one writes the values
+/// into that matrix's places, summing repeated entries in the same order as setFromTriplets (the
+/// same matrix bit for bit, without the sort). Any other sequence is assembled afresh.
+class TripletAssembler {
+ public:
+  const SparseMatrix& assemble(int rows, int cols, const std::vector<Eigen::Triplet<double>>& triplets);
+
+ private:
+  bool same_sequence(int rows, int cols, const std::vector<Eigen::Triplet<double>>& triplets) const;
+  std::vector<int> keys_;    // row and column of each triplet of the last sequence
+  std::vector<int> slot_;    // where each triplet's value goes in matrix_'s values
+  std::vector<char> first_;  // whether it is the first triplet there (assigned, not added)
+  SparseMatrix matrix_;
+};
 
 /// The vector ∫ τ · ∂s W ds over vector basis functions W (the right side of (65)).
 Eigen::VectorXd tangent_load(const P2Curve& curve);
