@@ -10,8 +10,7 @@ namespace {
 using Triplets = std::vector<Eigen::Triplet<double>>;
 
 template <class Local>
-SparseMatrix assemble_scalar(const P2Curve& curve, Local&& local) {
-  const int n = curve.node_count();
+Triplets scalar_triplets(const P2Curve& curve, Local&& local) {
   Triplets t;
   t.reserve(static_cast<size_t>(curve.element_count()) * 9);
   for (int e = 0; e < curve.element_count(); ++e) {
@@ -23,7 +22,11 @@ SparseMatrix assemble_scalar(const P2Curve& curve, Local&& local) {
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) t.emplace_back(nodes[a], nodes[b], block[a][b]);
   }
-  SparseMatrix m(n, n);
+  return t;
+}
+
+SparseMatrix from_triplets(int rows, int cols, const Triplets& t) {
+  SparseMatrix m(rows, cols);
   m.setFromTriplets(t.begin(), t.end());
   return m;
 }
@@ -31,19 +34,23 @@ SparseMatrix assemble_scalar(const P2Curve& curve, Local&& local) {
 }  // namespace
 
 SparseMatrix scalar_mass(const P2Curve& curve) {
-  return assemble_scalar(curve, [](const QuadraturePoint& q, int a, int b) {
+  const Triplets t = scalar_triplets(curve, [](const QuadraturePoint& q, int a, int b) {
     return q.weight * q.phi[a] * q.phi[b];
   });
+  return from_triplets(curve.node_count(), curve.node_count(), t);
 }
 
-SparseMatrix scalar_stiffness(const P2Curve& curve) {
-  return assemble_scalar(curve, [](const QuadraturePoint& q, int a, int b) {
+Triplets scalar_stiffness_triplets(const P2Curve& curve) {
+  return scalar_triplets(curve, [](const QuadraturePoint& q, int a, int b) {
     return q.weight * q.dphi[a] * q.dphi[b] / (q.jacobian * q.jacobian);
   });
 }
 
-SparseMatrix tangential_stiffness(const P2Curve& curve) {
-  const int n = curve.node_count();
+SparseMatrix scalar_stiffness(const P2Curve& curve) {
+  return from_triplets(curve.node_count(), curve.node_count(), scalar_stiffness_triplets(curve));
+}
+
+Triplets tangential_stiffness_triplets(const P2Curve& curve) {
   Triplets t;
   t.reserve(static_cast<size_t>(curve.element_count()) * 81);
   for (int e = 0; e < curve.element_count(); ++e) {
@@ -59,9 +66,11 @@ SparseMatrix tangential_stiffness(const P2Curve& curve) {
         for (int c = 0; c < 3; ++c)
           for (int d = 0; d < 3; ++d) t.emplace_back(3 * nodes[a] + c, 3 * nodes[b] + d, block(3 * a + c, 3 * b + d));
   }
-  SparseMatrix m(3 * n, 3 * n);
-  m.setFromTriplets(t.begin(), t.end());
-  return m;
+  return t;
+}
+
+SparseMatrix tangential_stiffness(const P2Curve& curve) {
+  return from_triplets(3 * curve.node_count(), 3 * curve.node_count(), tangential_stiffness_triplets(curve));
 }
 
 SparseMatrix vector_form(const SparseMatrix& scalar) {

@@ -1,6 +1,7 @@
 #include "taut/fem/bending.hpp"
 
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <stdexcept>
 
 namespace taut::fem {
@@ -74,6 +75,37 @@ Eigen::VectorXd bending_gradient(const P2Curve& curve, const Eigen::VectorXd& ka
 
 SparseMatrix bending_operator(const P2Curve& curve) {
   return SparseMatrix(vector_form(scalar_stiffness(curve)) - 1.5 * tangential_stiffness(curve));
+}
+
+// D = I₃ ⊗ S − 1.5 T entry by entry: T's pattern holds every pair of components of the nodes an
+// element shares, so it contains I₃ ⊗ S's, and each entry is S − 1.5 T (or 0 − 1.5 T), as the
+// sparse difference above computes it.
+const SparseMatrix& BendingOperatorAssembler::assemble(const P2Curve& curve) {
+  const int n = curve.node_count();
+  const SparseMatrix& s = stiffness_.assemble(n, n, scalar_stiffness_triplets(curve));
+  const SparseMatrix& t = tangential_.assemble(3 * n, 3 * n, tangential_stiffness_triplets(curve));
+  const bool same_pattern =
+      operator_.rows() == t.rows() && operator_.nonZeros() == t.nonZeros() &&
+      std::equal(t.outerIndexPtr(), t.outerIndexPtr() + t.outerSize() + 1, operator_.outerIndexPtr()) &&
+      std::equal(t.innerIndexPtr(), t.innerIndexPtr() + t.nonZeros(), operator_.innerIndexPtr()) &&
+      static_cast<int>(stiffness_slot_.size()) == t.nonZeros();
+  if (!same_pattern) {
+    operator_ = t;
+    stiffness_slot_.assign(static_cast<size_t>(t.nonZeros()), -1);
+    for (int col = 0; col < t.outerSize(); ++col)
+      for (int k = t.outerIndexPtr()[col]; k < t.outerIndexPtr()[col + 1]; ++k) {
+        const int row = t.innerIndexPtr()[k];
+        if (row % 3 != col % 3) continue;
+        const int* first = s.innerIndexPtr() + s.outerIndexPtr()[col / 3];
+        const int* last = s.innerIndexPtr() + s.outerIndexPtr()[col / 3 + 1];
+        const int* at = std::lower_bound(first, last, row / 3);
+        if (at != last && *at == row / 3) stiffness_slot_[k] = static_cast<int>(at - s.innerIndexPtr());
+      }
+  }
+  double* d = operator_.valuePtr();
+  for (int k = 0; k < t.nonZeros(); ++k)
+    d[k] = (stiffness_slot_[k] >= 0 ? s.valuePtr()[stiffness_slot_[k]] : 0.0) - 1.5 * t.valuePtr()[k];
+  return operator_;
 }
 
 }  // namespace taut::fem

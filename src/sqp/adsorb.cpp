@@ -117,6 +117,7 @@ struct Forcing {
 // The assemblers of (66)'s two matrices, kept across the iterations of a run (same pattern).
 struct SystemAssembly {
   fem::TripletAssembler base, beta_block;
+  fem::BendingOperatorAssembler bending;
 };
 
 // System (66) with the right side −F.explicit_part on the velocity rows.
@@ -355,8 +356,9 @@ struct LineSearch {
 
 enum class SearchResult { accepted, step_too_small, solver_failed, interrupted };
 
-Forcing forcing(const P2Curve& curve, const State& s, const AdsorbOptions& o, VectorXd explicit_part) {
-  SparseMatrix bend = fem::bending_operator(curve);
+Forcing forcing(const P2Curve& curve, const State& s, const AdsorbOptions& o, VectorXd explicit_part,
+                SystemAssembly& assembly) {
+  SparseMatrix bend = assembly.bending.assemble(curve);
   const VectorXd semi_implicit = bend * s.kappa;
   if (o.exact_bending_gradient) explicit_part += fem::bending_gradient(curve, s.kappa) - semi_implicit;
   VectorXd gradient = semi_implicit + explicit_part;
@@ -499,7 +501,7 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
     if (it > 0 && !pulling && stall.stalled(ls.energy(s))) return AdsorbTermination::step_too_small;
     if (it >= o.max_pre_iterations) return AdsorbTermination::max_iterations;
     if (it % o.zeta_reset == 0) zeta = 0;
-    const Forcing F = forcing(curve, s, o, o.eta_pre * s.proximity_gradient + o.eta_phi * s.attraction_gradient);
+    const Forcing F = forcing(curve, s, o, o.eta_pre * s.proximity_gradient + o.eta_phi * s.attraction_gradient, assembly);
     Dirichlet dir;
     if (o.pull_far_end && !curve.closed) {
       const int last = curve.node_count() - 1;
@@ -546,7 +548,7 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
   for (int it = 0;; ++it) {
     if (done + it >= o.max_iterations) return AdsorbTermination::max_iterations;
     if (it % o.zeta_reset == 0) zeta = 0;
-    const Forcing F = forcing(curve, s, o, o.eta * s.proximity_gradient);
+    const Forcing F = forcing(curve, s, o, o.eta * s.proximity_gradient, assembly);
     const fem::ElementConstraint sc = fem::surface_constraint(curve, surface, true);
     const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, &sc.jacobian, &sc.values, Dirichlet{}, assembly);
     TrialSolver solver(L, lu);
@@ -653,7 +655,7 @@ RelaxSummary relax(P2Curve& curve, const VectorXd& reference, const AdsorbOption
       break;
     }
     if (it % o.zeta_reset == 0) zeta = 0;
-    const Forcing F = forcing(curve, s, o, eta * s.proximity_gradient);
+    const Forcing F = forcing(curve, s, o, eta * s.proximity_gradient, assembly);
     const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, nullptr, nullptr, Dirichlet{}, assembly);
     TrialSolver solver(L, lu);
     beta = std::min(2 * beta, o.beta_max);

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "support/sparse_identical.hpp"
+
 namespace taut::fem {
 namespace {
 
@@ -40,18 +42,6 @@ TEST(Assembly, TangentialStiffnessAndTangentLoad) {
   EXPECT_NEAR(c.x.dot(vector_form(scalar_stiffness(c)) * c.x), length, 1e-10);
 }
 
-// Bit-for-bit equality of two sparse matrices: pattern and values.
-void expect_identical(const SparseMatrix& a, const SparseMatrix& b) {
-  ASSERT_EQ(a.rows(), b.rows());
-  ASSERT_EQ(a.cols(), b.cols());
-  ASSERT_EQ(a.nonZeros(), b.nonZeros());
-  for (int j = 0; j <= a.outerSize(); ++j) ASSERT_EQ(a.outerIndexPtr()[j], b.outerIndexPtr()[j]);
-  for (int k = 0; k < a.nonZeros(); ++k) {
-    ASSERT_EQ(a.innerIndexPtr()[k], b.innerIndexPtr()[k]);
-    ASSERT_EQ(a.valuePtr()[k], b.valuePtr()[k]) << "entry " << k;
-  }
-}
-
 TEST(Assembly, TheTripletAssemblerGivesSetFromTripletsMatrixBitForBit) {
   // Repeated entries in an unsorted sequence with values whose sums depend on the order: the
   // cached second call must give setFromTriplets' matrix, and a new sequence a new one.
@@ -70,14 +60,14 @@ TEST(Assembly, TheTripletAssemblerGivesSetFromTripletsMatrixBitForBit) {
     fill(scale);
     SparseMatrix reference(13, 11);
     reference.setFromTriplets(t.begin(), t.end());
-    expect_identical(assembler.assemble(13, 11, t), reference);
+    test::expect_identical(assembler.assemble(13, 11, t), reference);
     ++compared;
   }
   t.emplace_back(0, 0, 1.0);  // another sequence
   SparseMatrix reference(13, 11);
   reference.setFromTriplets(t.begin(), t.end());
-  expect_identical(assembler.assemble(13, 11, t), reference);
-  expect_identical(assembler.assemble(13, 11, t), reference);
+  test::expect_identical(assembler.assemble(13, 11, t), reference);
+  test::expect_identical(assembler.assemble(13, 11, t), reference);
   EXPECT_EQ(compared, 3);
 }
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "support/sparse_identical.hpp"
+
 namespace taut::fem {
 namespace {
 
@@ -102,6 +104,24 @@ TEST(Bending, ExactGradientDiffersFromTheSensitivityOnACoarseMesh) {
   const Eigen::VectorXd kappa = weak_curvature(c);
   const Eigen::VectorXd exact = bending_gradient(c, kappa);
   EXPECT_GT((exact - bending_operator(c) * kappa).norm(), 1e-3 * exact.norm());
+}
+
+TEST(Bending, TheOperatorAssemblerGivesTheOperatorBitForBit) {
+  // Two iterations of a run (same pattern, moved nodes), then another mesh (an open curve).
+  P2Curve closed = interpolate([](double t) {
+    return Vec3(std::cos(2 * M_PI * t), std::sin(4 * M_PI * t), 0.3 * std::sin(6 * M_PI * t));
+  }, 30, true);
+  const P2Curve open = interpolate([](double t) { return Vec3(t, t * t, std::sin(3 * t)); }, 12, false);
+  BendingOperatorAssembler assembler;
+  int compared = 0;
+  for (int step = 0; step < 2; ++step) {
+    test::expect_identical(assembler.assemble(closed), bending_operator(closed));
+    ++compared;
+    for (int i = 0; i < closed.x.size(); ++i) closed.x[i] += 1e-3 * std::sin(1.7 * i);
+  }
+  test::expect_identical(assembler.assemble(open), bending_operator(open));
+  test::expect_identical(assembler.assemble(closed), bending_operator(closed));
+  EXPECT_EQ(compared, 2);
 }
 
 }  // namespace

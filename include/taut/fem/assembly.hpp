@@ -18,6 +18,9 @@ SparseMatrix scalar_mass(const P2Curve& curve);
 SparseMatrix scalar_stiffness(const P2Curve& curve);
 /// 3n x 3n matrix ∫ (τ·∂s U)(τ·∂s W) ds over vector basis functions.
 SparseMatrix tangential_stiffness(const P2Curve& curve);
+/// The element contributions of scalar_stiffness and tangential_stiffness, in assembly order.
+std::vector<Eigen::Triplet<double>> scalar_stiffness_triplets(const P2Curve& curve);
+std::vector<Eigen::Triplet<double>> tangential_stiffness_triplets(const P2Curve& curve);
 /// 3n x 3n matrix I_3 ⊗ A for an n x n scalar matrix A.
 SparseMatrix vector_form(const SparseMatrix& scalar);
 

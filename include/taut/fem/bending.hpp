@@ -25,4 +25,16 @@ Eigen::VectorXd bending_gradient(const P2Curve& curve, const Eigen::VectorXd& ka
 /// sensitivity (42) of J_b in direction Y is Y·(D κ).
 SparseMatrix bending_operator(const P2Curve& curve);
 
+/// bending_operator for the iterations of one run: the assembly of its two parts and where they
+/// combine are kept while the mesh's pattern stays (the same matrix bit for bit).
+class BendingOperatorAssembler {
+ public:
+  const SparseMatrix& assemble(const P2Curve& curve);
+
+ private:
+  TripletAssembler stiffness_, tangential_;
+  SparseMatrix operator_;
+  std::vector<int> stiffness_slot_;  // for each entry of D, its scalar stiffness entry (or -1)
+};
+
 }  // namespace taut::fem
