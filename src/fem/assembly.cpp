@@ -94,7 +94,8 @@ bool TripletAssembler::same_sequence(int rows, int cols, const Triplets& t) cons
 }
 
 const SparseMatrix& TripletAssembler::assemble(int rows, int cols, const Triplets& t) {
-  if (same_sequence(rows, cols, t)) {
+  rebuilt_ = !same_sequence(rows, cols, t);
+  if (!rebuilt_) {
     double* values = matrix_.valuePtr();
     for (size_t i = 0; i < t.size(); ++i) {
       if (first_[i]) values[slot_[i]] = t[i].value();

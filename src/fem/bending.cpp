@@ -84,12 +84,7 @@ const SparseMatrix& BendingOperatorAssembler::assemble(const P2Curve& curve) {
   const int n = curve.node_count();
   const SparseMatrix& s = stiffness_.assemble(n, n, scalar_stiffness_triplets(curve));
   const SparseMatrix& t = tangential_.assemble(3 * n, 3 * n, tangential_stiffness_triplets(curve));
-  const bool same_pattern =
-      operator_.rows() == t.rows() && operator_.nonZeros() == t.nonZeros() &&
-      std::equal(t.outerIndexPtr(), t.outerIndexPtr() + t.outerSize() + 1, operator_.outerIndexPtr()) &&
-      std::equal(t.innerIndexPtr(), t.innerIndexPtr() + t.nonZeros(), operator_.innerIndexPtr()) &&
-      static_cast<int>(stiffness_slot_.size()) == t.nonZeros();
-  if (!same_pattern) {
+  if (stiffness_.rebuilt() || tangential_.rebuilt()) {  // D's pattern is T's; the slots point into S
     operator_ = t;
     stiffness_slot_.assign(static_cast<size_t>(t.nonZeros()), -1);
     for (int col = 0; col < t.outerSize(); ++col)

@@ -30,8 +30,8 @@ struct NodeGroup {
 
 NodeGroup group_of(const geom::ChainNode& n, const std::vector<Vec3>& tau) {
   NodeGroup g;
-  g.centre = 0.5 * (n.box.lo + n.box.hi);
-  g.radius = 0.5 * (n.box.hi - n.box.lo).norm();
+  g.centre = n.box.centre();
+  g.radius = n.box.radius();
   g.tangents = geom::bounding_cone({tau.begin() + n.first, tau.begin() + n.last});
   g.sin_half = std::sin(g.tangents.half_angle);
   g.cos_half = std::cos(g.tangents.half_angle);
@@ -45,8 +45,7 @@ NodeGroup group_of(const geom::ChainNode& n, const std::vector<Vec3>& tau) {
 // π/2 when |cos θ_c| > sin σ, and then sin θ <= cos(|θ_c - π/2| - σ)
 // = sin θ_c cos σ + |cos θ_c| sin σ. Cheap tests first: trigonometric functions are half the cost.
 double lower_bound(const Vec3& x, const geom::ChainNode& n, const NodeGroup& g, double best) {
-  const Vec3 gap = (n.box.lo - x).cwiseMax(x - n.box.hi).cwiseMax(0.0);
-  const double near = gap.norm();
+  const double near = geom::box_distance(n.box, geom::Aabb{x, x});
   if (near == 0 || !g.tangents.narrow()) return near / 2;
   if (near / 2 >= best) return near / 2;
   const Vec3 c = x - g.centre;

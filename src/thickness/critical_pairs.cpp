@@ -151,8 +151,8 @@ TangentCones::Cone TangentCones::cone_of(const geom::Link& link, const geom::Edg
                                          const geom::ChainNode& n,
                                          const std::vector<std::vector<Vec3>>& directions) {
   Cone cone;
-  cone.centre = 0.5 * (n.box.lo + n.box.hi);
-  cone.radius = 0.5 * (n.box.hi - n.box.lo).norm();
+  cone.centre = n.box.centre();
+  cone.radius = n.box.radius();
   if (n.component < 0) return cone;
   const geom::Component& c = link.components[n.component];
   const int m = c.edge_count();

@@ -61,13 +61,16 @@ TEST(Assembly, TheTripletAssemblerGivesSetFromTripletsMatrixBitForBit) {
     SparseMatrix reference(13, 11);
     reference.setFromTriplets(t.begin(), t.end());
     test::expect_identical(assembler.assemble(13, 11, t), reference);
+    EXPECT_EQ(assembler.rebuilt(), compared == 0);
     ++compared;
   }
   t.emplace_back(0, 0, 1.0);  // another sequence
   SparseMatrix reference(13, 11);
   reference.setFromTriplets(t.begin(), t.end());
   test::expect_identical(assembler.assemble(13, 11, t), reference);
+  EXPECT_TRUE(assembler.rebuilt());
   test::expect_identical(assembler.assemble(13, 11, t), reference);
+  EXPECT_FALSE(assembler.rebuilt());
   EXPECT_EQ(compared, 3);
 }
 

@@ -31,6 +31,8 @@ SparseMatrix vector_form(const SparseMatrix& scalar);
 class TripletAssembler {
  public:
   const SparseMatrix& assemble(int rows, int cols, const std::vector<Eigen::Triplet<double>>& triplets);
+  /// Whether the last call assembled a new pattern (the matrix's entries may have moved).
+  bool rebuilt() const { return rebuilt_; }
 
  private:
   bool same_sequence(int rows, int cols, const std::vector<Eigen::Triplet<double>>& triplets) const;
@@ -38,6 +40,7 @@ class TripletAssembler {
   std::vector<int> slot_;    // where each triplet's value goes in matrix_'s values
   std::vector<char> first_;  // whether it is the first triplet there (assigned, not added)
   SparseMatrix matrix_;
+  bool rebuilt_ = false;
 };
 
 /// The vector ∫ τ · ∂s W ds over vector basis functions W (the right side of (65)).

@@ -32,6 +32,9 @@ struct Aabb {
     lo.array() -= r;
     hi.array() += r;
   }
+  /// The centre, and the radius of the sphere about it that holds the box.
+  Vec3 centre() const { return 0.5 * (lo + hi); }
+  double radius() const { return 0.5 * (hi - lo).norm(); }
 };
 
 /// Euclidean distance between two boxes (0 when they overlap).
