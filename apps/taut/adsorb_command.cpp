@@ -41,7 +41,8 @@ struct AdsorbArgs {
   bool soft_contact = false, contact_after_penalty = false;
   sqp::AdsorbOptions options;
   // Overrides, applied over the scene's Table 1 parameters when given.
-  std::optional<double> thickness, eta, eta_pre, eta_phi, eps0, xi, beta_max, beta_min, max_overlap, momentum;
+  std::optional<double> thickness, eta, eta_pre, eta_phi, eps0, xi, beta_max, pre_beta_max, beta_min, max_overlap, momentum,
+      guard_contact;
   std::optional<int> max_iterations;
 };
 
@@ -117,14 +118,22 @@ void apply_overrides(const AdsorbArgs& a, sqp::AdsorbOptions& o) {
   if (a.eta_phi) o.eta_phi = *a.eta_phi;
   if (a.eps0) o.eps0 = *a.eps0;
   if (a.xi) o.xi = *a.xi;
-  if (a.beta_max) o.beta_max = *a.beta_max;
+  if (a.beta_max) {
+    o.beta_max = *a.beta_max;
+    o.pre_beta_max = 0;
+  }
+  if (a.pre_beta_max) o.pre_beta_max = *a.pre_beta_max;
+  if (a.guard_contact) o.guard_contact = *a.guard_contact;
   if (a.beta_min) o.beta_min = *a.beta_min;
   if (a.max_overlap) o.max_overlap = *a.max_overlap;
   if (a.max_iterations) o.max_iterations = *a.max_iterations;
   if (a.momentum) o.momentum = *a.momentum;
   if (a.walker_constraints) o.newton_constraints = false;
   if (a.walker_bending) o.exact_bending_gradient = false;
-  if (a.soft_contact) o.hard_contact = o.contact_after_penalty = false;
+  if (a.soft_contact) {
+    o.hard_contact = o.contact_after_penalty = false;
+    if (!a.guard_contact) o.guard_contact = 0;
+  }
   if (a.contact_after_penalty) {
     o.hard_contact = false;
     o.contact_after_penalty = true;
@@ -235,6 +244,7 @@ int run_adsorb(AdsorbArgs& a) {
       {"penalty_thickness", s.penalty_thickness},
       {"hard_contact", options.hard_contact},
       {"contact_after_penalty", options.contact_after_penalty},
+      {"guard_contact", options.guard_contact},
       {"iterations_step2_hard", s.iterations_step2_hard},
       {"B_inf", s.b_inf},
       {"C_inf", s.c_inf},
@@ -313,6 +323,8 @@ std::function<int()> add_adsorb_command(CLI::App& app) {
   cmd->add_option("--eps0", args->eps0, "Regularization of J_phi (default 0.01)");
   cmd->add_option("--xi", args->xi, "Armijo parameter of the line searches (default 0.2)");
   cmd->add_option("--beta-max", args->beta_max, "Largest step size (default 0.03)");
+  cmd->add_option("--pre-beta-max", args->pre_beta_max,
+                  "Largest step size of step (1) (default: --beta-max; the sphere-coil scene 0.09)");
   cmd->add_option("--beta-min", args->beta_min, "Smallest step size (default 1e-6)");
   cmd->add_option("--max-overlap", args->max_overlap,
                   "Overlap control: allowed tube overlap as a fraction of 2d (default 0.03; 0: Walker's plain penalty)");
@@ -327,6 +339,9 @@ std::function<int()> add_adsorb_command(CLI::App& app) {
   cmd->add_flag("--contact-after-penalty", args->contact_after_penalty,
                 "Step (2) with the penalty alone, then continued with hard self-contact (the sphere-coil scene's schedule)")
       ->excludes("--soft-contact");
+  cmd->add_option("--guard-contact", args->guard_contact,
+                  "With the penalty alone: hard contacts at this fraction of d keep strands from passing through "
+                  "each other (default 0: none; the sphere-coil scene 0.5)");
   cmd->add_flag("--walker-bending", args->walker_bending,
                 "Walker's bending sensitivity (42) alone as the explicit force instead of the exact gradient of "
                 "the discrete J_b");

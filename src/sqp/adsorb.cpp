@@ -41,13 +41,15 @@ void AdsorbOptions::validate() const {
   positive(max_displacement, "max_displacement");
   positive(max_start_distance, "max_start_distance");
   if (!(max_overlap >= 0 && max_overlap < 1)) throw std::invalid_argument("AdsorbOptions.max_overlap must lie in [0, 1)");
+  if (!(guard_contact >= 0 && guard_contact < 1)) throw std::invalid_argument("AdsorbOptions.guard_contact must lie in [0, 1)");
   if (!(momentum >= 0 && momentum < 1)) throw std::invalid_argument("AdsorbOptions.momentum must lie in [0, 1)");
   non_negative(max_margin, "max_margin");
   non_negative(stall_tolerance, "stall_tolerance");
   non_negative(pre_stall_tolerance, "pre_stall_tolerance");
   positive(constraint_tolerance, "constraint_tolerance");
   if (!(xi > 0 && xi < 1)) throw std::invalid_argument("AdsorbOptions.xi must lie in (0, 1)");
-  if (beta_min > beta_max) throw std::invalid_argument("AdsorbOptions.beta_min must not exceed beta_max");
+  non_negative(pre_beta_max, "pre_beta_max");
+  if (beta_min > beta_max || (pre_beta_max > 0 && beta_min > pre_beta_max)) throw std::invalid_argument("AdsorbOptions.beta_min must not exceed beta_max");
   if (max_pre_iterations < 0) throw std::invalid_argument("AdsorbOptions.max_pre_iterations must be >= 0");
   if (max_iterations < 0) throw std::invalid_argument("AdsorbOptions.max_iterations must be >= 0");
   if (zeta_reset < 1) throw std::invalid_argument("AdsorbOptions.zeta_reset must be >= 1");
@@ -59,13 +61,13 @@ void AdsorbOptions::validate() const {
 
 std::string AdsorbOptions::to_string() const {
   return fmt::format(
-      "thickness={} eta_pre={} eta={} eta_phi={} eps0={} xi={} beta_max={} beta_min={} "
+      "thickness={} eta_pre={} eta={} eta_phi={} eps0={} xi={} beta_max={} pre_beta_max={} beta_min={} "
       "walker_sensitivity={} exact_bending_gradient={} max_displacement={} newton_constraints={} pre_tolerance={} pull_far_end={} max_pre_iterations={} max_iterations={} zeta_reset={} "
       "stall_tolerance={} pre_stall_tolerance={} stall_window={} crawl_window={} crawl_step_ratio={} constraint_tolerance={} max_overlap={} max_margin={} "
-      "final_projection={} hard_contact={} contact_after_penalty={} momentum={}",
-      thickness, eta_pre, eta, eta_phi, eps0, xi, beta_max, beta_min, walker_sensitivity, exact_bending_gradient, max_displacement, newton_constraints, pre_tolerance, pull_far_end,
+      "final_projection={} hard_contact={} contact_after_penalty={} guard_contact={} momentum={}",
+      thickness, eta_pre, eta, eta_phi, eps0, xi, beta_max, pre_beta_max, beta_min, walker_sensitivity, exact_bending_gradient, max_displacement, newton_constraints, pre_tolerance, pull_far_end,
       max_pre_iterations, max_iterations, zeta_reset, stall_tolerance, pre_stall_tolerance, stall_window,
-      crawl_window, crawl_step_ratio, constraint_tolerance, max_overlap, max_margin, final_projection, hard_contact, contact_after_penalty, momentum);
+      crawl_window, crawl_step_ratio, constraint_tolerance, max_overlap, max_margin, final_projection, hard_contact, contact_after_penalty, guard_contact, momentum);
 }
 
 const char* termination_name(AdsorbTermination t) {
@@ -468,6 +470,9 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
   }
 }
 
+// The radius of the hard contacts (0: none): the tube's, or the guard's during the penalty stage.
+double contact_radius(const AdsorbOptions& o) { return (o.hard_contact ? 1.0 : o.guard_contact) * o.thickness; }
+
 AdsorbTermination termination_of(SearchResult r) {
   switch (r) {
     case SearchResult::solver_failed: return AdsorbTermination::solver_failed;
@@ -486,7 +491,7 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
                 [&o](const State& s) { return s.bending + o.eta_pre * s.proximity + o.eta_phi * s.attraction; }};
   ls.stop = stop;
   ContactRows contacts;
-  if (o.hard_contact) ls.contacts = &contacts;
+  if (contact_radius(o) > 0) ls.contacts = &contacts;
   State s = evaluate(curve, &surface, o, reference, 1, true);
   TrialLU lu;
   SystemAssembly assembly;
@@ -495,6 +500,7 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
   Momentum momentum{o.momentum, {}};
   if (o.momentum > 0 && o.hard_contact) ls.momentum = &momentum;
   bool pulling = false;  // the far end is being pulled: the energy may stall while it travels
+  int jammed = 0;        // consecutive iterations with crawling steps
   int outside = 0;  // a node not yet within the tolerance (where the next check starts)
   for (int it = 0;; ++it) {
     if (nodes_within(curve, surface, o.pre_tolerance, outside)) return AdsorbTermination::converged;
@@ -516,12 +522,15 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
     }
     const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, nullptr, nullptr, dir, assembly);
     TrialSolver solver(L, lu);
-    if (o.hard_contact) contacts = contact_rows(curve, o.thickness, ls.step_bound);
+    if (ls.contacts) contacts = contact_rows(curve, contact_radius(o), ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r != SearchResult::accepted) return termination_of(r);
     sum.iterations_step1 = it + 1;
     if (progress && !progress(report(1, it + 1, s, beta, zeta, curve))) return AdsorbTermination::interrupted;
+    // A pulled end that only crawls is blocked (guard contacts hold it above the coil).
+    jammed = beta <= o.beta_max / o.crawl_step_ratio ? jammed + 1 : 0;
+    if (pulling && jammed >= o.stall_window) return AdsorbTermination::step_too_small;
   }
 }
 
@@ -535,7 +544,7 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
   sum.penalty_thickness = ls.penalty_thickness;
   ls.stop = stop;
   ContactRows contacts;
-  if (o.hard_contact) ls.contacts = &contacts;
+  if (contact_radius(o) > 0) ls.contacts = &contacts;
   State s = evaluate(curve, &surface, o, reference, 2, true, ls.penalty_thickness);
   TrialLU lu;
   SystemAssembly assembly;
@@ -552,7 +561,7 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
     const fem::ElementConstraint sc = fem::surface_constraint(curve, surface, true);
     const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, &sc.jacobian, &sc.values, Dirichlet{}, assembly);
     TrialSolver solver(L, lu);
-    if (o.hard_contact) contacts = contact_rows(curve, o.thickness, ls.step_bound);
+    if (ls.contacts) contacts = contact_rows(curve, contact_radius(o), ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r == SearchResult::solver_failed || r == SearchResult::interrupted) return termination_of(r);
@@ -691,7 +700,9 @@ AdsorbSummary adsorb(P2Curve& curve, const surface::Surface& surface, const Adso
   if (!curve.x.allFinite()) throw std::invalid_argument("adsorb: the curve has non-finite coordinates");
   AdsorbSummary sum;
   const VectorXd reference = fem::element_lengths(curve);
-  sum.pre_termination = pre_adsorb(curve, surface, options, reference, progress, stop, sum);
+  AdsorbOptions pre = options;
+  if (options.pre_beta_max > 0) pre.beta_max = options.pre_beta_max;
+  sum.pre_termination = pre_adsorb(curve, surface, pre, reference, progress, stop, sum);
   sum.pre_phi_max = max_node_distance(curve, surface);
   if (sum.pre_termination == AdsorbTermination::interrupted || sum.pre_termination == AdsorbTermination::solver_failed) {
     sum.termination = sum.pre_termination;

@@ -32,6 +32,9 @@ TEST(AdsorbOptions, ValidateNamesTheBadField) {
   expect_bad([](AdsorbOptions& o) { o.momentum = 1; }, "momentum");
   expect_bad([](AdsorbOptions& o) { o.crawl_window = -1; }, "crawl_window");
   expect_bad([](AdsorbOptions& o) { o.crawl_step_ratio = 0.5; }, "crawl_step_ratio");
+  expect_bad([](AdsorbOptions& o) { o.guard_contact = 1; }, "guard_contact");
+  expect_bad([](AdsorbOptions& o) { o.pre_beta_max = -0.1; }, "pre_beta_max");
+  expect_bad([](AdsorbOptions& o) { o.pre_beta_max = 1e-7; }, "beta_min");
   EXPECT_NE(AdsorbOptions{}.to_string().find("beta_max=0.03"), std::string::npos);
 }
 
@@ -91,6 +94,34 @@ TEST(Adsorb, Genus2SceneKeepsItsStrandsApartThroughout) {
       << termination_name(r.termination);
   EXPECT_GE(measured, 10);
   EXPECT_GE(closest, 0.999 * 2 * s.options.thickness);
+  EXPECT_GE(r.min_self_distance, 0.999 * 2 * s.options.thickness);
+  EXPECT_LE(r.b_inf, s.paper_b_inf);
+  EXPECT_LE(r.c_inf, s.paper_c_inf);
+  EXPECT_LE(r.iterations_step1 + r.iterations_step2, s.paper_iterations_step1 + s.paper_iterations_step2);
+  ::testing::Test::RecordProperty("iterations", r.iterations_step1 + r.iterations_step2);
+}
+
+// §5.1.1: the far end is pulled down 41.7 units onto the sphere. Guard contacts (at half the tube's
+// radius) keep the turns from passing through each other while the penalty winds the coil, so
+// step (1) takes 0.09 per iteration and ends when the end lands on the coil; the hard contacts of
+// step (2)'s second part then space the turns 2d apart. Within Table 1's iterations.
+TEST(Adsorb, SphereCoilSceneWindsWithoutPassingWithinTableOnesIterations) {
+  AdsorbScene s = adsorb_scene("sphere-coil");
+  const double guard = 2 * s.options.guard_contact * s.options.thickness;
+  double closest = std::numeric_limits<double>::infinity();
+  int measured = 0;
+  const AdsorbSummary r = adsorb(s.curve, *s.surface, s.options, [&](const AdsorbIteration& it) {
+    if (it.iteration % 25 == 0) {
+      closest = std::min(closest, min_self_distance(*it.curve));
+      ++measured;
+    }
+    return true;
+  });
+  EXPECT_EQ(r.pre_termination, AdsorbTermination::step_too_small);  // the end is blocked by the coil
+  EXPECT_GT(r.iterations_step2_hard, 0);
+  EXPECT_GE(measured, 30);
+  EXPECT_GT(guard, 0);
+  EXPECT_GE(closest, 0.99 * guard);
   EXPECT_GE(r.min_self_distance, 0.999 * 2 * s.options.thickness);
   EXPECT_LE(r.b_inf, s.paper_b_inf);
   EXPECT_LE(r.c_inf, s.paper_c_inf);

@@ -33,6 +33,8 @@ struct AdsorbOptions {
   /// Largest and smallest step size β (Table 1: 0.03 / 1e-6 … 1e-10).
   double beta_max = 0.03;
   double beta_min = 1e-6;
+  /// β_max of step (1) alone (0: beta_max).
+  double pre_beta_max = 0;
   /// Use Walker's sensitivity (43) of J_p as its gradient (true) instead of the exact derivative
   /// of the discrete J_p (false). The equilibria differ: (43) leaves out the terms through the
   /// inner integral's points, about half the force, so the penalty acts like a weaker one.
@@ -111,6 +113,9 @@ struct AdsorbOptions {
   /// scene). Where hard contacts from the start jam (a dense coil still being wound) the penalty
   /// winds it, overlapping, and the contacts then push the strands 2d apart.
   bool contact_after_penalty = false;
+  /// With hard_contact false: hard contacts at this fraction of the tube radius (0 < f < 1) keep
+  /// strands from passing through each other while the penalty alone spaces them (0: none).
+  double guard_contact = 0;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
