@@ -349,6 +349,7 @@ struct LineSearch {
   double penalty_thickness = 0;
   const VectorXd* weights = nullptr;
   const ContactRows* contacts = nullptr;  // hard self-contact, when on
+  ActivePairs* active_pairs = nullptr;    // with contacts: the last trial's pushing pairs
   const std::atomic<bool>* stop = nullptr;  // checked before every trial step
   Momentum* momentum = nullptr;  // with momentum: added to the first trial, updated on acceptance
   double residual_l1(const State& s) const {
@@ -423,7 +424,7 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
     std::optional<ContactStep> contact;
     if (with_contacts) {
       contact = contact_step(*ls.contacts, [&](const Eigen::MatrixXd& f) { return solver.velocity_response(f); }, beta,
-                             displacement, 0.25 * ls.step_bound);
+                             displacement, 0.25 * ls.step_bound, ls.active_pairs);
       if (!contact) continue;
       displacement += contact->displacement;
     }
@@ -491,7 +492,11 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
                 [&o](const State& s) { return s.bending + o.eta_pre * s.proximity + o.eta_phi * s.attraction; }};
   ls.stop = stop;
   ContactRows contacts;
-  if (contact_radius(o) > 0) ls.contacts = &contacts;
+  ActivePairs active_pairs;
+  if (contact_radius(o) > 0) {
+    ls.contacts = &contacts;
+    ls.active_pairs = &active_pairs;
+  }
   State s = evaluate(curve, &surface, o, reference, 1, true);
   TrialLU lu;
   SystemAssembly assembly;
@@ -528,9 +533,10 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
     if (r != SearchResult::accepted) return termination_of(r);
     sum.iterations_step1 = it + 1;
     if (progress && !progress(report(1, it + 1, s, beta, zeta, curve))) return AdsorbTermination::interrupted;
-    // A pulled end that only crawls is blocked (guard contacts hold it above the coil).
+    // A pulled end that only crawls is blocked (guard contacts hold it above the coil): the
+    // crawl rule of step (2).
     jammed = beta <= o.beta_max / o.crawl_step_ratio ? jammed + 1 : 0;
-    if (pulling && jammed >= o.stall_window) return AdsorbTermination::step_too_small;
+    if (pulling && jammed >= (o.crawl_window > 0 ? o.crawl_window : o.stall_window)) return AdsorbTermination::step_too_small;
   }
 }
 
@@ -544,7 +550,11 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
   sum.penalty_thickness = ls.penalty_thickness;
   ls.stop = stop;
   ContactRows contacts;
-  if (contact_radius(o) > 0) ls.contacts = &contacts;
+  ActivePairs active_pairs;
+  if (contact_radius(o) > 0) {
+    ls.contacts = &contacts;
+    ls.active_pairs = &active_pairs;
+  }
   State s = evaluate(curve, &surface, o, reference, 2, true, ls.penalty_thickness);
   TrialLU lu;
   SystemAssembly assembly;

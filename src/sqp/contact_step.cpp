@@ -173,17 +173,33 @@ VectorXd active_forces(const VectorXd& slack0, std::vector<int>& active, const P
   }
 }
 
+// The listed pairs of `c` that are in `warm` (by their elements).
+std::vector<int> listed_pairs(const ContactRows& c, const std::vector<std::pair<int, int>>& warm) {
+  std::vector<int> found;
+  if (warm.empty()) return found;
+  std::vector<std::pair<int, int>> sorted = warm;
+  std::sort(sorted.begin(), sorted.end());
+  for (int i = 0; i < static_cast<int>(c.pairs.size()); ++i)
+    if (std::binary_search(sorted.begin(), sorted.end(), std::make_pair(c.pairs[i].e1, c.pairs[i].e2))) found.push_back(i);
+  return found;
+}
+
 std::optional<ContactForces> contact_forces(const ContactRows& c, PairResponses& responses, const VectorXd& step,
-                                            const VectorXd& r) {
+                                            const VectorXd& r, std::vector<std::pair<int, int>>* warm) {
   const int k = static_cast<int>(c.pairs.size());
   const int n3 = static_cast<int>(step.size());
   VectorXd slack0(k);
   for (int i = 0; i < k; ++i) slack0[i] = c.row_dot(i, step) - r[i];
   const double tolerance = 1e-9 * c.target;
-  std::vector<int> active;
+  std::vector<int> active = warm ? listed_pairs(c, *warm) : std::vector<int>{};
   VectorXd mu;
   ContactForces out;
   out.displacement = VectorXd::Zero(n3);
+  if (!active.empty()) {
+    responses.solve(active);
+    mu = active_forces(slack0, active, responses);
+    for (size_t j = 0; j < active.size(); ++j) out.displacement += mu[static_cast<int>(j)] * responses.response(active[j]);
+  }
   bool settled = false;
   for (int round = 0; round < std::min(k + 10, kMaxRounds); ++round) {
     VectorXd slack(k);
@@ -214,13 +230,18 @@ std::optional<ContactForces> contact_forces(const ContactRows& c, PairResponses&
   for (int i = 0; i < k; ++i)
     if (slack0[i] + c.row_dot(i, out.displacement) < -1e-6 * c.target) return std::nullopt;
   out.max_force = mu.size() ? mu.maxCoeff() : 0.0;  // in units of the energy gradient
+  if (warm) {
+    warm->clear();
+    for (size_t j = 0; j < active.size(); ++j)
+      if (mu[static_cast<int>(j)] > 0) warm->emplace_back(c.pairs[active[j]].e1, c.pairs[active[j]].e2);
+  }
   return out;
 }
 
 }  // namespace
 
 std::optional<ContactStep> contact_step(const ContactRows& c, const VelocityResponse& respond, double beta,
-                                        const VectorXd& step, double max_correction) {
+                                        const VectorXd& step, double max_correction, ActivePairs* warm) {
   const int k = static_cast<int>(c.pairs.size());
   VectorXd r(k), hold(k);
   ContactStep out;
@@ -236,14 +257,14 @@ std::optional<ContactStep> contact_step(const ContactRows& c, const VelocityResp
   }
   // The holding forces of the energy part alone give the multipliers (the removal's grow like 1/β).
   PairResponses responses(c, respond, beta, static_cast<int>(step.size()));
-  const auto held = contact_forces(c, responses, step, hold);
+  const auto held = contact_forces(c, responses, step, hold, warm ? &warm->held : nullptr);
   if (!held) return std::nullopt;
   out.weight = 2 * held->max_force;
   if (out.removed == 0) {
     out.displacement = held->displacement;
     return out;
   }
-  const auto pushed = contact_forces(c, responses, step, r);
+  const auto pushed = contact_forces(c, responses, step, r, warm ? &warm->pushed : nullptr);
   if (!pushed) return std::nullopt;
   out.displacement = pushed->displacement;
   return out;

@@ -40,7 +40,16 @@ struct ContactStep {
   Eigen::VectorXd displacement;
   double weight = 0, removed = 0;
 };
+// The element pairs (e1, e2) whose forces pushed at the end of earlier trials, for the holding
+// and the pushing solve: the next trial's active set starts from them. Trials of one line search,
+// and successive iterations, press mostly the same pairs; started empty, a dense coil's active set
+// grew over ten rounds, each factorizing the grown block afresh.
+struct ActivePairs {
+  std::vector<std::pair<int, int>> held, pushed;
+};
+
 std::optional<ContactStep> contact_step(const ContactRows& c, const VelocityResponse& respond, double beta,
-                                        const Eigen::VectorXd& step, double max_correction);
+                                        const Eigen::VectorXd& step, double max_correction,
+                                        ActivePairs* warm = nullptr);
 
 }  // namespace taut::sqp

@@ -14,6 +14,8 @@ ContactRows separate_pairs(int k) {
   std::vector<Eigen::Triplet<double>> t;
   for (int i = 0; i < k; ++i) {
     c.pairs[i].distance = 0.3;
+    c.pairs[i].e1 = i;
+    c.pairs[i].e2 = i + 100;
     t.emplace_back(i, 3 * i, 1.0);
   }
   c.jacobian.resize(k, 3 * k);
@@ -55,6 +57,47 @@ TEST(ContactStep, DropsThePairsThatTheOthersPushApart) {
   const auto step = contact_step(c, respond, 0.5, Eigen::VectorXd::Zero(3 * k), 1.0);
   ASSERT_TRUE(step.has_value());
   for (int i = 0; i < k; ++i) EXPECT_NEAR(step->displacement[3 * i], i % 2 == 0 ? 0.1 : 0.075, 1e-12) << "pair " << i;
+}
+
+// A response in which pushing any pair pushes all (the pair matrix β (I + J / 2)).
+Eigen::MatrixXd coupled_response(const Eigen::MatrixXd& f, int k) {
+  Eigen::MatrixXd u = f;
+  for (int col = 0; col < f.cols(); ++col) {
+    double sum = 0;
+    for (int j = 0; j < k; ++j) sum += f(3 * j, col);
+    for (int i = 0; i < k; ++i) u(3 * i, col) = f(3 * i, col) + 0.5 * sum;
+  }
+  return u;
+}
+
+// Started from the pairs that pushed last time (plus one that is not needed and one no longer
+// listed), the active set ends with the same forces; the pushing pairs are recorded by elements.
+TEST(ContactStep, StartsFromTheLastPushingPairsWithTheSameResult) {
+  const int k = 12;
+  ContactRows c = separate_pairs(k);
+  for (int i = 1; i < k; i += 2) c.pairs[i].distance = 0.39;
+  const VelocityResponse respond = [k](const Eigen::MatrixXd& f) { return coupled_response(f, k); };
+  const auto cold = contact_step(c, respond, 0.5, Eigen::VectorXd::Zero(3 * k), 1.0);
+  ASSERT_TRUE(cold.has_value());
+  ActivePairs warm;
+  const auto first = contact_step(c, respond, 0.5, Eigen::VectorXd::Zero(3 * k), 1.0, &warm);
+  ASSERT_TRUE(first.has_value());
+  ASSERT_EQ(warm.pushed.size(), 6u);  // the deep pairs
+  for (const auto& [e1, e2] : warm.pushed) {
+    EXPECT_EQ(e1 % 2, 0);
+    EXPECT_EQ(e2, e1 + 100);
+  }
+  EXPECT_TRUE(warm.held.empty());  // nothing presses at zero displacement
+  warm.pushed.emplace_back(1, 101);    // shallow: dropped again
+  warm.pushed.emplace_back(500, 600);  // not a listed pair
+  const auto again = contact_step(c, respond, 0.5, Eigen::VectorXd::Zero(3 * k), 1.0, &warm);
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(warm.pushed.size(), 6u);
+  for (int i = 0; i < k; ++i) {
+    EXPECT_NEAR(first->displacement[3 * i], cold->displacement[3 * i], 1e-12) << "pair " << i;
+    EXPECT_NEAR(again->displacement[3 * i], cold->displacement[3 * i], 1e-12) << "pair " << i;
+  }
+  EXPECT_NEAR(again->weight, cold->weight, 1e-12);
 }
 
 TEST(ContactStep, RefusesATrialWhosePairForcesCannotSeparate) {
