@@ -48,13 +48,16 @@ AdsorbScene adsorb_scene(const std::string& name, int elements) {
     s.options.contact_after_penalty = true;
     // Guard contacts at half the tube's radius keep the turns from passing through each other
     // while the penalty winds them, so step (1) may pull the end 0.09 per iteration (just inside
-    // the step bound d/2) instead of β_max = 0.03: Walker's 434 iterations of step (1) are the
-    // end's 41.7 units at about 0.1 per iteration. Once the far end lands on the coil the guard
+    // the step bound d/2) instead of β_max = 0.03, which takes 1400 iterations for the end's 41.7
+    // units (Walker's step (1): 434). Once the far end lands on the coil the guard
     // holds it (step (1) ends on the jam). The penalty stage of step (2) only has to attach and
-    // spread the coil before the hard contacts space it: its stall rule is looser.
+    // spread the coil before the hard contacts space it: its stall rule is looser (1e-4 of the
+    // merit over 5 iterations, which also ends the hard stage's tail: the bending energy then
+    // ends 6e-5 of itself above a run to β < β_min, in 100 fewer iterations).
     s.options.guard_contact = 0.5;
     s.options.pre_beta_max = 0.09;
     s.options.stall_tolerance = 1e-4;
+    s.options.stall_window = 5;
     s.paper_length = 45.055;
     s.paper_iterations_step1 = 434;
     s.paper_iterations_step2 = 587;
