@@ -131,8 +131,10 @@ void apply_overrides(const AdsorbArgs& a, sqp::AdsorbOptions& o) {
   if (a.walker_constraints) o.newton_constraints = false;
   if (a.walker_bending) o.exact_bending_gradient = false;
   if (a.soft_contact) {
+    // Walker's penalty alone: no guard either, and without the guard no faster step (1).
     o.hard_contact = o.contact_after_penalty = false;
     if (!a.guard_contact) o.guard_contact = 0;
+    if (!a.pre_beta_max) o.pre_beta_max = 0;
   }
   if (a.contact_after_penalty) {
     o.hard_contact = false;
