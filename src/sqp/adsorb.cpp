@@ -339,6 +339,12 @@ struct Momentum {
 // (t = 1 for Newton steps, β for Walker's) is β δE(V_e) + t δE(V_c) − ζ ‖residuals‖₁ (60), and ζ
 // is raised to the multipliers' size (Algorithm 2, line 6). Where the prediction is not a decrease
 // (δE uses the explicit curvature, the step the semi-implicit one), plain decrease is asked for.
+// The pairs of one iteration and the pairs that pushed in the last trial (where the next starts).
+struct Contacts {
+  ContactRows rows;
+  ActivePairs active;
+};
+
 struct LineSearch {
   const AdsorbOptions& o;
   int stage;
@@ -348,8 +354,7 @@ struct LineSearch {
   std::function<double(const State&)> energy;
   double penalty_thickness = 0;
   const VectorXd* weights = nullptr;
-  const ContactRows* contacts = nullptr;  // hard self-contact, when on
-  ActivePairs* active_pairs = nullptr;    // with contacts: the last trial's pushing pairs
+  Contacts* contacts = nullptr;  // hard self-contact (or the guard), when on
   const std::atomic<bool>* stop = nullptr;  // checked before every trial step
   Momentum* momentum = nullptr;  // with momentum: added to the first trial, updated on acceptance
   double residual_l1(const State& s) const {
@@ -392,8 +397,8 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
                     const VectorXd& gradient, double& beta, double& zeta, long& factorizations) {
   const double e0 = ls.energy(s), l0 = ls.residual_l1(s);
   const double first_beta = beta;
-  const bool with_contacts = ls.contacts && !ls.contacts->empty();
-  const double violation0 = with_contacts ? ls.contacts->violation(curve) : 0.0;
+  const bool with_contacts = ls.contacts && !ls.contacts->rows.empty();
+  const double violation0 = with_contacts ? ls.contacts->rows.violation(curve) : 0.0;
   // A trial with momentum that is refused is tried again at the same β without it (the
   // factorization is reused) before β is halved.
   bool momentum_trial = ls.momentum && ls.momentum->term.size() == curve.x.size();
@@ -423,8 +428,8 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
     if (momentum_trial) displacement += ls.momentum->term;
     std::optional<ContactStep> contact;
     if (with_contacts) {
-      contact = contact_step(*ls.contacts, [&](const Eigen::MatrixXd& f) { return solver.velocity_response(f); }, beta,
-                             displacement, 0.25 * ls.step_bound, ls.active_pairs);
+      contact = contact_step(ls.contacts->rows, [&](const Eigen::MatrixXd& f) { return solver.velocity_response(f); },
+                             beta, displacement, 0.25 * ls.step_bound, &ls.contacts->active);
       if (!contact) continue;
       displacement += contact->displacement;
     }
@@ -457,7 +462,7 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
       }
     }
     State ts = evaluate(trial, ls.surface, ls.o, ls.reference, ls.stage, true, ls.penalty_thickness, ls.weights);
-    const double contact_terms = contact ? zc * (ls.contacts->violation(trial) - violation0) : 0.0;
+    const double contact_terms = contact ? zc * (ls.contacts->rows.violation(trial) - violation0) : 0.0;
     if (ls.energy(ts) + z * ls.residual_l1(ts) + contact_terms <= e0 + z * l0 + ls.o.xi * std::min(predicted, 0.0)) {
       if (ls.momentum) {
         ls.momentum->term = ls.momentum->fraction * (trial.x - curve.x);
@@ -491,12 +496,8 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
   LineSearch ls{o, 1, &surface, reference, o.max_displacement * o.thickness,
                 [&o](const State& s) { return s.bending + o.eta_pre * s.proximity + o.eta_phi * s.attraction; }};
   ls.stop = stop;
-  ContactRows contacts;
-  ActivePairs active_pairs;
-  if (contact_radius(o) > 0) {
-    ls.contacts = &contacts;
-    ls.active_pairs = &active_pairs;
-  }
+  Contacts contacts;
+  if (contact_radius(o) > 0) ls.contacts = &contacts;
   State s = evaluate(curve, &surface, o, reference, 1, true);
   TrialLU lu;
   SystemAssembly assembly;
@@ -527,7 +528,7 @@ AdsorbTermination pre_adsorb(P2Curve& curve, const surface::Surface& surface, co
     }
     const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, nullptr, nullptr, dir, assembly);
     TrialSolver solver(L, lu);
-    if (ls.contacts) contacts = contact_rows(curve, contact_radius(o), ls.step_bound);
+    if (ls.contacts) contacts.rows = contact_rows(curve, contact_radius(o), ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r != SearchResult::accepted) return termination_of(r);
@@ -549,12 +550,8 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
                 [&o](const State& s) { return s.bending + o.eta * s.proximity; }, o.thickness};
   sum.penalty_thickness = ls.penalty_thickness;
   ls.stop = stop;
-  ContactRows contacts;
-  ActivePairs active_pairs;
-  if (contact_radius(o) > 0) {
-    ls.contacts = &contacts;
-    ls.active_pairs = &active_pairs;
-  }
+  Contacts contacts;
+  if (contact_radius(o) > 0) ls.contacts = &contacts;
   State s = evaluate(curve, &surface, o, reference, 2, true, ls.penalty_thickness);
   TrialLU lu;
   SystemAssembly assembly;
@@ -571,7 +568,7 @@ AdsorbTermination merit_sqp(P2Curve& curve, const surface::Surface& surface, con
     const fem::ElementConstraint sc = fem::surface_constraint(curve, surface, true);
     const Linearization L = linearize(curve, F, fem::length_jacobian(curve), s.b, &sc.jacobian, &sc.values, Dirichlet{}, assembly);
     TrialSolver solver(L, lu);
-    if (ls.contacts) contacts = contact_rows(curve, contact_radius(o), ls.step_bound);
+    if (ls.contacts) contacts.rows = contact_rows(curve, contact_radius(o), ls.step_bound);
     beta = std::min(2 * beta, o.beta_max);
     const SearchResult r = search(ls, curve, s, solver, F.gradient, beta, zeta, sum.factorizations);
     if (r == SearchResult::solver_failed || r == SearchResult::interrupted) return termination_of(r);

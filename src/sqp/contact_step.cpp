@@ -195,11 +195,15 @@ std::optional<ContactForces> contact_forces(const ContactRows& c, PairResponses&
   VectorXd mu;
   ContactForces out;
   out.displacement = VectorXd::Zero(n3);
-  if (!active.empty()) {
+  // The forces of the active pairs (responses solved for those that have none yet) and the
+  // displacement they cause.
+  auto push_active = [&] {
     responses.solve(active);
     mu = active_forces(slack0, active, responses);
+    out.displacement.setZero();
     for (size_t j = 0; j < active.size(); ++j) out.displacement += mu[static_cast<int>(j)] * responses.response(active[j]);
-  }
+  };
+  if (!active.empty()) push_active();
   bool settled = false;
   for (int round = 0; round < std::min(k + 10, kMaxRounds); ++round) {
     VectorXd slack(k);
@@ -218,11 +222,8 @@ std::optional<ContactForces> contact_forces(const ContactRows& c, PairResponses&
       settled = true;
       break;
     }
-    responses.solve(add);
     active.insert(active.end(), add.begin(), add.end());
-    mu = active_forces(slack0, active, responses);
-    out.displacement.setZero();
-    for (size_t j = 0; j < active.size(); ++j) out.displacement += mu[static_cast<int>(j)] * responses.response(active[j]);
+    push_active();
   }
   // Few pairs: k + 10 rounds bound the loop, and the check below decides as it always has.
   if (!settled && k + 10 > kMaxRounds) return std::nullopt;

@@ -23,6 +23,17 @@ ContactRows separate_pairs(int k) {
   return c;
 }
 
+// A response in which pushing any pair pushes all (the pair matrix β (I + J / 2)).
+Eigen::MatrixXd coupled_response(const Eigen::MatrixXd& f, int k) {
+  Eigen::MatrixXd u = f;
+  for (int col = 0; col < f.cols(); ++col) {
+    double sum = 0;
+    for (int j = 0; j < k; ++j) sum += f(3 * j, col);
+    for (int i = 0; i < k; ++i) u(3 * i, col) = f(3 * i, col) + 0.5 * sum;
+  }
+  return u;
+}
+
 TEST(ContactStep, PushesViolatedPairsApartWhenForcesSeparateThem) {
   const int k = 40;
   const ContactRows c = separate_pairs(k);
@@ -45,29 +56,10 @@ TEST(ContactStep, DropsThePairsThatTheOthersPushApart) {
   const int k = 12;
   ContactRows c = separate_pairs(k);
   for (int i = 1; i < k; i += 2) c.pairs[i].distance = 0.39;
-  const VelocityResponse respond = [k](const Eigen::MatrixXd& f) {
-    Eigen::MatrixXd u = f;
-    for (int col = 0; col < f.cols(); ++col) {
-      double sum = 0;
-      for (int j = 0; j < k; ++j) sum += f(3 * j, col);
-      for (int i = 0; i < k; ++i) u(3 * i, col) = f(3 * i, col) + 0.5 * sum;
-    }
-    return u;
-  };
+  const VelocityResponse respond = [k](const Eigen::MatrixXd& f) { return coupled_response(f, k); };
   const auto step = contact_step(c, respond, 0.5, Eigen::VectorXd::Zero(3 * k), 1.0);
   ASSERT_TRUE(step.has_value());
   for (int i = 0; i < k; ++i) EXPECT_NEAR(step->displacement[3 * i], i % 2 == 0 ? 0.1 : 0.075, 1e-12) << "pair " << i;
-}
-
-// A response in which pushing any pair pushes all (the pair matrix β (I + J / 2)).
-Eigen::MatrixXd coupled_response(const Eigen::MatrixXd& f, int k) {
-  Eigen::MatrixXd u = f;
-  for (int col = 0; col < f.cols(); ++col) {
-    double sum = 0;
-    for (int j = 0; j < k; ++j) sum += f(3 * j, col);
-    for (int i = 0; i < k; ++i) u(3 * i, col) = f(3 * i, col) + 0.5 * sum;
-  }
-  return u;
 }
 
 // Started from the pairs that pushed last time (plus one that is not needed and one no longer
