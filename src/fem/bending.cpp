@@ -6,10 +6,11 @@
 
 namespace taut::fem {
 
-Eigen::VectorXd weak_curvature(const P2Curve& curve) {
+Eigen::VectorXd weak_curvature(const P2Curve& curve) { return weak_curvature(curve, scalar_mass(curve)); }
+
+Eigen::VectorXd weak_curvature(const P2Curve& curve, const SparseMatrix& m) {
   const int n = curve.node_count();
   const int nk = curvature_node_count(curve);
-  const SparseMatrix m = scalar_mass(curve);
   // The mass matrix restricted to the curvature nodes.
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(static_cast<size_t>(m.nonZeros()));
@@ -21,7 +22,9 @@ Eigen::VectorXd weak_curvature(const P2Curve& curve) {
     }
   SparseMatrix mk(nk, nk);
   mk.setFromTriplets(t.begin(), t.end());
-  Eigen::SimplicialLDLT<SparseMatrix> solver(mk);
+  // The mass matrix is banded in the node order (a closed curve adds one corner): no ordering
+  // is needed to keep its factor sparse.
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> solver(mk);
   if (solver.info() != Eigen::Success) throw std::runtime_error("weak_curvature: singular mass matrix");
   const Eigen::VectorXd r = tangent_load(curve);
   Eigen::MatrixXd rhs(nk, 3);
@@ -39,10 +42,13 @@ Eigen::VectorXd weak_curvature(const P2Curve& curve) {
 }
 
 double bending_energy(const P2Curve& curve, const Eigen::VectorXd& kappa) {
+  return bending_energy(scalar_mass(curve), kappa);
+}
+
+double bending_energy(const SparseMatrix& m, const Eigen::VectorXd& kappa) {
   // κᵀ M κ with M the vector mass matrix, from the scalar one component by component: the same
   // sums in the same order as the 3n × 3n product, without assembling it.
-  const SparseMatrix m = scalar_mass(curve);
-  const int n = curve.node_count();
+  const int n = static_cast<int>(m.rows());
   Eigen::VectorXd mk(3 * n);
   for (int c = 0; c < 3; ++c) {
     const Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<3>> component(kappa.data() + c, n);

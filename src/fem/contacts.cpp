@@ -91,6 +91,10 @@ ElementContact contact_of(const Quadratic& p, const Quadratic& q, int e1, int e2
 
 }  // namespace
 
+bool may_come_within(const P2Curve& curve, int e1, int e2, double distance) {
+  return geom::box_distance(quadratic_box(element_quadratic(curve, e1)), quadratic_box(element_quadratic(curve, e2))) < distance;
+}
+
 ElementContact closest_points(const P2Curve& curve, int e1, int e2) {
   return contact_of(element_quadratic(curve, e1), element_quadratic(curve, e2), e1, e2);
 }

@@ -98,7 +98,9 @@ struct Linearization {
   int n = 0, nk = 0, ne = 0;
   int fixed_node = -1;  // the node with a prescribed velocity (Dirichlet), or -1
   bool surface_rows = false;
-  SparseMatrix base, beta_block;
+  // The run's assemblers hold the matrices (valid until their next assembly): not copied.
+  const SparseMatrix* base = nullptr;
+  const SparseMatrix* beta_block = nullptr;
   VectorXd rhs;
   int kappa_offset() const { return 3 * n; }
   int p_offset() const { return 3 * n + 3 * nk; }
@@ -113,7 +115,7 @@ struct Linearization {
 // alone the two disagree node by node and the search crawls at tiny steps near an equilibrium.
 struct Forcing {
   VectorXd explicit_part, gradient;
-  SparseMatrix bending_operator;  // D of (66), shared with the system
+  const SparseMatrix* bending_operator = nullptr;  // D of (66), held by the run's assembler
 };
 
 // The assemblers of (66)'s two matrices, kept across the iterations of a run (same pattern).
@@ -137,7 +139,7 @@ Linearization linearize(const P2Curve& curve, const Forcing& F, const SparseMatr
 
   const SparseMatrix mass = fem::scalar_mass(curve);
   const SparseMatrix stiff = fem::scalar_stiffness(curve);
-  const SparseMatrix& bend = F.bending_operator;
+  const SparseMatrix& bend = *F.bending_operator;
   Triplets t, tb;
   t.reserve(static_cast<size_t>(mass.nonZeros() * 6 + bend.nonZeros() + length_rows.nonZeros() * 4));
   for (int k = 0; k < mass.outerSize(); ++k)
@@ -175,8 +177,8 @@ Linearization linearize(const P2Curve& curve, const Forcing& F, const SparseMatr
   if (dirichlet.node >= 0)
     for (int c = 0; c < 3; ++c) t.emplace_back(3 * dirichlet.node + c, 3 * dirichlet.node + c, 1.0);
 
-  L.base = assembly.base.assemble(L.size(), L.size(), t);
-  L.beta_block = assembly.beta_block.assemble(L.size(), L.size(), tb);
+  L.base = &assembly.base.assemble(L.size(), L.size(), t);
+  L.beta_block = &assembly.beta_block.assemble(L.size(), L.size(), tb);
 
   L.rhs = VectorXd::Zero(L.size());
   L.rhs.head(3 * L.n) = -F.explicit_part;
@@ -204,7 +206,7 @@ struct Solution {
 // is the mesh's, so the ordering and, while the pivots stay small, the pivot sequence are reused).
 class TrialSolver {
  public:
-  TrialSolver(const Linearization& L, TrialLU& lu) : L_(L), lu_(lu) { lu_.set_matrices(L.base, L.beta_block); }
+  TrialSolver(const Linearization& L, TrialLU& lu) : L_(L), lu_(lu) { lu_.set_matrices(*L.base, *L.beta_block); }
 
   std::optional<Solution> solve(double beta, long& factorizations) {
     ++factorizations;
@@ -268,8 +270,9 @@ State evaluate(const P2Curve& curve, const surface::Surface* surface, const Adso
                const VectorXd& reference, int stage, bool gradients, double penalty_thickness = 0,
                const VectorXd* weights = nullptr) {
   State s;
-  s.kappa = fem::weak_curvature(curve);
-  s.bending = fem::bending_energy(curve, s.kappa);
+  const SparseMatrix mass = fem::scalar_mass(curve);
+  s.kappa = fem::weak_curvature(curve, mass);
+  s.bending = fem::bending_energy(mass, s.kappa);
   fem::ProximityResult prox =
       fem::proximity(curve, penalty_thickness > 0 ? penalty_thickness : o.thickness, gradients, weights,
                      o.walker_sensitivity ? fem::ProximityGradient::walker : fem::ProximityGradient::exact);
@@ -366,11 +369,11 @@ enum class SearchResult { accepted, step_too_small, solver_failed, interrupted }
 
 Forcing forcing(const P2Curve& curve, const State& s, const AdsorbOptions& o, VectorXd explicit_part,
                 SystemAssembly& assembly) {
-  SparseMatrix bend = assembly.bending.assemble(curve);
+  const SparseMatrix& bend = assembly.bending.assemble(curve);
   const VectorXd semi_implicit = bend * s.kappa;
   if (o.exact_bending_gradient) explicit_part += fem::bending_gradient(curve, s.kappa) - semi_implicit;
   VectorXd gradient = semi_implicit + explicit_part;
-  return {std::move(explicit_part), std::move(gradient), std::move(bend)};
+  return {std::move(explicit_part), std::move(gradient), &bend};
 }
 
 // "The energy no longer moves": over the last `window` accepted iterations it varied by at most

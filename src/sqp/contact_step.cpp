@@ -10,7 +10,8 @@ using Eigen::VectorXd;
 
 double ContactRows::violation(const fem::P2Curve& curve) const {
   double v = 0;
-  for (const auto& p : pairs) v += std::max(0.0, target - fem::closest_points(curve, p.e1, p.e2).distance);
+  for (const auto& p : pairs)
+    if (fem::may_come_within(curve, p.e1, p.e2, target)) v += std::max(0.0, target - fem::closest_points(curve, p.e1, p.e2).distance);
   return v;
 }
 

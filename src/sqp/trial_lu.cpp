@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 namespace taut::sqp {
@@ -22,9 +23,11 @@ struct TrialLU::Klu {
 
 namespace {
 
-// A refactorization is kept while its pivots grow at most this much more than those of the
-// pivoting factorization whose sequence it reuses.
-constexpr double kAllowedGrowth = 1e3;
+// A refactorization reuses the last pivot sequence; its first solve is kept when its backward
+// error (the residual relative to max |A_ij| |x| + |b|, in the max norm) is at most this, and redone
+// after a factorization with pivoting otherwise. Checking the solve costs one product with the
+// matrix, where KLU's pivot-growth estimate cost as much as a third of the refactorization.
+constexpr double kAllowedBackwardError = 1e-10;
 
 bool same_pattern(const Eigen::SparseMatrix<double>& m, const std::vector<int>& outer, const std::vector<int>& inner) {
   const size_t n = static_cast<size_t>(m.outerSize()) + 1, nnz = static_cast<size_t>(m.nonZeros());
@@ -50,10 +53,10 @@ TrialLU::Scatter TrialLU::scatter_into(const Eigen::SparseMatrix<double>& m, con
   return s;
 }
 
-Eigen::VectorXd TrialLU::Scatter::values(const Eigen::SparseMatrix<double>& m, long size) const {
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(size);
+void TrialLU::Scatter::values(const Eigen::SparseMatrix<double>& m, long size, Eigen::VectorXd& v) const {
+  if (v.size() != size) v.resize(size);  // kept across the iterations: no fresh pages each time
+  v.setZero();
   for (size_t e = 0; e < position.size(); ++e) v[position[e]] = m.valuePtr()[e];
-  return v;
 }
 
 TrialLU::TrialLU() : klu_(std::make_unique<Klu>()) {}
@@ -82,8 +85,8 @@ void TrialLU::set_matrices(const Eigen::SparseMatrix<double>& a, const Eigen::Sp
     b_scatter_ = scatter_into(*pb, matrix_);
     klu_->clear();
   }
-  a_values_ = a_scatter_.values(*pa, matrix_.nonZeros());
-  b_values_ = b_scatter_.values(*pb, matrix_.nonZeros());
+  a_scatter_.values(*pa, matrix_.nonZeros(), a_values_);
+  b_scatter_.values(*pb, matrix_.nonZeros(), b_values_);
 }
 
 bool TrialLU::factorize(double beta) {
@@ -100,12 +103,11 @@ bool TrialLU::factorize(double beta) {
     if (!k.symbolic) return false;
     return factor_with_pivoting();
   }
-  const bool refactored =
-      k.numeric && klu_refactor(outer, inner, matrix_.valuePtr(), k.symbolic, k.numeric, &k.common) &&
-      k.common.status == KLU_OK && klu_rgrowth(outer, inner, matrix_.valuePtr(), k.symbolic, k.numeric, &k.common) &&
-      k.common.rgrowth * kAllowedGrowth >= pivot_growth_;
+  const bool refactored = k.numeric && klu_refactor(outer, inner, matrix_.valuePtr(), k.symbolic, k.numeric, &k.common) &&
+                          k.common.status == KLU_OK;
   if (refactored) {
     ++refactorizations_;
+    verified_ = false;
     return true;
   }
   return factor_with_pivoting();
@@ -118,17 +120,31 @@ bool TrialLU::factor_with_pivoting() {
   int* inner = matrix_.innerIndexPtr();
   k.numeric = klu_factor(outer, inner, matrix_.valuePtr(), k.symbolic, &k.common);
   ++pivoting_;
-  if (!k.numeric || k.common.status != KLU_OK) return false;
-  if (!klu_rgrowth(outer, inner, matrix_.valuePtr(), k.symbolic, k.numeric, &k.common)) return false;
-  pivot_growth_ = k.common.rgrowth;
-  return true;
+  verified_ = true;
+  return k.numeric && k.common.status == KLU_OK;
 }
 
-Eigen::MatrixXd TrialLU::solve(const Eigen::MatrixXd& b) const {
+double TrialLU::backward_error(const Eigen::MatrixXd& x, const Eigen::MatrixXd& b) const {
+  // One column suffices: the check is of the factorization, not of the right sides.
+  const Eigen::VectorXd residual = matrix_ * x.col(0) - b.col(0);
+  const double entry = Eigen::Map<const Eigen::VectorXd>(matrix_.valuePtr(), matrix_.nonZeros()).cwiseAbs().maxCoeff();
+  const double size = entry * x.col(0).lpNorm<Eigen::Infinity>() + b.col(0).lpNorm<Eigen::Infinity>();
+  return size > 0 ? residual.lpNorm<Eigen::Infinity>() / size : 0.0;
+}
+
+Eigen::MatrixXd TrialLU::solve(const Eigen::MatrixXd& b) {
   Eigen::MatrixXd x = b;
   Klu& k = *klu_;
-  if (k.numeric && x.size() > 0)
-    klu_solve(k.symbolic, k.numeric, static_cast<int>(x.rows()), static_cast<int>(x.cols()), x.data(), &k.common);
+  if (!k.numeric || x.size() == 0) return x;
+  klu_solve(k.symbolic, k.numeric, static_cast<int>(x.rows()), static_cast<int>(x.cols()), x.data(), &k.common);
+  if (verified_) return x;
+  verified_ = true;
+  if (backward_error(x, b) <= kAllowedBackwardError) return x;
+  // The reused pivot sequence let the pivots grow: factorize with pivoting and solve again.
+  if (!factor_with_pivoting()) return Eigen::MatrixXd::Constant(b.rows(), b.cols(), std::numeric_limits<double>::quiet_NaN());
+  ++rejected_refactorizations_;
+  x = b;
+  klu_solve(k.symbolic, k.numeric, static_cast<int>(x.rows()), static_cast<int>(x.cols()), x.data(), &k.common);
   return x;
 }
 

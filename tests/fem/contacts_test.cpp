@@ -45,6 +45,27 @@ TEST(Contacts, ClosestPointsMatchAFineSearch) {
   EXPECT_GT(compared, 20);
 }
 
+TEST(Contacts, BoxTestNeverRulesOutANearPair) {
+  // may_come_within is a cheap filter: false only where the closest distance is at least the
+  // distance asked about; for pairs near the threshold it must say true.
+  const P2Curve c = squeezed_loop(40);
+  int ruled_out = 0, kept = 0;
+  for (int e1 = 0; e1 < c.element_count(); ++e1)
+    for (int e2 = e1 + 2; e2 < c.element_count(); ++e2)
+      for (double distance : {0.2, 0.35, 0.8}) {
+        const double closest = closest_points(c, e1, e2).distance;
+        if (may_come_within(c, e1, e2, distance)) {
+          ++kept;
+        } else {
+          EXPECT_GE(closest, distance) << e1 << " " << e2;
+          ++ruled_out;
+        }
+        if (closest < distance) EXPECT_TRUE(may_come_within(c, e1, e2, distance)) << e1 << " " << e2;
+      }
+  EXPECT_GT(ruled_out, 1000);  // the filter does rule pairs out
+  EXPECT_GT(kept, 20);
+}
+
 TEST(Contacts, FindsEveryNearPairFarEnoughAlongTheCurve) {
   const P2Curve c = squeezed_loop(80);
   const double reach = 0.5, min_arc = 0.6;

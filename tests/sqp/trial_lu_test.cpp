@@ -45,7 +45,8 @@ TEST(TrialLU, MatchesDenseLuAcrossASequenceOfSteps) {
 
 TEST(TrialLU, FactorizesAfreshWhenTheOldPivotsWouldGrow) {
   // The first matrix is diagonally dominant (no row exchanges); in the second the diagonal is
-  // tiny, so the first's pivot sequence would divide by it.
+  // tiny, so the first's pivot sequence would divide by it: the refactorization's first solve is
+  // not backward stable and is redone after a factorization with pivoting.
   const int n = 60;
   const Eigen::MatrixXd a = saddle_like(n, 3, 5);
   const Eigen::MatrixXd dominant = a + 50 * Eigen::MatrixXd::Identity(n, n);
@@ -53,12 +54,22 @@ TEST(TrialLU, FactorizesAfreshWhenTheOldPivotsWouldGrow) {
   const Eigen::SparseMatrix<double> none(n, n);
   TrialLU lu;
   ASSERT_TRUE(lu.factorize(dominant.sparseView(), none, 0.0));
+  const Eigen::VectorXd rhs = Eigen::VectorXd::Random(n);
+  EXPECT_LT((dominant * lu.solve(rhs) - rhs).norm() / rhs.norm(), 1e-12);
+  ASSERT_TRUE(lu.factorize(dominant.sparseView(), none, 0.0));  // the same matrix: kept
+  EXPECT_LT((dominant * lu.solve(rhs) - rhs).norm() / rhs.norm(), 1e-12);
+  EXPECT_EQ(lu.refactorizations(), 1);
+  EXPECT_EQ(lu.rejected_refactorizations(), 0);
   const long before = lu.pivoting_factorizations();
   ASSERT_TRUE(lu.factorize(weak.sparseView(), none, 0.0));
-  EXPECT_EQ(lu.analyses(), 1);  // the same pattern: the first pivot sequence was tried and refused
+  EXPECT_EQ(lu.refactorizations(), 2);  // tried with the first pivot sequence
+  const Eigen::VectorXd x = lu.solve(rhs);
+  EXPECT_EQ(lu.analyses(), 1);  // the same pattern
+  EXPECT_EQ(lu.rejected_refactorizations(), 1);
   EXPECT_EQ(lu.pivoting_factorizations(), before + 1);
-  const Eigen::VectorXd rhs = Eigen::VectorXd::Random(n);
-  EXPECT_LT((weak * lu.solve(rhs) - rhs).norm() / rhs.norm(), 1e-10);
+  EXPECT_LT((weak * x - rhs).norm() / rhs.norm(), 1e-10);
+  EXPECT_LT((weak * lu.solve(rhs) - rhs).norm() / rhs.norm(), 1e-10);  // later solves: no new check
+  EXPECT_EQ(lu.pivoting_factorizations(), before + 1);
 }
 
 TEST(TrialLU, NewPatternIsAnalysedAgain) {

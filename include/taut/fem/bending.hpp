@@ -10,10 +10,14 @@ namespace taut::fem {
 
 /// The discrete curvature vector κ_h at every node (3n entries; zero at free ends).
 Eigen::VectorXd weak_curvature(const P2Curve& curve);
+/// The same with the curve's scalar mass matrix already assembled.
+Eigen::VectorXd weak_curvature(const P2Curve& curve, const SparseMatrix& scalar_mass);
 
 /// ½ m(κ_h, κ_h) with κ_h = weak_curvature(curve).
 double bending_energy(const P2Curve& curve);
 double bending_energy(const P2Curve& curve, const Eigen::VectorXd& kappa);
+/// ½ m(κ, κ) with the curve's scalar mass matrix.
+double bending_energy(const SparseMatrix& scalar_mass, const Eigen::VectorXd& kappa);
 
 /// The exact gradient (3n entries) of the discrete J_b = ½ m(κ_h, κ_h) with κ_h the weak
 /// curvature: ∂J_b/∂x_b = Σ_q w_q φ_b'(ξ_q) [(I − ττᵀ) ∂ξκ_h / |x'| − ½ |κ_h|² τ] (differentiate

@@ -25,6 +25,10 @@ struct ElementContact {
 /// Newton steps on the squared distance).
 ElementContact closest_points(const P2Curve& curve, int e1, int e2);
 
+/// False when elements e1 and e2 are certainly at least `distance` apart (their control points'
+/// boxes are): a test cheaper than closest_points.
+bool may_come_within(const P2Curve& curve, int e1, int e2, double distance);
+
 /// Every pair of elements at least `min_arc` apart along the curve (measured between their
 /// nearest ends) whose closest points are nearer than `reach`.
 std::vector<ElementContact> element_contacts(const P2Curve& curve, double reach, double min_arc);

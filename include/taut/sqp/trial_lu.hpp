@@ -2,7 +2,8 @@
 // Sparse LU of the SQP trial systems a + β b (66): many matrices, one sparsity pattern (the mesh
 // does not change), solved for a few right sides each. SuiteSparse's KLU orders and analyses the
 // pattern once; later matrices of the same pattern are refactorized with the last pivot sequence,
-// and factorized afresh (with partial pivoting) when that sequence lets the pivots grow.
+// and factorized afresh (with partial pivoting) when the first solve with such a refactorization
+// is not backward stable (that sequence let the pivots grow).
 
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
@@ -26,30 +27,37 @@ class TrialLU {
     set_matrices(a, b);
     return factorize(beta);
   }
-  /// Solves (a + beta b) X = B with the last factorization.
-  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
+  /// Solves (a + beta b) X = B with the last factorization. The first solve after a
+  /// refactorization checks its backward error and factorizes with pivoting when it is large.
+  /// NaN when that factorization fails.
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& b);
 
   /// How the factorizations were made: pattern analyses, factorizations with pivoting, and
   /// refactorizations that kept the last pivot sequence.
   long analyses() const { return analyses_; }
   long pivoting_factorizations() const { return pivoting_; }
   long refactorizations() const { return refactorizations_; }
+  /// Refactorizations whose first solve was not backward stable (then factorized with pivoting).
+  long rejected_refactorizations() const { return rejected_refactorizations_; }
 
  private:
   struct Klu;
   // A matrix's pattern (compressed columns) and the position of each of its entries in matrix_.
   struct Scatter {
     std::vector<int> outer, inner, position;
-    Eigen::VectorXd values(const Eigen::SparseMatrix<double>& m, long size) const;
+    // m's values on the union pattern (of `size` entries), zero elsewhere.
+    void values(const Eigen::SparseMatrix<double>& m, long size, Eigen::VectorXd& v) const;
   };
   static Scatter scatter_into(const Eigen::SparseMatrix<double>& m, const Eigen::SparseMatrix<double>& u);
   bool factor_with_pivoting();
+  // |a x − b|∞ / (max |a_ij| |x|∞ + |b|∞) for the first column, with the current matrix.
+  double backward_error(const Eigen::MatrixXd& x, const Eigen::MatrixXd& b) const;
   std::unique_ptr<Klu> klu_;
   Eigen::SparseMatrix<double> matrix_;  // a + beta b; its pattern is that of a + b
   Eigen::VectorXd a_values_, b_values_;  // a and b on that pattern
   Scatter a_scatter_, b_scatter_;
-  double pivot_growth_ = 0;  // KLU's reciprocal pivot growth of the last pivoting factorization
-  long analyses_ = 0, pivoting_ = 0, refactorizations_ = 0;
+  bool verified_ = true;  // the factorization has passed a backward-error check (or pivoted)
+  long analyses_ = 0, pivoting_ = 0, refactorizations_ = 0, rejected_refactorizations_ = 0;
 };
 
 }  // namespace taut::sqp
