@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 #include "taut/geom/chain_tree.hpp"
 
@@ -146,9 +145,24 @@ std::vector<ElementContact> element_contacts(const P2Curve& curve, double reach,
 
 std::vector<std::vector<int>> neighbouring_contacts(const P2Curve& curve, const std::vector<ElementContact>& contacts) {
   const int ne = curve.element_count();
-  std::unordered_map<long long, int> index;
-  auto key = [ne](int a, int b) { return static_cast<long long>(std::min(a, b)) * ne + std::max(a, b); };
-  for (size_t k = 0; k < contacts.size(); ++k) index[key(contacts[k].e1, contacts[k].e2)] = static_cast<int>(k);
+  // The contacts are sorted by (e1, e2) (element_contacts lists them so): a binary search finds
+  // a pair, where a hash map of every pair cost as much as the search for the pairs.
+  const bool sorted = std::is_sorted(contacts.begin(), contacts.end(), [](const ElementContact& a, const ElementContact& b) {
+    return a.e1 != b.e1 ? a.e1 < b.e1 : a.e2 < b.e2;
+  });
+  std::vector<int> order(contacts.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  if (!sorted)
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return contacts[a].e1 != contacts[b].e1 ? contacts[a].e1 < contacts[b].e1 : contacts[a].e2 < contacts[b].e2;
+    });
+  auto find = [&](int a, int b) {
+    const int lo = std::min(a, b), hi = std::max(a, b);
+    const auto it = std::lower_bound(order.begin(), order.end(), std::pair{lo, hi}, [&](int k, const std::pair<int, int>& key) {
+      return contacts[k].e1 != key.first ? contacts[k].e1 < key.first : contacts[k].e2 < key.second;
+    });
+    return it != order.end() && contacts[*it].e1 == lo && contacts[*it].e2 == hi ? *it : -1;
+  };
   auto wrap = [&](int e) { return curve.closed ? (e + ne) % ne : e; };
   std::vector<std::vector<int>> out(contacts.size());
   for (size_t k = 0; k < contacts.size(); ++k)
@@ -156,26 +170,36 @@ std::vector<std::vector<int>> neighbouring_contacts(const P2Curve& curve, const 
       for (int db = -1; db <= 1; ++db) {
         const int a = wrap(contacts[k].e1 + da), b = wrap(contacts[k].e2 + db);
         if ((da == 0 && db == 0) || a < 0 || b < 0 || a >= ne || b >= ne || a == b) continue;
-        if (const auto it = index.find(key(a, b)); it != index.end()) out[k].push_back(it->second);
+        if (const int found = find(a, b); found >= 0) out[k].push_back(found);
       }
   return out;
 }
 
-SparseMatrix contact_jacobian(const P2Curve& curve, const std::vector<ElementContact>& contacts) {
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(contacts.size() * 18);
+Eigen::SparseMatrix<double, Eigen::RowMajor> contact_jacobian(const P2Curve& curve, const std::vector<ElementContact>& contacts) {
+  // Built row by row (each row's 18 entries sorted by column, a shared node's summed): the
+  // triplet route and the conversion to rows cost as much as finding the pairs.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> j(static_cast<int>(contacts.size()), static_cast<int>(curve.x.size()));
+  j.reserve(Eigen::VectorXi::Constant(static_cast<int>(contacts.size()), 18));
+  std::array<std::pair<int, double>, 18> row;
   for (size_t k = 0; k < contacts.size(); ++k) {
     const ElementContact& c = contacts[k];
     const auto n1 = curve.element_nodes(c.e1), n2 = curve.element_nodes(c.e2);
     const auto s1 = shape(c.xi1), s2 = shape(c.xi2);
+    int m = 0;
     for (int b = 0; b < 3; ++b)
       for (int d = 0; d < 3; ++d) {
-        t.emplace_back(static_cast<int>(k), 3 * n1[b] + d, s1[b] * c.normal[d]);
-        t.emplace_back(static_cast<int>(k), 3 * n2[b] + d, -s2[b] * c.normal[d]);
+        row[m++] = {3 * n1[b] + d, s1[b] * c.normal[d]};
+        row[m++] = {3 * n2[b] + d, -s2[b] * c.normal[d]};
       }
+    std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (int a = 0; a < m;) {
+      double v = 0;
+      const int col = row[a].first;
+      for (; a < m && row[a].first == col; ++a) v += row[a].second;
+      j.insert(static_cast<int>(k), col) = v;
+    }
   }
-  SparseMatrix j(static_cast<int>(contacts.size()), static_cast<int>(curve.x.size()));
-  j.setFromTriplets(t.begin(), t.end());  // duplicates (a shared node) are summed
+  j.makeCompressed();
   return j;
 }
 

@@ -106,29 +106,58 @@ Vec3 element_position(const P2Curve& curve, int e, double xi) {
   return phi[0] * curve.node(n[0]) + phi[1] * curve.node(n[1]) + phi[2] * curve.node(n[2]);
 }
 
+namespace {
+
+// The shape functions and their derivatives at the quadrature points, and the Gauss weights:
+// the same for every element.
+struct ReferenceQuadrature {
+  std::array<std::array<double, 3>, kQuadraturePoints> phi, dphi;
+  std::array<double, kQuadraturePoints> weight;
+};
+
+const ReferenceQuadrature& reference_quadrature() {
+  static const ReferenceQuadrature r = [] {
+    ReferenceQuadrature q;
+    for (int k = 0; k < kQuadraturePoints; ++k) {
+      q.phi[k] = shape(quadrature_points()[k]);
+      q.dphi[k] = shape_derivative(quadrature_points()[k]);
+      q.weight[k] = quadrature_weights()[k];
+    }
+    return q;
+  }();
+  return r;
+}
+
+}  // namespace
+
 std::array<QuadraturePoint, kQuadraturePoints> element_quadrature(const P2Curve& curve, int e) {
   const auto n = curve.element_nodes(e);
   const Vec3 a = curve.node(n[0]), m = curve.node(n[1]), b = curve.node(n[2]);
+  const ReferenceQuadrature& r = reference_quadrature();
   std::array<QuadraturePoint, kQuadraturePoints> out;
   for (int q = 0; q < kQuadraturePoints; ++q) {
     QuadraturePoint& p = out[q];
-    const double xi = quadrature_points()[q];
-    p.phi = shape(xi);
-    p.dphi = shape_derivative(xi);
+    p.phi = r.phi[q];
+    p.dphi = r.dphi[q];
     p.position = p.phi[0] * a + p.phi[1] * m + p.phi[2] * b;
     const Vec3 d = p.dphi[0] * a + p.dphi[1] * m + p.dphi[2] * b;
     p.jacobian = d.norm();
     p.tangent = p.jacobian > 0 ? Vec3(d / p.jacobian) : Vec3::Zero();
-    p.weight = quadrature_weights()[q] * p.jacobian;
+    p.weight = r.weight[q] * p.jacobian;
   }
   return out;
 }
 
 Eigen::VectorXd element_lengths(const P2Curve& curve) {
+  // The weights of element_quadrature alone (the same sums in the same order).
+  const ReferenceQuadrature& r = reference_quadrature();
   Eigen::VectorXd len(curve.element_count());
   for (int e = 0; e < curve.element_count(); ++e) {
+    const auto n = curve.element_nodes(e);
+    const Vec3 a = curve.node(n[0]), m = curve.node(n[1]), b = curve.node(n[2]);
     double s = 0;
-    for (const auto& p : element_quadrature(curve, e)) s += p.weight;
+    for (int q = 0; q < kQuadraturePoints; ++q)
+      s += r.weight[q] * (r.dphi[q][0] * a + r.dphi[q][1] * m + r.dphi[q][2] * b).norm();
     len[e] = s;
   }
   return len;

@@ -238,7 +238,7 @@ class TrialSolver {
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(L_.size(), force.cols());
     rhs.topRows(3 * L_.n) = force;
     if (L_.fixed_node >= 0) rhs.middleRows(3 * L_.fixed_node, 3).setZero();
-    return velocities(rhs);
+    return velocities(std::move(rhs));
   }
 
   /// The velocity of the correction part for other constraint residuals, with the last
@@ -247,12 +247,16 @@ class TrialSolver {
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(L_.size(), 1);
     rhs.col(0).segment(L_.p_offset(), L_.ne) = -length_residual;
     if (L_.surface_rows) rhs.col(0).segment(L_.lambda_offset(), L_.ne) = -*surface_residual;
-    return velocities(rhs).col(0);
+    return velocities(std::move(rhs)).col(0);
   }
 
  private:
   // The velocity rows of the last factorization's solution.
-  Eigen::MatrixXd velocities(const Eigen::MatrixXd& rhs) const { return lu_.solve(rhs).topRows(3 * L_.n); }
+  Eigen::MatrixXd velocities(Eigen::MatrixXd rhs) const {
+    lu_.solve_in_place(rhs);
+    rhs.conservativeResize(3 * L_.n, Eigen::NoChange);
+    return rhs;
+  }
 
   const Linearization& L_;
   TrialLU& lu_;  // kept across iterations: its analysis and pivot sequence are reused

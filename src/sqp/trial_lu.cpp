@@ -13,7 +13,13 @@ struct TrialLU::Klu {
   klu_common common;
   klu_symbolic* symbolic = nullptr;
   klu_numeric* numeric = nullptr;
-  Klu() { klu_defaults(&common); }
+  Klu() {
+    klu_defaults(&common);
+    // No row scaling: it cost a pass over the matrix per refactorization (3 % of a sphere-coil
+    // run), and the rows of (66) are of like size; a refactorization that pivots badly is caught
+    // by its backward-error check.
+    common.scale = 0;
+  }
   ~Klu() { clear(); }
   void clear() {
     if (numeric) klu_free_numeric(&numeric, &common);
@@ -134,18 +140,32 @@ double TrialLU::backward_error(const Eigen::MatrixXd& x, const Eigen::MatrixXd& 
 
 Eigen::MatrixXd TrialLU::solve(const Eigen::MatrixXd& b) {
   Eigen::MatrixXd x = b;
+  solve_in_place(x);
+  return x;
+}
+
+void TrialLU::solve_in_place(Eigen::MatrixXd& x) {
   Klu& k = *klu_;
-  if (!k.numeric || x.size() == 0) return x;
-  klu_solve(k.symbolic, k.numeric, static_cast<int>(x.rows()), static_cast<int>(x.cols()), x.data(), &k.common);
-  if (verified_) return x;
+  if (!k.numeric || x.size() == 0) return;
+  auto klu = [&] {
+    klu_solve(k.symbolic, k.numeric, static_cast<int>(x.rows()), static_cast<int>(x.cols()), x.data(), &k.common);
+  };
+  if (verified_) {
+    klu();
+    return;
+  }
+  const Eigen::MatrixXd b = x;
+  klu();
   verified_ = true;
-  if (backward_error(x, b) <= kAllowedBackwardError) return x;
+  if (backward_error(x, b) <= kAllowedBackwardError) return;
   // The reused pivot sequence let the pivots grow: factorize with pivoting and solve again.
-  if (!factor_with_pivoting()) return Eigen::MatrixXd::Constant(b.rows(), b.cols(), std::numeric_limits<double>::quiet_NaN());
+  if (!factor_with_pivoting()) {
+    x.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
   ++rejected_refactorizations_;
   x = b;
-  klu_solve(k.symbolic, k.numeric, static_cast<int>(x.rows()), static_cast<int>(x.cols()), x.data(), &k.common);
-  return x;
+  klu();
 }
 
 }  // namespace taut::sqp

@@ -40,6 +40,6 @@ std::vector<std::vector<int>> neighbouring_contacts(const P2Curve& curve, const 
 /// Row k: the derivative of contact k's distance with respect to the node coordinates (3n), at
 /// the fixed parameters (the first-order change of the closest distance: the parameters are
 /// stationary or at a bound).
-SparseMatrix contact_jacobian(const P2Curve& curve, const std::vector<ElementContact>& contacts);
+Eigen::SparseMatrix<double, Eigen::RowMajor> contact_jacobian(const P2Curve& curve, const std::vector<ElementContact>& contacts);
 
 }  // namespace taut::fem

@@ -31,6 +31,8 @@ class TrialLU {
   /// refactorization checks its backward error and factorizes with pivoting when it is large.
   /// NaN when that factorization fails.
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b);
+  /// The same, overwriting the right sides with the solutions.
+  void solve_in_place(Eigen::MatrixXd& x);
 
   /// How the factorizations were made: pattern analyses, factorizations with pivoting, and
   /// refactorizations that kept the last pivot sequence.
