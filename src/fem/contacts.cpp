@@ -145,23 +145,23 @@ std::vector<ElementContact> element_contacts(const P2Curve& curve, double reach,
 
 std::vector<std::vector<int>> neighbouring_contacts(const P2Curve& curve, const std::vector<ElementContact>& contacts) {
   const int ne = curve.element_count();
-  // The contacts are sorted by (e1, e2) (element_contacts lists them so): a binary search finds
-  // a pair, where a hash map of every pair cost as much as the search for the pairs.
-  const bool sorted = std::is_sorted(contacts.begin(), contacts.end(), [](const ElementContact& a, const ElementContact& b) {
-    return a.e1 != b.e1 ? a.e1 < b.e1 : a.e2 < b.e2;
-  });
+  // The contacts in (e1, e2) order (element_contacts lists them so) and where each e1 starts:
+  // a pair is found among the few of its e1, where a hash map of every pair cost as much as the
+  // search for the pairs.
   std::vector<int> order(contacts.size());
   for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
-  if (!sorted)
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return contacts[a].e1 != contacts[b].e1 ? contacts[a].e1 < contacts[b].e1 : contacts[a].e2 < contacts[b].e2;
-    });
+  auto before = [&](int a, int b) {
+    return contacts[a].e1 != contacts[b].e1 ? contacts[a].e1 < contacts[b].e1 : contacts[a].e2 < contacts[b].e2;
+  };
+  if (!std::is_sorted(order.begin(), order.end(), before)) std::sort(order.begin(), order.end(), before);
+  std::vector<int> first(static_cast<size_t>(ne) + 1, 0);
+  for (const ElementContact& c : contacts) ++first[c.e1 + 1];
+  for (int e = 0; e < ne; ++e) first[e + 1] += first[e];
   auto find = [&](int a, int b) {
     const int lo = std::min(a, b), hi = std::max(a, b);
-    const auto it = std::lower_bound(order.begin(), order.end(), std::pair{lo, hi}, [&](int k, const std::pair<int, int>& key) {
-      return contacts[k].e1 != key.first ? contacts[k].e1 < key.first : contacts[k].e2 < key.second;
-    });
-    return it != order.end() && contacts[*it].e1 == lo && contacts[*it].e2 == hi ? *it : -1;
+    for (int k = first[lo]; k < first[lo + 1]; ++k)
+      if (contacts[order[k]].e2 == hi) return order[k];
+    return -1;
   };
   auto wrap = [&](int e) { return curve.closed ? (e + ne) % ne : e; };
   std::vector<std::vector<int>> out(contacts.size());

@@ -411,6 +411,7 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
   bool momentum_trial = ls.momentum && ls.momentum->term.size() == curve.x.size();
   std::optional<Solution> sol;
   double solved_beta = -1;
+  std::optional<PairResponses> responses;  // of the factorization at solved_beta
   for (bool first = true;; first = false) {
     if (!first) {
       if (momentum_trial) momentum_trial = false;
@@ -435,8 +436,10 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
     if (momentum_trial) displacement += ls.momentum->term;
     std::optional<ContactStep> contact;
     if (with_contacts) {
-      contact = contact_step(ls.contacts->rows, [&](const Eigen::MatrixXd& f) { return solver.velocity_response(f); },
-                             beta, displacement, 0.25 * ls.step_bound, &ls.contacts->active);
+      if (!responses || responses->beta() != beta)
+        responses.emplace(ls.contacts->rows, [&solver](const Eigen::MatrixXd& f) { return solver.velocity_response(f); },
+                          beta, static_cast<int>(curve.x.size()));
+      contact = contact_step(*responses, displacement, 0.25 * ls.step_bound, &ls.contacts->active);
       if (!contact) continue;
       displacement += contact->displacement;
     }

@@ -30,8 +30,6 @@ ContactRows contact_rows(const fem::P2Curve& curve, double thickness, double ste
   return c;
 }
 
-namespace {
-
 // Pairs may approach to within (1 + kContactCushion) × the target; nearer ones hold (the
 // linearization's second-order error moves them a little either way), and violations are removed.
 constexpr double kContactCushion = 1e-3;
@@ -39,42 +37,27 @@ constexpr double kContactCushion = 1e-3;
 // Active-set rounds after which a trial's pair forces count as not found (contact_forces).
 constexpr int kMaxRounds = 20;
 
-// U's columns β K⁻¹ Cᵀ e_i, solved once per trial step for each pair that needs one (the holding
-// and the pushing forces mostly involve the same pairs), and the pair matrix's columns C U e_i.
-// Kept as separate vectors: the active set adds and drops them without copying the others.
-class PairResponses {
- public:
-  PairResponses(const ContactRows& c, const VelocityResponse& respond, double beta, int n3)
-      : c_(c), respond_(respond), beta_(beta), n3_(n3), column_(c.pairs.size(), -1) {}
+PairResponses::PairResponses(const ContactRows& c, VelocityResponse respond, double beta, int n3)
+    : c_(c), respond_(std::move(respond)), beta_(beta), n3_(n3), column_(c.pairs.size(), -1) {}
 
-  // Solves for the pairs that have no column yet.
-  void solve(const std::vector<int>& pairs) {
-    std::vector<int> missing;
-    for (int i : pairs)
-      if (column_[i] < 0) missing.push_back(i);
-    if (missing.empty()) return;
-    Eigen::MatrixXd force = Eigen::MatrixXd::Zero(n3_, static_cast<int>(missing.size()));
-    for (size_t a = 0; a < missing.size(); ++a)
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(c_.jacobian, missing[a]); it; ++it)
-        force(it.col(), static_cast<int>(a)) = it.value();
-    const Eigen::MatrixXd u = beta_ * respond_(force);
-    for (size_t a = 0; a < missing.size(); ++a) {
-      column_[missing[a]] = static_cast<int>(response_.size());
-      response_.push_back(u.col(static_cast<int>(a)));
-      pair_.push_back(c_.jacobian * response_.back());
-    }
+void PairResponses::solve(const std::vector<int>& pairs) {
+  std::vector<int> missing;
+  for (int i : pairs)
+    if (column_[i] < 0) missing.push_back(i);
+  if (missing.empty()) return;
+  Eigen::MatrixXd force = Eigen::MatrixXd::Zero(n3_, static_cast<int>(missing.size()));
+  for (size_t a = 0; a < missing.size(); ++a)
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(c_.jacobian, missing[a]); it; ++it)
+      force(it.col(), static_cast<int>(a)) = it.value();
+  const Eigen::MatrixXd u = beta_ * respond_(force);
+  for (size_t a = 0; a < missing.size(); ++a) {
+    column_[missing[a]] = static_cast<int>(response_.size());
+    response_.push_back(u.col(static_cast<int>(a)));
+    pair_.push_back(c_.jacobian * response_.back());
   }
-  const VectorXd& response(int i) const { return response_[column_[i]]; }  // U e_i
-  double pair(int row, int i) const { return pair_[column_[i]][row]; }       // (C U)_{row, i}
+}
 
- private:
-  const ContactRows& c_;
-  const VelocityResponse& respond_;
-  double beta_;
-  int n3_;
-  std::vector<int> column_;
-  std::vector<VectorXd> response_, pair_;
-};
+namespace {
 
 // The pair forces μ ≥ 0 for a trial step δ: with U = β K⁻¹ Cᵀ the displacement they cause
 // through the trial system,
@@ -244,6 +227,13 @@ std::optional<ContactForces> contact_forces(const ContactRows& c, PairResponses&
 
 std::optional<ContactStep> contact_step(const ContactRows& c, const VelocityResponse& respond, double beta,
                                         const VectorXd& step, double max_correction, ActivePairs* warm) {
+  PairResponses responses(c, respond, beta, static_cast<int>(step.size()));
+  return contact_step(responses, step, max_correction, warm);
+}
+
+std::optional<ContactStep> contact_step(PairResponses& responses, const VectorXd& step, double max_correction,
+                                        ActivePairs* warm) {
+  const ContactRows& c = responses.rows();
   const int k = static_cast<int>(c.pairs.size());
   VectorXd r(k), hold(k);
   ContactStep out;
@@ -258,7 +248,6 @@ std::optional<ContactStep> contact_step(const ContactRows& c, const VelocityResp
     hold[i] = std::min(r[i], 0.0);
   }
   // The holding forces of the energy part alone give the multipliers (the removal's grow like 1/β).
-  PairResponses responses(c, respond, beta, static_cast<int>(step.size()));
   const auto held = contact_forces(c, responses, step, hold, warm ? &warm->held : nullptr);
   if (!held) return std::nullopt;
   out.weight = 2 * held->max_force;

@@ -33,6 +33,30 @@ ContactRows contact_rows(const fem::P2Curve& curve, double thickness, double ste
 // K⁻¹ [f; 0] of the trial step's system (66) for forces f on the nodes (columns, 3n rows).
 using VelocityResponse = std::function<Eigen::MatrixXd(const Eigen::MatrixXd&)>;
 
+// U's columns β K⁻¹ Cᵀ e_i for one trial system (one factorization and β) and one iteration's
+// pairs, solved for each pair when first needed (the holding and the pushing forces mostly
+// involve the same pairs, and a trial retried at the same β all of them), and the pair matrix's
+// columns C U e_i. Kept as separate vectors: the active set adds and drops them without copying
+// the others.
+class PairResponses {
+ public:
+  PairResponses(const ContactRows& c, VelocityResponse respond, double beta, int n3);
+  // Solves for the pairs that have no column yet.
+  void solve(const std::vector<int>& pairs);
+  const Eigen::VectorXd& response(int i) const { return response_[column_[i]]; }  // U e_i
+  double pair(int row, int i) const { return pair_[column_[i]][row]; }              // (C U)_{row, i}
+  double beta() const { return beta_; }
+  const ContactRows& rows() const { return c_; }
+
+ private:
+  const ContactRows& c_;
+  VelocityResponse respond_;
+  double beta_;
+  int n3_;
+  std::vector<int> column_;
+  std::vector<Eigen::VectorXd> response_, pair_;
+};
+
 // A trial step's contact part: the displacement the pair forces add, the merit weight of the
 // violation (above the forces that hold the energy part: an exact penalty), and the violation the
 // step removes to first order. Nothing when the conditions cannot be met at this β.
@@ -50,6 +74,10 @@ struct ActivePairs {
 
 std::optional<ContactStep> contact_step(const ContactRows& c, const VelocityResponse& respond, double beta,
                                         const Eigen::VectorXd& step, double max_correction,
+                                        ActivePairs* warm = nullptr);
+// The same with the responses of this trial system (kept by the caller for later trials at the
+// same β: the results are those of fresh responses, bit for bit).
+std::optional<ContactStep> contact_step(PairResponses& responses, const Eigen::VectorXd& step, double max_correction,
                                         ActivePairs* warm = nullptr);
 
 }  // namespace taut::sqp

@@ -15,10 +15,11 @@ struct TrialLU::Klu {
   klu_numeric* numeric = nullptr;
   Klu() {
     klu_defaults(&common);
-    // No row scaling: it cost a pass over the matrix per refactorization (3 % of a sphere-coil
-    // run), and the rows of (66) are of like size; a refactorization that pivots badly is caught
-    // by its backward-error check.
-    common.scale = 0;
+    // No row scaling and no check of the input (set_matrices builds a valid compressed
+    // pattern): each cost a pass over the matrix per refactorization (3 % of a sphere-coil run).
+    // The rows of (66) are of like size, and a refactorization that pivots badly is caught by
+    // its backward-error check.
+    common.scale = -1;
   }
   ~Klu() { clear(); }
   void clear() {
@@ -59,9 +60,7 @@ TrialLU::Scatter TrialLU::scatter_into(const Eigen::SparseMatrix<double>& m, con
   return s;
 }
 
-void TrialLU::Scatter::values(const Eigen::SparseMatrix<double>& m, long size, Eigen::VectorXd& v) const {
-  if (v.size() != size) v.resize(size);  // kept across the iterations: no fresh pages each time
-  v.setZero();
+void TrialLU::Scatter::values(const Eigen::SparseMatrix<double>& m, Eigen::VectorXd& v) const {
   for (size_t e = 0; e < position.size(); ++e) v[position[e]] = m.valuePtr()[e];
 }
 
@@ -90,9 +89,12 @@ void TrialLU::set_matrices(const Eigen::SparseMatrix<double>& a, const Eigen::Sp
     a_scatter_ = scatter_into(*pa, matrix_);
     b_scatter_ = scatter_into(*pb, matrix_);
     klu_->clear();
+    // Entries outside a matrix's own pattern stay zero while the pattern does.
+    a_values_ = Eigen::VectorXd::Zero(matrix_.nonZeros());
+    b_values_ = Eigen::VectorXd::Zero(matrix_.nonZeros());
   }
-  a_scatter_.values(*pa, matrix_.nonZeros(), a_values_);
-  b_scatter_.values(*pb, matrix_.nonZeros(), b_values_);
+  a_scatter_.values(*pa, a_values_);
+  b_scatter_.values(*pb, b_values_);
 }
 
 bool TrialLU::factorize(double beta) {

@@ -47,8 +47,8 @@ class TrialLU {
   // A matrix's pattern (compressed columns) and the position of each of its entries in matrix_.
   struct Scatter {
     std::vector<int> outer, inner, position;
-    // m's values on the union pattern (of `size` entries), zero elsewhere.
-    void values(const Eigen::SparseMatrix<double>& m, long size, Eigen::VectorXd& v) const;
+    // Writes m's values at their places in the union pattern's values v (the rest untouched).
+    void values(const Eigen::SparseMatrix<double>& m, Eigen::VectorXd& v) const;
   };
   static Scatter scatter_into(const Eigen::SparseMatrix<double>& m, const Eigen::SparseMatrix<double>& u);
   bool factor_with_pivoting();
