@@ -159,9 +159,9 @@ std::vector<std::vector<int>> neighbouring_contacts(const P2Curve& curve, const 
   for (int e = 0; e < ne; ++e) first[e + 1] += first[e];
   auto find = [&](int a, int b) {
     const int lo = std::min(a, b), hi = std::max(a, b);
-    for (int k = first[lo]; k < first[lo + 1]; ++k)
-      if (contacts[order[k]].e2 == hi) return order[k];
-    return -1;
+    const auto begin = order.begin() + first[lo], end = order.begin() + first[lo + 1];
+    const auto it = std::lower_bound(begin, end, hi, [&](int k, int e2) { return contacts[k].e2 < e2; });
+    return it != end && contacts[*it].e2 == hi ? *it : -1;
   };
   auto wrap = [&](int e) { return curve.closed ? (e + ne) % ne : e; };
   std::vector<std::vector<int>> out(contacts.size());
@@ -176,12 +176,19 @@ std::vector<std::vector<int>> neighbouring_contacts(const P2Curve& curve, const 
 }
 
 Eigen::SparseMatrix<double, Eigen::RowMajor> contact_jacobian(const P2Curve& curve, const std::vector<ElementContact>& contacts) {
-  // Built row by row (each row's 18 entries sorted by column, a shared node's summed): the
-  // triplet route and the conversion to rows cost as much as finding the pairs.
-  Eigen::SparseMatrix<double, Eigen::RowMajor> j(static_cast<int>(contacts.size()), static_cast<int>(curve.x.size()));
-  j.reserve(Eigen::VectorXi::Constant(static_cast<int>(contacts.size()), 18));
+  // Written row by row into the compressed arrays (each row's 18 entries sorted by column, a
+  // shared node's summed): the triplet route and the conversion to rows cost as much as finding
+  // the pairs.
+  const int rows = static_cast<int>(contacts.size());
+  Eigen::SparseMatrix<double, Eigen::RowMajor> j(rows, static_cast<int>(curve.x.size()));
+  j.resizeNonZeros(18 * rows);
+  int* outer = j.outerIndexPtr();
+  int* inner = j.innerIndexPtr();
+  double* value = j.valuePtr();
   std::array<std::pair<int, double>, 18> row;
-  for (size_t k = 0; k < contacts.size(); ++k) {
+  int nnz = 0;
+  outer[0] = 0;
+  for (int k = 0; k < rows; ++k) {
     const ElementContact& c = contacts[k];
     const auto n1 = curve.element_nodes(c.e1), n2 = curve.element_nodes(c.e2);
     const auto s1 = shape(c.xi1), s2 = shape(c.xi2);
@@ -193,13 +200,15 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> contact_jacobian(const P2Curve& cur
       }
     std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (int a = 0; a < m;) {
-      double v = 0;
       const int col = row[a].first;
+      double v = 0;
       for (; a < m && row[a].first == col; ++a) v += row[a].second;
-      j.insert(static_cast<int>(k), col) = v;
+      inner[nnz] = col;
+      value[nnz++] = v;
     }
+    outer[k + 1] = nnz;
   }
-  j.makeCompressed();
+  j.resizeNonZeros(nnz);
   return j;
 }
 
