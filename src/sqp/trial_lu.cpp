@@ -13,14 +13,11 @@ struct TrialLU::Klu {
   klu_common common;
   klu_symbolic* symbolic = nullptr;
   klu_numeric* numeric = nullptr;
-  Klu() {
-    klu_defaults(&common);
-    // No row scaling and no check of the input (set_matrices builds a valid compressed
-    // pattern): each cost a pass over the matrix per refactorization (3 % of a sphere-coil run).
-    // The rows of (66) are of like size, and a refactorization that pivots badly is caught by
-    // its backward-error check.
-    common.scale = -1;
-  }
+  // KLU's defaults, row scaling included: without it the threshold pivoting of a factorization
+  // compares unscaled entries of rows of different size (velocity, curvature, multipliers), and
+  // on a 2000-element curve the factors filled in more with each factorization (2× after two,
+  // gigabytes after a few iterations).
+  Klu() { klu_defaults(&common); }
   ~Klu() { clear(); }
   void clear() {
     if (numeric) klu_free_numeric(&numeric, &common);
@@ -128,6 +125,7 @@ bool TrialLU::factor_with_pivoting() {
   int* inner = matrix_.innerIndexPtr();
   k.numeric = klu_factor(outer, inner, matrix_.valuePtr(), k.symbolic, &k.common);
   ++pivoting_;
+  off_diagonal_pivots_ = k.common.noffdiag;
   verified_ = true;
   return k.numeric && k.common.status == KLU_OK;
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace taut::sqp {
@@ -70,6 +71,32 @@ TEST(TrialLU, FactorizesAfreshWhenTheOldPivotsWouldGrow) {
   EXPECT_LT((weak * x - rhs).norm() / rhs.norm(), 1e-10);
   EXPECT_LT((weak * lu.solve(rhs) - rhs).norm() / rhs.norm(), 1e-10);  // later solves: no new check
   EXPECT_EQ(lu.pivoting_factorizations(), before + 1);
+}
+
+TEST(TrialLU, PivotsOnTheDiagonalOfADominantMatrixWhoseRowsDifferInSize) {
+  // Rows of (66) differ in size by orders of magnitude (velocity, curvature, multiplier rows).
+  // Threshold pivoting must compare entries of the scaled rows: a diagonally dominant band with
+  // rows scaled by 1e-4 … 1e4 keeps every pivot on its diagonal, where unscaled comparison would
+  // take a larger neighbouring row's entry (and fill in; on a 2000-element curve the factors grew
+  // with every factorization).
+  const int n = 400;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> exponent(-4, 4);
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    const double row = std::pow(10.0, exponent(rng));
+    m(i, i) = 4 * row;
+    m(i, (i + 1) % n) = -row;
+    m(i, (i + n - 1) % n) = -row;
+  }
+  const Eigen::SparseMatrix<double> none(n, n);
+  TrialLU lu;
+  ASSERT_TRUE(lu.factorize(m.sparseView(), none, 0.0));
+  EXPECT_EQ(lu.pivoting_factorizations(), 1);
+  EXPECT_EQ(lu.off_diagonal_pivots(), 0);
+  const Eigen::VectorXd rhs = Eigen::VectorXd::Random(n);
+  const Eigen::VectorXd reference = dense_solution(m, rhs);
+  EXPECT_LT((lu.solve(rhs) - reference).norm() / reference.norm(), 1e-12);
 }
 
 TEST(TrialLU, NewPatternIsAnalysedAgain) {

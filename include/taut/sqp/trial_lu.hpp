@@ -41,6 +41,8 @@ class TrialLU {
   long refactorizations() const { return refactorizations_; }
   /// Refactorizations whose first solve was not backward stable (then factorized with pivoting).
   long rejected_refactorizations() const { return rejected_refactorizations_; }
+  /// Off-diagonal pivots chosen by the last factorization with pivoting (each one may fill in).
+  long off_diagonal_pivots() const { return off_diagonal_pivots_; }
 
  private:
   struct Klu;
@@ -59,7 +61,7 @@ class TrialLU {
   Eigen::VectorXd a_values_, b_values_;  // a and b on that pattern
   Scatter a_scatter_, b_scatter_;
   bool verified_ = true;  // the factorization has passed a backward-error check (or pivoted)
-  long analyses_ = 0, pivoting_ = 0, refactorizations_ = 0, rejected_refactorizations_ = 0;
+  long analyses_ = 0, pivoting_ = 0, refactorizations_ = 0, rejected_refactorizations_ = 0, off_diagonal_pivots_ = 0;
 };
 
 }  // namespace taut::sqp
