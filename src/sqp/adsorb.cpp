@@ -122,6 +122,7 @@ struct Forcing {
 struct SystemAssembly {
   fem::TripletAssembler base, beta_block;
   fem::BendingOperatorAssembler bending;
+  Triplets base_triplets, beta_triplets;  // kept: on long curves a fresh buffer faults in its pages each time
 };
 
 // System (66) with the right side −F.explicit_part on the velocity rows.
@@ -140,7 +141,10 @@ Linearization linearize(const P2Curve& curve, const Forcing& F, const SparseMatr
   const SparseMatrix mass = fem::scalar_mass(curve);
   const SparseMatrix stiff = fem::scalar_stiffness(curve);
   const SparseMatrix& bend = *F.bending_operator;
-  Triplets t, tb;
+  Triplets& t = assembly.base_triplets;
+  Triplets& tb = assembly.beta_triplets;
+  t.clear();
+  tb.clear();
   t.reserve(static_cast<size_t>(mass.nonZeros() * 6 + bend.nonZeros() + length_rows.nonZeros() * 4));
   for (int k = 0; k < mass.outerSize(); ++k)
     for (SparseMatrix::InnerIterator it(mass, k); it; ++it) {
