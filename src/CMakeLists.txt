@@ -53,6 +53,7 @@ add_library(taut
   fem/contacts.cpp
   sqp/trial_lu.cpp
   sqp/adsorb.cpp
+  sqp/saddle_system.cpp
   sqp/contact_step.cpp
   sqp/scenes.cpp
   sqp/inflate.cpp

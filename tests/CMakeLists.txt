@@ -56,6 +56,7 @@ add_executable(taut_tests
   fem/contacts_test.cpp
   sqp/trial_lu_test.cpp
   sqp/contact_step_test.cpp
+  sqp/saddle_system_test.cpp
   sqp/adsorb_test.cpp
   sqp/inflate_test.cpp
   cli/adsorb_cli_test.cpp
