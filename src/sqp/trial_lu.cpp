@@ -13,10 +13,13 @@ struct TrialLU::Klu {
   klu_common common;
   klu_symbolic* symbolic = nullptr;
   klu_numeric* numeric = nullptr;
-  // KLU's defaults, row scaling included: without it the threshold pivoting of a factorization
-  // compares unscaled entries of rows of different size (velocity, curvature, multipliers), and
-  // on a 2000-element curve the factors filled in more with each factorization (2× after two,
-  // gigabytes after a few iterations).
+  // A factorization with pivoting scales the rows (KLU's default): without it the threshold
+  // pivoting compares unscaled entries of rows of different size (velocity, curvature,
+  // multipliers), and on a 2000-element curve the factors filled in more with each
+  // factorization (2× after two, gigabytes after a few iterations). A refactorization keeps the
+  // pivot sequence, which scaling cannot change, so it skips the scaling pass (3.5 % of a
+  // sphere-coil run); its first solve's backward-error check still guards it.
+  static constexpr int kPivotingScale = 2, kRefactorScale = -1;
   Klu() { klu_defaults(&common); }
   ~Klu() { clear(); }
   void clear() {
@@ -108,6 +111,7 @@ bool TrialLU::factorize(double beta) {
     if (!k.symbolic) return false;
     return factor_with_pivoting();
   }
+  k.common.scale = Klu::kRefactorScale;
   const bool refactored = k.numeric && klu_refactor(outer, inner, matrix_.valuePtr(), k.symbolic, k.numeric, &k.common) &&
                           k.common.status == KLU_OK;
   if (refactored) {
@@ -123,6 +127,7 @@ bool TrialLU::factor_with_pivoting() {
   if (k.numeric) klu_free_numeric(&k.numeric, &k.common);
   int* outer = matrix_.outerIndexPtr();
   int* inner = matrix_.innerIndexPtr();
+  k.common.scale = Klu::kPivotingScale;
   k.numeric = klu_factor(outer, inner, matrix_.valuePtr(), k.symbolic, &k.common);
   ++pivoting_;
   off_diagonal_pivots_ = k.common.noffdiag;
