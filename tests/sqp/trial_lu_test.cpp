@@ -97,6 +97,13 @@ TEST(TrialLU, PivotsOnTheDiagonalOfADominantMatrixWhoseRowsDifferInSize) {
   const Eigen::VectorXd rhs = Eigen::VectorXd::Random(n);
   const Eigen::VectorXd reference = dense_solution(m, rhs);
   EXPECT_LT((lu.solve(rhs) - reference).norm() / reference.norm(), 1e-12);
+  // A refactorization keeps those pivots (without rescaling the rows) and stays accurate.
+  const Eigen::MatrixXd changed = m + 0.1 * Eigen::MatrixXd(m.diagonal().asDiagonal());
+  ASSERT_TRUE(lu.factorize(changed.sparseView(), none, 0.0));
+  const Eigen::VectorXd x = lu.solve(rhs), expected = dense_solution(changed, rhs);
+  EXPECT_EQ(lu.refactorizations(), 1);
+  EXPECT_EQ(lu.rejected_refactorizations(), 0);
+  EXPECT_LT((x - expected).norm() / expected.norm(), 1e-12);
 }
 
 TEST(TrialLU, NewPatternIsAnalysedAgain) {
