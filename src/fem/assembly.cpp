@@ -7,7 +7,6 @@ namespace taut::fem {
 
 namespace {
 
-using Triplets = std::vector<Eigen::Triplet<double>>;
 
 template <class Local>
 Triplets scalar_triplets(const P2Curve& curve, Local&& local) {

@@ -85,8 +85,6 @@ const char* termination_name(AdsorbTermination t) {
 
 namespace {
 
-using Triplets = std::vector<Eigen::Triplet<double>>;
-
 // The energies and constraint residuals of one curve.
 struct State {
   double bending = 0, proximity = 0, attraction = 0;
@@ -453,7 +451,7 @@ void project_onto_constraints(P2Curve& curve, const surface::Surface& surface, c
     if (std::max(fem::linf_norm(b), fem::linf_norm(sc.values)) < 1e-14) return;
     const SparseMatrix lrows = fem::length_jacobian(curve);
     const int n3 = static_cast<int>(curve.x.size()), ne = curve.element_count();
-    Triplets t;
+    fem::Triplets t;
     const SparseMatrix mass = fem::vector_form(fem::scalar_mass(curve));
     for (int j = 0; j < mass.outerSize(); ++j)
       for (SparseMatrix::InnerIterator it(mass, j); it; ++it) t.emplace_back(it.row(), it.col(), it.value());

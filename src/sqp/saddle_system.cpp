@@ -22,8 +22,8 @@ Linearization linearize(const P2Curve& curve, const Forcing& F, const SparseMatr
   const SparseMatrix mass = fem::scalar_mass(curve);
   const SparseMatrix stiff = fem::scalar_stiffness(curve);
   const SparseMatrix& bend = *F.bending_operator;
-  SystemAssembly::Triplets& t = assembly.base_triplets;
-  SystemAssembly::Triplets& tb = assembly.beta_triplets;
+  fem::Triplets& t = assembly.base_triplets;
+  fem::Triplets& tb = assembly.beta_triplets;
   t.clear();
   tb.clear();
   t.reserve(static_cast<size_t>(mass.nonZeros() * 6 + bend.nonZeros() + length_rows.nonZeros() * 4));

@@ -50,10 +50,9 @@ struct Forcing {
 
 // The assemblers of (66)'s two matrices, kept across the iterations of a run (same pattern).
 struct SystemAssembly {
-  using Triplets = std::vector<Eigen::Triplet<double>>;
   fem::TripletAssembler base, beta_block;
   fem::BendingOperatorAssembler bending;
-  Triplets base_triplets, beta_triplets;  // kept: on long curves a fresh buffer faults in its pages each time
+  fem::Triplets base_triplets, beta_triplets;  // kept: on long curves a fresh buffer faults in its pages each time
 };
 
 // System (66) with the right side −F.explicit_part on the velocity rows.
@@ -112,6 +111,5 @@ class TrialSolver {
   const Linearization& L_;
   TrialLU& lu_;  // kept across iterations: its analysis and pivot sequence are reused
 };
-
 
 }  // namespace taut::sqp

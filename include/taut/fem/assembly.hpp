@@ -11,6 +11,8 @@
 namespace taut::fem {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
+/// Matrix entries in assembly order (what TripletAssembler and setFromTriplets take).
+using Triplets = std::vector<Eigen::Triplet<double>>;
 
 /// n x n scalar mass matrix ∫ φ_i φ_j ds.
 SparseMatrix scalar_mass(const P2Curve& curve);
@@ -19,8 +21,8 @@ SparseMatrix scalar_stiffness(const P2Curve& curve);
 /// 3n x 3n matrix ∫ (τ·∂s U)(τ·∂s W) ds over vector basis functions.
 SparseMatrix tangential_stiffness(const P2Curve& curve);
 /// The element contributions of scalar_stiffness and tangential_stiffness, in assembly order.
-std::vector<Eigen::Triplet<double>> scalar_stiffness_triplets(const P2Curve& curve);
-std::vector<Eigen::Triplet<double>> tangential_stiffness_triplets(const P2Curve& curve);
+Triplets scalar_stiffness_triplets(const P2Curve& curve);
+Triplets tangential_stiffness_triplets(const P2Curve& curve);
 /// 3n x 3n matrix I_3 ⊗ A for an n x n scalar matrix A.
 SparseMatrix vector_form(const SparseMatrix& scalar);
 
@@ -30,7 +32,7 @@ SparseMatrix vector_form(const SparseMatrix& scalar);
 /// same matrix bit for bit, without the sort). Any other sequence is assembled afresh.
 class TripletAssembler {
  public:
-  const SparseMatrix& assemble(int rows, int cols, const std::vector<Eigen::Triplet<double>>& triplets);
+  const SparseMatrix& assemble(int rows, int cols, const Triplets& triplets);
   /// Whether the last call assembled a new pattern (the matrix's entries may have moved).
   bool rebuilt() const { return rebuilt_; }
 
