@@ -33,6 +33,7 @@ void request_stop(int) { g_stop.store(true); }
 struct InflateArgs {
   std::string input, format, rundir;
   int elements = 200;
+  double phase = 0;
   int tighten_vertices = 150;
   bool then_tighten = false, force = false, walker_sensitivity = true, report = false;
   sqp::InflateOptions options;
@@ -43,7 +44,7 @@ const std::vector<std::string> kOutputs = {"final.vect", "final.json", "log.csv"
 
 // The scene `trefoil` (Walker (82)) or a closed curve file resampled to P2 elements.
 fem::P2Curve load_knot(const InflateArgs& a) {
-  if (a.input == "trefoil") return sqp::walker_trefoil(a.elements);
+  if (a.input == "trefoil") return sqp::walker_trefoil(a.elements, a.phase);
   const geom::Link link = load_curve(a.input, a.format);
   if (link.component_count() != 1 || !link.components[0].closed)
     throw std::invalid_argument("expected one closed component (a knot)");
@@ -68,6 +69,10 @@ nlohmann::json run_tighten(const fs::path& dir, int vertices, bool report) {
 int run_inflate(InflateArgs& a) {
   if (a.elements < 6) {
     std::cerr << "taut inflate: --elements must be at least 6\n";
+    return kExitBadInput;
+  }
+  if (!(a.phase >= 0 && a.phase < 1) || (a.phase != 0 && a.input != "trefoil")) {
+    std::cerr << "taut inflate: --phase must lie in [0, 1) and is for the scene trefoil only\n";
     return kExitBadInput;
   }
   a.options.inner.walker_sensitivity = a.walker_sensitivity;
@@ -149,6 +154,7 @@ int run_inflate(InflateArgs& a) {
       {"termination", sqp::termination_name(s.termination)},
       {"options", a.options.to_string()},
   };
+  if (a.input == "trefoil") summary["phase"] = a.phase;
   if (a.input == "trefoil")
     summary["paper"] = {{"ropelength_initial", 37.4971539641}, {"ropelength_final", 33.7484406674},
                         {"outer_iterations", 56}, {"inner_iterations", 1126}};
@@ -192,6 +198,9 @@ std::function<int()> add_inflate_command(CLI::App& app) {
   cmd->add_option("-o,--output", a->rundir, "Run directory for the results")->required();
   cmd->add_option("--format", a->format, "Format of the curve file (default: from the extension)");
   cmd->add_option("--elements", a->elements, "Number of P2 elements (default 200)");
+  cmd->add_option("--phase", a->phase,
+                 "Scene trefoil: element ends at t = (k + PHASE) / N, PHASE in [0, 1) (default 0; moves the nodes "
+                 "along the same curve)");
   cmd->add_option("--thickness", a->options.thickness, "Tube radius d of the penalty (default 0.5)");
   cmd->add_option("--eta", a->options.eta, "Penalty weight (default 10)");
   cmd->add_option("--gamma0", a->options.gamma0, "First step of f per outer iteration (default 0.1)");

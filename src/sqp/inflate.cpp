@@ -46,9 +46,11 @@ double inflation_weight(double rho, double m, double big_m) {
   return ys[k] + (ys[k + 1] - ys[k]) * u * u * (3 - 2 * u);
 }
 
-fem::P2Curve walker_trefoil(int elements) {
-  return fem::interpolate([](double t) {
-    const double u = 2 * M_PI * t;
+fem::P2Curve walker_trefoil(int elements, double phase) {
+  if (!(phase >= 0 && phase < 1)) throw std::invalid_argument("walker_trefoil: phase must lie in [0, 1)");
+  const double shift = phase / elements;
+  return fem::interpolate([shift](double t) {
+    const double u = 2 * M_PI * (t + shift);
     return fem::Vec3(0.5 * (std::sin(u) + 2 * std::sin(2 * u)), 0.5 * (std::cos(u) - 2 * std::cos(2 * u)),
                      -0.5 * std::sin(3 * u));
   }, elements, true);

@@ -69,7 +69,9 @@ TEST(InflateCli, ThenTightenHandsTheCurveToTheTightener) {
 TEST(InflateCli, BadInputIsExitTwo) {
   const fs::path dir = fresh("bad");
   for (const std::string& args : {std::string("builtin:no-such-knot"), std::string("trefoil --eta nan"),
-                                  std::string("trefoil --elements 2"), std::string("trefoil --tolerance 1")}) {
+                                  std::string("trefoil --elements 2"), std::string("trefoil --tolerance 1"),
+                                  std::string("trefoil --phase 1"), std::string("trefoil --phase -0.1"),
+                                  std::string("builtin:3_1 --phase 0.5")}) {
     const CliResult r = run_cli("inflate " + args + " -o '" + dir.string() + "'");
     EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
     EXPECT_FALSE(r.err.empty()) << args;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "taut/fem/bending.hpp"
@@ -87,6 +88,26 @@ TEST(Inflate, EveryAcceptedStepRaisesTheSmallestRhoG) {
   EXPECT_NEAR(s.rho_g_min, fem::global_radius_of_curvature(c).minCoeff(), 1e-12);
   EXPECT_GT(s.f.maxCoeff(), 1.0);
   EXPECT_GE(s.f.minCoeff(), 1.0);
+}
+
+TEST(WalkerTrefoil, PhaseMovesTheNodesAlongTheSameCurve) {
+  const fem::P2Curve base = walker_trefoil(40);
+  const fem::P2Curve half = walker_trefoil(40, 0.5);
+  // A phase of one half puts the element ends where the parameter midpoints were: node 2k of the
+  // shifted curve is node 2k + 1 of the first (the same t, so the same point of eq. (82)).
+  ASSERT_EQ(half.node_count(), base.node_count());
+  double largest = 0;
+  int compared = 0;
+  for (int k = 0; k < base.element_count(); ++k) {
+    largest = std::max(largest, (half.node(2 * k) - base.node(2 * k + 1)).norm());
+    ++compared;
+  }
+  EXPECT_EQ(compared, 40);
+  EXPECT_LT(largest, 1e-12);
+  EXPECT_GT((half.node(0) - base.node(0)).norm(), 0.1);  // and it did move them
+  EXPECT_NEAR(fem::element_lengths(half).sum(), fem::element_lengths(base).sum(), 1e-3);
+  EXPECT_THROW(walker_trefoil(40, 1.0), std::invalid_argument);
+  EXPECT_THROW(walker_trefoil(40, -0.1), std::invalid_argument);
 }
 
 TEST(Inflate, RejectsOpenCurvesAndBadOptions) {

@@ -69,7 +69,8 @@ double inflation_weight(double rho, double m, double big_m);
 /// curves and bad options.
 InflateSummary inflate(fem::P2Curve& curve, const InflateOptions& options, const InflateProgress& progress = {});
 
-/// Walker's trefoil (82): 0.5 (sin 2πt + 2 sin 4πt, cos 2πt − 2 cos 4πt, −sin 6πt).
-fem::P2Curve walker_trefoil(int elements = 200);
+/// Walker's trefoil (82): 0.5 (sin 2πt + 2 sin 4πt, cos 2πt − 2 cos 4πt, −sin 6πt), with its
+/// element ends at t = (k + phase) / elements (phase in [0, 1): where the nodes sit on the curve).
+fem::P2Curve walker_trefoil(int elements = 200, double phase = 0);
 
 }  // namespace taut::sqp
