@@ -96,4 +96,3 @@ BENCHMARK(BM_TightenSteps)->Arg(150)->Iterations(3)->Unit(benchmark::kMillisecon
 
 }  // namespace
 
-BENCHMARK_MAIN();
