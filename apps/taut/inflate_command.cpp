@@ -16,6 +16,7 @@
 #include "commands.hpp"
 #include "curve_input.hpp"
 #include "run_dir.hpp"
+#include "type_check.hpp"
 #include "taut/report/frames.hpp"
 #include "taut/fem/global_curvature.hpp"
 #include "taut/geom/resample.hpp"
@@ -103,6 +104,12 @@ int run_inflate(InflateArgs& a) {
     frames.record(at, l);
   };
   frame(-1, curve);  // the start, before the first minimization (outer iteration 0)
+  auto type_of = [](const fem::P2Curve& c) {
+    geom::Link l;
+    l.components.push_back(fem::sample(c, 4));
+    return identify_quietly(l);
+  };
+  const auto type_initial = type_of(curve);
   long last_outer = 0;
   auto progress = [&](const sqp::InflateIteration& it) {
     last_outer = it.outer;
@@ -154,6 +161,8 @@ int run_inflate(InflateArgs& a) {
       {"termination", sqp::termination_name(s.termination)},
       {"options", a.options.to_string()},
   };
+  const auto type_final = type_of(curve);
+  add_type_check(summary, type_initial, type_final, false);
   if (a.input == "trefoil") summary["phase"] = a.phase;
   if (a.input == "trefoil")
     summary["paper"] = {{"ropelength_initial", 37.4971539641}, {"ropelength_final", 33.7484406674},
@@ -179,6 +188,11 @@ int run_inflate(InflateArgs& a) {
   std::cout << fmt::format("{}: rope-length {:.6f} -> {:.6f} (|Σ| / min ρ_G), {} outer / {} inner iterations ({}), {:.1f} s\n",
                            a.input, s.ropelength_initial, s.ropelength_final, s.outer_iterations, s.inner_iterations,
                            sqp::termination_name(s.termination), wall);
+  std::cout << type_line(type_initial, type_final, false);
+  if (s.rho_g_min < 0.25 * a.options.thickness)
+    std::cerr << fmt::format("taut inflate: warning: strands pressed into each other (min rho_G {:.3g} < d / 4 = {:.3g}): "
+                             "the tube is too thick for this curve's length; try a smaller --thickness\n",
+                             s.rho_g_min, 0.25 * a.options.thickness);
   if (summary.contains("ropelength_tightened"))
     std::cout << fmt::format("tightened: Rop_p {:.6f} ({} vertices, {}/tighten/)\n",
                              summary["ropelength_tightened"].get<double>(), a.tighten_vertices, a.rundir);

@@ -19,6 +19,7 @@
 #include "commands.hpp"
 #include "curve_input.hpp"
 #include "run_dir.hpp"
+#include "type_check.hpp"
 #include "eta.hpp"
 #include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
@@ -192,30 +193,8 @@ std::string read_checkpoint(const fs::path& dir, geom::Link& link, tighten::Tigh
   return "";
 }
 
-// The knot or link type of a curve, or nothing when it cannot be identified (the run goes on).
-std::optional<topology::Identification> identify_quietly(const geom::Link& link) {
-  try {
-    return topology::identify(link);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
-// type_initial, type_final, type_preserved: the invariant check of the whole run (every step is
-// certified an isotopy; resampling between refinement stages is not, this covers it too).
-void add_type_check(nlohmann::json& j, const std::optional<topology::Identification>& before,
-                    const std::optional<topology::Identification>& after, bool open) {
-  auto name = [](const std::optional<topology::Identification>& id) {
-    return id ? nlohmann::json(topology::describe(*id)) : nlohmann::json();
-  };
-  j["type_initial"] = name(before);
-  j["type_final"] = name(after);
-  // An open arc's type is that of its direct closure, which moving the arc may change without
-  // any strand passage: nothing to check then.
-  j["type_preserved"] = before && after && !open
-                            ? nlohmann::json(topology::same_type(*before, *after))
-                            : nlohmann::json();
-}
+// The type check (type_check.hpp) covers the whole run: every step is certified an isotopy, the
+// resampling between refinement stages is not.
 
 nlohmann::json summary_json(const TightenArgs& a, const tighten::TightenSummary& s,
                             const Stages& stages) {
@@ -491,13 +470,7 @@ int run(const TightenArgs& a) {
       "{}: Rop_p {:.6f} -> {:.6f}, residual {:.2e}, {} steps, {:.1f} CPU s ({})\n", a.input,
       s.ropelength_initial, s.ropelength, s.residual, s.steps, s.cpu_seconds,
       tighten::termination_name(s.termination));
-  if (type_initial && type_final)
-    std::cout << fmt::format("type {} -> {}{}\n", topology::describe(*type_initial),
-                             topology::describe(*type_final),
-                             open ? " (of the direct closure: open curves keep no knot type)"
-                             : topology::same_type(*type_initial, *type_final)
-                                 ? " (invariants preserved)"
-                                 : " (INVARIANTS CHANGED)");
+  std::cout << type_line(type_initial, type_final, open);
   std::cout << "results in " << a.rundir << "/ (final.vect, final.struts, log.csv, summary.json, frames.json)\n";
   return a.report ? write_report_file(a.rundir, "", true) : kExitOk;
 }

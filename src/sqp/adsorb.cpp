@@ -17,6 +17,7 @@
 #include "contact_step.hpp"
 #include "saddle_system.hpp"
 #include "taut/thickness/critical_pairs.hpp"
+#include "taut/topology/isotopy.hpp"
 
 namespace taut::sqp {
 
@@ -55,6 +56,7 @@ void AdsorbOptions::validate() const {
   if (max_iterations < 0) throw std::invalid_argument("AdsorbOptions.max_iterations must be >= 0");
   if (zeta_reset < 1) throw std::invalid_argument("AdsorbOptions.zeta_reset must be >= 1");
   if (stall_window < 1) throw std::invalid_argument("AdsorbOptions.stall_window must be >= 1");
+  if (isotopy_samples < 0) throw std::invalid_argument("AdsorbOptions.isotopy_samples must be >= 0");
   if (crawl_window < 0) throw std::invalid_argument("AdsorbOptions.crawl_window must be >= 0");
   if (!(crawl_step_ratio >= 1) || !std::isfinite(crawl_step_ratio))
     throw std::invalid_argument("AdsorbOptions.crawl_step_ratio must be finite and >= 1");
@@ -65,10 +67,10 @@ std::string AdsorbOptions::to_string() const {
       "thickness={} eta_pre={} eta={} eta_phi={} eps0={} xi={} beta_max={} pre_beta_max={} beta_min={} "
       "walker_sensitivity={} exact_bending_gradient={} max_displacement={} newton_constraints={} pre_tolerance={} pull_far_end={} max_pre_iterations={} max_iterations={} zeta_reset={} "
       "stall_tolerance={} pre_stall_tolerance={} stall_window={} crawl_window={} crawl_step_ratio={} constraint_tolerance={} max_overlap={} max_margin={} "
-      "final_projection={} hard_contact={} contact_after_penalty={} guard_contact={} momentum={}",
+      "final_projection={} hard_contact={} contact_after_penalty={} guard_contact={} momentum={} isotopy_samples={}",
       thickness, eta_pre, eta, eta_phi, eps0, xi, beta_max, pre_beta_max, beta_min, walker_sensitivity, exact_bending_gradient, max_displacement, newton_constraints, pre_tolerance, pull_far_end,
       max_pre_iterations, max_iterations, zeta_reset, stall_tolerance, pre_stall_tolerance, stall_window,
-      crawl_window, crawl_step_ratio, constraint_tolerance, max_overlap, max_margin, final_projection, hard_contact, contact_after_penalty, guard_contact, momentum);
+      crawl_window, crawl_step_ratio, constraint_tolerance, max_overlap, max_margin, final_projection, hard_contact, contact_after_penalty, guard_contact, momentum, isotopy_samples);
 }
 
 const char* termination_name(AdsorbTermination t) {
@@ -223,6 +225,15 @@ class StallDetector {
   std::deque<double> values_;
 };
 
+// Whether the linear motion from one curve to the other, sampled at `per_element` points per
+// element (the samples move linearly with the nodes), is certified free of strand passages.
+bool isotopic(const P2Curve& from, const P2Curve& to, int per_element) {
+  geom::Link a, b;
+  a.components.push_back(fem::sample(from, per_element));
+  b.components.push_back(fem::sample(to, per_element));
+  return topology::certify_isotopy(a, b).certified;
+}
+
 SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver& solver,
                     const VectorXd& gradient, double& beta, double& zeta, long& factorizations) {
   const double e0 = ls.energy(s), l0 = ls.residual_l1(s);
@@ -297,6 +308,8 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
     State ts = evaluate(trial, ls.surface, ls.o, ls.reference, ls.stage, true, ls.penalty_thickness, ls.weights);
     const double contact_terms = contact ? zc * (ls.contacts->rows.violation(trial) - violation0) : 0.0;
     if (ls.energy(ts) + z * ls.residual_l1(ts) + contact_terms <= e0 + z * l0 + ls.o.xi * std::min(predicted, 0.0)) {
+      // A step the merit accepts but whose motion may pass strands through each other is refused.
+      if (ls.o.isotopy_samples > 0 && ls.stage == 0 && !isotopic(curve, trial, ls.o.isotopy_samples)) continue;
       if (ls.momentum) {
         ls.momentum->term = ls.momentum->fraction * (trial.x - curve.x);
         if (const int fixed = solver.fixed_node(); fixed >= 0) ls.momentum->term.segment(3 * fixed, 3).setZero();

@@ -33,6 +33,10 @@ TEST(InflateCli, TrefoilWritesTheRunDirectory) {
     EXPECT_TRUE(s.contains(key)) << key;
   EXPECT_LT(s["ropelength_final"].get<double>(), s["ropelength_initial"].get<double>());
   EXPECT_EQ(s["outer_iterations"], 3);
+  EXPECT_EQ(s["type_initial"], "3_1");
+  EXPECT_EQ(s["type_final"], "3_1");
+  EXPECT_EQ(s["type_preserved"], true);
+  EXPECT_NE(r.out.find("type 3_1 -> 3_1 (invariants preserved)"), std::string::npos) << r.out;
   const std::string log = slurp(dir / "log.csv");
   EXPECT_EQ(log.rfind("outer_iteration,inner_iterations,ropelength,rho_g_min,rho_g_spread,gamma\n", 0), 0u);
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 5);  // header, iteration 0, three outer iterations

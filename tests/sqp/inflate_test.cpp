@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "taut/catalog/builtin.hpp"
 #include "taut/fem/bending.hpp"
 #include "taut/fem/global_curvature.hpp"
+#include "taut/topology/identify.hpp"
 
 namespace taut::sqp {
 namespace {
@@ -108,6 +110,34 @@ TEST(WalkerTrefoil, PhaseMovesTheNodesAlongTheSameCurve) {
   EXPECT_NEAR(fem::element_lengths(half).sum(), fem::element_lengths(base).sum(), 1e-3);
   EXPECT_THROW(walker_trefoil(40, 1.0), std::invalid_argument);
   EXPECT_THROW(walker_trefoil(40, -0.1), std::invalid_argument);
+}
+
+// The type of a P2 knot from its invariants.
+topology::Identification type_of(const fem::P2Curve& c) {
+  geom::Link l;
+  l.components.push_back(fem::sample(c, 4));
+  return topology::identify(l);
+}
+
+TEST(Inflate, StepsThatWouldPassStrandsThroughEachOtherAreRefused) {
+  // The figure-eight (length 43) with a tube it cannot hold (d = 1.3, ideal about 1.0): with the
+  // penalty alone the first minimization passes strands through each other (it ends a 5_2).
+  fem::P2Curve guarded = fem::from_spline(catalog::builtin_curve("figure-eight").components[0], 200);
+  fem::P2Curve unguarded = guarded;
+  const topology::Identification start = type_of(guarded);
+  ASSERT_EQ(topology::describe(start), "4_1");
+  InflateOptions o;
+  o.thickness = 1.3;
+  o.max_outer_iterations = 0;
+  o.inner.walker_sensitivity = true;
+  o.inner.exact_bending_gradient = false;
+  ASSERT_GT(o.inner.isotopy_samples, 0);  // the default
+  inflate(guarded, o);
+  o.inner.isotopy_samples = 0;
+  inflate(unguarded, o);
+  EXPECT_FALSE(topology::same_type(start, type_of(unguarded)));  // there was a passage to refuse
+  EXPECT_TRUE(topology::same_type(start, type_of(guarded)));
+  EXPECT_GT((guarded.x - fem::from_spline(catalog::builtin_curve("figure-eight").components[0], 200).x).norm(), 0.1);
 }
 
 TEST(Inflate, RejectsOpenCurvesAndBadOptions) {

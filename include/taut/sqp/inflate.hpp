@@ -23,10 +23,12 @@ struct InflateOptions {
   int max_outer_iterations = 1000;
   /// The inner minimizations (steps, Armijo, stall rule, iteration limit); their thickness is
   /// `thickness`. Inflation presses the tube into itself on purpose (d is above the thickness the
-  /// knot can have), so there are no hard contacts: the penalty is the method.
+  /// knot can have), so there are no hard contacts: the penalty is the method. Every inner step
+  /// is certified free of strand passages (isotopy_samples 4), so the knot type is kept.
   AdsorbOptions inner = [] {
     AdsorbOptions o;
     o.hard_contact = false;
+    o.isotopy_samples = 4;
     return o;
   }();
 
