@@ -18,6 +18,7 @@
 #include "commands.hpp"
 #include "curve_input.hpp"
 #include "run_dir.hpp"
+#include "type_check.hpp"
 #include "taut/report/frames.hpp"
 #include "taut/fem/global_curvature.hpp"
 #include "taut/io/curve_file.hpp"
@@ -218,6 +219,7 @@ int run_adsorb(AdsorbArgs& a) {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   const double length_initial = fem::element_lengths(curve).sum();
+  const auto type_initial = identify_quietly(curve);
   sqp::AdsorbSummary s;
   try {
     s = sqp::adsorb(curve, surface, options, progress, &g_stop);
@@ -265,6 +267,8 @@ int run_adsorb(AdsorbArgs& a) {
       {"wall_seconds", wall},
       {"options", options.to_string()},
   };
+  const auto type_final = identify_quietly(curve);
+  add_type_check(summary, type_initial, type_final, !curve.closed);
   if (scene)
     summary["paper"] = {{"iterations_step1", scene->paper_iterations_step1},
                         {"iterations_step2", scene->paper_iterations_step2},
@@ -287,6 +291,7 @@ int run_adsorb(AdsorbArgs& a) {
                            input, surface_name, s.iterations_step1, s.iterations_step2,
                            sqp::termination_name(s.termination), s.b_inf, s.c_inf, s.bending_energy,
                            s.min_self_distance, 2 * options.thickness, wall);
+  if (curve.closed) std::cout << type_line(type_initial, type_final, false);
   std::cout << "results in " << a.rundir << "/ (final.vect, final.json, log.csv, summary.json, frames.json)\n";
   const int report_code = a.report ? write_report_file(a.rundir, "", true) : kExitOk;
   if (std::max(s.b_inf, s.c_inf) > 1e-6) {

@@ -104,12 +104,7 @@ int run_inflate(InflateArgs& a) {
     frames.record(at, l);
   };
   frame(-1, curve);  // the start, before the first minimization (outer iteration 0)
-  auto type_of = [](const fem::P2Curve& c) {
-    geom::Link l;
-    l.components.push_back(fem::sample(c, 4));
-    return identify_quietly(l);
-  };
-  const auto type_initial = type_of(curve);
+  const auto type_initial = identify_quietly(curve);
   long last_outer = 0;
   auto progress = [&](const sqp::InflateIteration& it) {
     last_outer = it.outer;
@@ -161,7 +156,7 @@ int run_inflate(InflateArgs& a) {
       {"termination", sqp::termination_name(s.termination)},
       {"options", a.options.to_string()},
   };
-  const auto type_final = type_of(curve);
+  const auto type_final = identify_quietly(curve);
   add_type_check(summary, type_initial, type_final, false);
   if (a.input == "trefoil") summary["phase"] = a.phase;
   if (a.input == "trefoil")

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "taut/fem/p2_curve.hpp"
 #include "taut/geom/link.hpp"
 #include "taut/topology/identify.hpp"
 
@@ -19,6 +20,13 @@ inline std::optional<topology::Identification> identify_quietly(const geom::Link
   } catch (const std::exception&) {
     return std::nullopt;
   }
+}
+
+/// The same for a P2 curve, sampled at 4 points per element.
+inline std::optional<topology::Identification> identify_quietly(const fem::P2Curve& curve) {
+  geom::Link l;
+  l.components.push_back(fem::sample(curve, 4));
+  return identify_quietly(l);
 }
 
 /// type_initial, type_final, type_preserved (null when either type is unknown, or for an open

@@ -53,6 +53,11 @@ TEST(AdsorbCli, GeneralFormWithAnExpressionSurface) {
   EXPECT_EQ(summary["elements"], 60);
   EXPECT_TRUE(summary["closed"].get<bool>());
   EXPECT_LT(summary["C_inf"].get<double>(), 1e-8);
+  // A closed curve is identified before and after (an unknot here), as taut tighten does.
+  EXPECT_EQ(summary["type_initial"], "0_1");
+  EXPECT_EQ(summary["type_final"], "0_1");
+  EXPECT_EQ(summary["type_preserved"], true);
+  EXPECT_NE(r.out.find("type 0_1 -> 0_1 (invariants preserved)"), std::string::npos) << r.out;
   EXPECT_NE(summary["options"].get<std::string>().find("exact_bending_gradient=true"), std::string::npos);
   // The final P2 curve can start another run (here with Walker's bending sensitivity alone).
   const fs::path dir2 = fresh_dir("expr2");
