@@ -158,10 +158,11 @@ int run_inflate(InflateArgs& a) {
   };
   const auto type_final = identify_quietly(curve);
   add_type_check(summary, type_initial, type_final, false);
-  if (a.input == "trefoil") summary["phase"] = a.phase;
-  if (a.input == "trefoil")
+  if (a.input == "trefoil") {
+    summary["phase"] = a.phase;
     summary["paper"] = {{"ropelength_initial", 37.4971539641}, {"ropelength_final", 33.7484406674},
                         {"outer_iterations", 56}, {"inner_iterations", 1126}};
+  }
   if (a.then_tighten) {
     // The polygon: the inflated curve resampled at equal arc length, scaled to thickness 1/2
     // as the tightener's outputs are.
