@@ -39,7 +39,7 @@ struct AdsorbArgs {
   bool force = false, report = false;
   bool walker_constraints = false;
   bool walker_bending = false;
-  bool soft_contact = false, contact_after_penalty = false;
+  bool soft_contact = false, contact_after_penalty = false, isotopy_check = false;
   sqp::AdsorbOptions options;
   // Overrides, applied over the scene's Table 1 parameters when given.
   std::optional<double> thickness, eta, eta_pre, eta_phi, eps0, xi, beta_max, pre_beta_max, beta_min, max_overlap, momentum,
@@ -141,6 +141,7 @@ void apply_overrides(const AdsorbArgs& a, sqp::AdsorbOptions& o) {
     o.hard_contact = false;
     o.contact_after_penalty = true;
   }
+  if (a.isotopy_check) o.isotopy_samples = 4;
 }
 
 int run_adsorb(AdsorbArgs& a) {
@@ -346,6 +347,9 @@ std::function<int()> add_adsorb_command(CLI::App& app) {
   cmd->add_flag("--contact-after-penalty", args->contact_after_penalty,
                 "Step (2) with the penalty alone, then continued with hard self-contact (the sphere-coil scene's schedule)")
       ->excludes("--soft-contact");
+  cmd->add_flag("--isotopy-check", args->isotopy_check,
+                "Accept only steps certified free of strand passages (the curve sampled at 4 points per element), "
+                "as taut inflate does; for the penalty alone (hard contacts keep strands apart already)");
   cmd->add_option("--guard-contact", args->guard_contact,
                   "With the penalty alone: hard contacts at this fraction of d keep strands from passing through "
                   "each other (default 0: none; the sphere-coil scene 0.5)");

@@ -309,7 +309,7 @@ SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver&
     const double contact_terms = contact ? zc * (ls.contacts->rows.violation(trial) - violation0) : 0.0;
     if (ls.energy(ts) + z * ls.residual_l1(ts) + contact_terms <= e0 + z * l0 + ls.o.xi * std::min(predicted, 0.0)) {
       // A step the merit accepts but whose motion may pass strands through each other is refused.
-      if (ls.o.isotopy_samples > 0 && ls.stage == 0 && !isotopic(curve, trial, ls.o.isotopy_samples)) continue;
+      if (ls.o.isotopy_samples > 0 && !isotopic(curve, trial, ls.o.isotopy_samples)) continue;
       if (ls.momentum) {
         ls.momentum->term = ls.momentum->fraction * (trial.x - curve.x);
         if (const int fixed = solver.fixed_node(); fixed >= 0) ls.momentum->term.segment(3 * fixed, 3).setZero();

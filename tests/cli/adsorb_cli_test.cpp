@@ -59,13 +59,18 @@ TEST(AdsorbCli, GeneralFormWithAnExpressionSurface) {
   EXPECT_EQ(summary["type_preserved"], true);
   EXPECT_NE(r.out.find("type 0_1 -> 0_1 (invariants preserved)"), std::string::npos) << r.out;
   EXPECT_NE(summary["options"].get<std::string>().find("exact_bending_gradient=true"), std::string::npos);
-  // The final P2 curve can start another run (here with Walker's bending sensitivity alone).
+  EXPECT_NE(summary["options"].get<std::string>().find("isotopy_samples=0"), std::string::npos);
+  // The final P2 curve can start another run (here with Walker's bending sensitivity alone, the
+  // penalty alone and the isotopy check).
   const fs::path dir2 = fresh_dir("expr2");
   const CliResult again = run_cli("adsorb --surface sphere:1.3 --curve '" + (dir / "final.json").string() +
-                                  "' --walker-bending -o '" + dir2.string() + "'");
+                                  "' --walker-bending --soft-contact --isotopy-check -o '" + dir2.string() + "'");
   ASSERT_EQ(again.code, 0) << again.err;
   const auto summary2 = nlohmann::json::parse(slurp(dir2 / "summary.json"));
   EXPECT_NE(summary2["options"].get<std::string>().find("exact_bending_gradient=false"), std::string::npos);
+  EXPECT_NE(summary2["options"].get<std::string>().find("isotopy_samples=4"), std::string::npos);
+  EXPECT_EQ(summary2["hard_contact"], false);
+  EXPECT_EQ(summary2["type_preserved"], true);
   EXPECT_LT(summary2["C_inf"].get<double>(), 1e-8);
   fs::remove_all(dir);
   fs::remove_all(dir2);

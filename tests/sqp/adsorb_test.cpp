@@ -7,6 +7,7 @@
 
 #include "taut/fem/constraints.hpp"
 #include "taut/sqp/scenes.hpp"
+#include "taut/topology/isotopy.hpp"
 
 namespace taut::sqp {
 namespace {
@@ -127,6 +128,36 @@ TEST(Adsorb, SphereCoilSceneWindsWithoutPassingWithinTableOnesIterations) {
   EXPECT_LE(r.c_inf, s.paper_c_inf);
   EXPECT_LE(r.iterations_step1 + r.iterations_step2, s.paper_iterations_step1 + s.paper_iterations_step2);
   ::testing::Test::RecordProperty("iterations", r.iterations_step1 + r.iterations_step2);
+}
+
+// The sphere coil with the penalty alone (no hard or guard contacts): around iteration 400 of
+// step (1) the turns pass through each other; with the isotopy check every accepted step is a
+// certified motion. Each consecutive pair of accepted curves is certified again here.
+TEST(Adsorb, IsotopyCheckRefusesTheStrandPassagesOfThePenaltyAlone) {
+  auto uncertified_steps = [](int isotopy_samples) {
+    AdsorbScene s = adsorb_scene("sphere-coil");
+    s.options.hard_contact = false;
+    s.options.contact_after_penalty = false;
+    s.options.guard_contact = 0;
+    s.options.max_pre_iterations = 430;
+    s.options.max_iterations = 0;
+    s.options.isotopy_samples = isotopy_samples;
+    fem::P2Curve previous = s.curve;
+    int bad = 0, steps = 0;
+    adsorb(s.curve, *s.surface, s.options, [&](const AdsorbIteration& it) {
+      geom::Link a, b;
+      a.components.push_back(fem::sample(previous, 4));
+      b.components.push_back(fem::sample(*it.curve, 4));
+      if (!topology::certify_isotopy(a, b).certified) ++bad;
+      ++steps;
+      previous = *it.curve;
+      return true;
+    });
+    EXPECT_GT(steps, 300);
+    return bad;
+  };
+  EXPECT_GT(uncertified_steps(0), 0);  // the passages the check must refuse
+  EXPECT_EQ(uncertified_steps(4), 0);
 }
 
 // The equipotential scene ends step (2) with a crawl: after the full steps only β ≈ β_max / 2048
