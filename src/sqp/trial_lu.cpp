@@ -3,7 +3,6 @@
 #include <klu.h>
 
 #include <algorithm>
-#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -38,9 +37,9 @@ constexpr double kAllowedBackwardError = 1e-10;
 
 bool same_pattern(const Eigen::SparseMatrix<double>& m, const std::vector<int>& outer, const std::vector<int>& inner) {
   const size_t n = static_cast<size_t>(m.outerSize()) + 1, nnz = static_cast<size_t>(m.nonZeros());
-  return outer.size() == n && inner.size() == nnz &&
-         std::memcmp(outer.data(), m.outerIndexPtr(), n * sizeof(int)) == 0 &&
-         std::memcmp(inner.data(), m.innerIndexPtr(), nnz * sizeof(int)) == 0;
+  // std::equal, not memcmp: an empty vector's data() may be null, which memcmp must not see.
+  return outer.size() == n && inner.size() == nnz && std::equal(outer.begin(), outer.end(), m.outerIndexPtr()) &&
+         std::equal(inner.begin(), inner.end(), m.innerIndexPtr());
 }
 
 }  // namespace
