@@ -95,4 +95,3 @@ void BM_TightenSteps(benchmark::State& state) {
 BENCHMARK(BM_TightenSteps)->Arg(150)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-

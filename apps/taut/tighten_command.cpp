@@ -193,9 +193,6 @@ std::string read_checkpoint(const fs::path& dir, geom::Link& link, tighten::Tigh
   return "";
 }
 
-// The type check (type_check.hpp) covers the whole run: every step is certified an isotopy, the
-// resampling between refinement stages is not.
-
 nlohmann::json summary_json(const TightenArgs& a, const tighten::TightenSummary& s,
                             const Stages& stages) {
   nlohmann::json j;
@@ -456,6 +453,8 @@ int run(const TightenArgs& a) {
   nlohmann::json summary = summary_json(a, s, stages);
   const bool open = std::any_of(link.components.begin(), link.components.end(),
                                 [](const geom::Component& c) { return !c.closed; });
+  // The type check covers the whole run: every step is certified an isotopy, the resampling
+  // between refinement stages is not.
   add_type_check(summary, type_initial, type_final, open);
   tighten::scale_link(link, kOutputRadius);  // vertices and constraint lines
   fs::create_directories(a.rundir);

@@ -1,5 +1,5 @@
 #pragma once
-// The knot-type check of a run's summary (tighten, inflate): the type of the start and of the
+// The knot-type check of a run's summary (tighten, adsorb, inflate): the type of the start and of the
 // result, identified from their invariants, and whether they agree.
 
 #include <fmt/format.h>

@@ -7,7 +7,6 @@ namespace taut::fem {
 
 namespace {
 
-
 template <class Local>
 Triplets scalar_triplets(const P2Curve& curve, Local&& local) {
   Triplets t;
