@@ -29,6 +29,9 @@ add_library(taut
   tighten/correction.cpp
   tighten/equilateral.cpp
   tighten/vertex_constraints.cpp
+  tighten/stage_curves.cpp
+  tighten/pipeline.cpp
+  tighten/run_directory.cpp
   topology/isotopy.cpp
   topology/polynomial.cpp
   topology/diagram.cpp
@@ -88,7 +91,7 @@ find_path(HOMFLY_INCLUDE_DIR homfly.h REQUIRED)
 target_include_directories(taut PRIVATE ${HOMFLY_INCLUDE_DIR})
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
-target_link_libraries(taut PUBLIC Eigen3::Eigen Threads::Threads PRIVATE SQLite::SQLite3 SuiteSparse::CHOLMOD SuiteSparse::UMFPACK SuiteSparse::KLU muparser::muparser fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(taut PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json PRIVATE SQLite::SQLite3 SuiteSparse::CHOLMOD SuiteSparse::UMFPACK SuiteSparse::KLU muparser::muparser fmt::fmt
                       ${HOMFLY_LIBRARY} ${GC_LIBRARY})
 target_compile_options(taut PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(taut PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,6 +1,6 @@
 #pragma once
-// The knot-type check of a run's summary (tighten, adsorb, inflate): the type of the start and of the
-// result, identified from their invariants, and whether they agree.
+// The knot-type check of the run commands (tighten, adsorb, inflate): the library's
+// (topology/type_check.hpp), for P2 curves too, and its line in the printout.
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -10,37 +10,18 @@
 #include "taut/fem/p2_curve.hpp"
 #include "taut/geom/link.hpp"
 #include "taut/topology/identify.hpp"
+#include "taut/topology/type_check.hpp"
 
 namespace taut::cli {
 
-/// The knot or link type of a curve, or nothing when it cannot be identified (the run goes on).
-inline std::optional<topology::Identification> identify_quietly(const geom::Link& link) {
-  try {
-    return topology::identify(link);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
+using topology::add_type_check;
+using topology::identify_quietly;
 
-/// The same for a P2 curve, sampled at 4 points per element.
+/// identify_quietly for a P2 curve, sampled at 4 points per element.
 inline std::optional<topology::Identification> identify_quietly(const fem::P2Curve& curve) {
   geom::Link l;
   l.components.push_back(fem::sample(curve, 4));
   return identify_quietly(l);
-}
-
-/// type_initial, type_final, type_preserved (null when either type is unknown, or for an open
-/// arc: its type is that of its direct closure, which moving the arc may change without any
-/// strand passage).
-inline void add_type_check(nlohmann::json& j, const std::optional<topology::Identification>& before,
-                           const std::optional<topology::Identification>& after, bool open) {
-  auto name = [](const std::optional<topology::Identification>& id) {
-    return id ? nlohmann::json(topology::describe(*id)) : nlohmann::json();
-  };
-  j["type_initial"] = name(before);
-  j["type_final"] = name(after);
-  j["type_preserved"] = before && after && !open ? nlohmann::json(topology::same_type(*before, *after))
-                                                 : nlohmann::json();
 }
 
 /// "type 3_1 -> 3_1 (invariants preserved)\n" for the run's printout ("" when either is unknown).

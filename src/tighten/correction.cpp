@@ -135,6 +135,8 @@ void CorrectionOptions::validate() const {
     throw std::invalid_argument("CorrectionOptions.target must be positive");
   if (!(contact_tolerance >= 0) || !(contact_tolerance < 0.1))
     throw std::invalid_argument("CorrectionOptions.contact_tolerance must be in [0, 0.1)");
+  if (!(kink_tolerance < 1) || std::isnan(kink_tolerance))
+    throw std::invalid_argument("CorrectionOptions.kink_tolerance must be below 1 (negative: contact_tolerance)");
   if (max_iterations < 1) throw std::invalid_argument("CorrectionOptions.max_iterations >= 1");
   if (!(tolerance >= 0)) throw std::invalid_argument("CorrectionOptions.tolerance must be >= 0");
   if (!(regularization > 0) || !(regularization < 1))
@@ -147,6 +149,7 @@ CorrectionResult newton_correction(geom::Link& link, double tau, const Correctio
   thickness::ThicknessOptions measure;
   measure.tau = tau;
   measure.tolerance = options.contact_tolerance;
+  measure.kink_tolerance = options.kink_tolerance;
   measure.contact_radius = options.target;
   measure.rho_g = false;
   CorrectionResult result;

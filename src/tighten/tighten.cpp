@@ -178,6 +178,7 @@ Trial make_trial(const geom::Link& link, const Eigen::VectorXd& direction, doubl
   if (shortfall > options.correction_tolerance && shortfall < kHopeless) {
     CorrectionOptions co;
     co.contact_tolerance = options.active_tolerance;
+    co.kink_tolerance = options.kink_tolerance;  // the report it returns is the next step's
     co.tolerance = options.correction_tolerance;
     auto c = newton_correction(t.link, options.tau, co, &t.report);
     if (!c.ok) ++s.failed_corrections;
@@ -187,6 +188,28 @@ Trial make_trial(const geom::Link& link, const Eigen::VectorXd& direction, doubl
     if (impose(cons, t.link) > 0) t.report = thickness::measure_thickness(t.link, copts);
   }
   return t;
+}
+
+// The test that the curve is critical, once its residual is small: "" while it is not. The
+// constrained gradient vanishing is critical outright; otherwise the ropelength must have stopped
+// falling over the last plateau_window steps (a run too young for the window goes on).
+std::string critical_test(const TightenOptions& o, const std::vector<double>& recent,
+                          const TightenSummary& s, double move) {
+  const std::string residual = fmt::format("residual {:.3g} <= {:g}", s.residual, o.stop_residual);
+  if (!(move > 0)) return residual + " and the constrained gradient vanishes";
+  if (o.plateau_window <= 0) return residual;
+  if (static_cast<long>(recent.size()) < o.plateau_window) return "";
+  const double fall = (recent.front() - s.ropelength) / s.ropelength;
+  if (!(fall <= o.plateau_tolerance)) return "";
+  return fmt::format("{} and the ropelength fell {:.3g} (relative) over the last {} steps (<= {:g})",
+                     residual, fall, o.plateau_window, o.plateau_tolerance);
+}
+
+// The plateau test's memory: the ropelength before each of the last `window` accepted steps.
+void remember_ropelength(std::vector<double>& recent, double ropelength, long window) {
+  if (window <= 0) return;
+  recent.push_back(ropelength);
+  if (static_cast<long>(recent.size()) > window) recent.erase(recent.begin(), recent.end() - window);
 }
 
 // Unit thickness is kept by the correction; rescaling is needed after a rescale-mode step, when
@@ -200,6 +223,10 @@ void TightenOptions::validate() const {
     throw std::invalid_argument("TightenOptions.tau must be >= 1");
   if (!(stop_residual >= 0))
     throw std::invalid_argument("TightenOptions.stop_residual must be >= 0");
+  if (plateau_window < 0 || plateau_window > 100'000)
+    throw std::invalid_argument("TightenOptions.plateau_window must be in [0, 100000]");
+  if (!(plateau_tolerance >= 0) || !std::isfinite(plateau_tolerance))
+    throw std::invalid_argument("TightenOptions.plateau_tolerance must be a finite number >= 0");
   if (max_steps < 0) throw std::invalid_argument("TightenOptions.max_steps must be >= 0");
   if (!(time_limit >= 0)) throw std::invalid_argument("TightenOptions.time_limit must be >= 0");
   if (!(active_tolerance >= 0) || !(active_tolerance < 0.1))
@@ -234,11 +261,11 @@ const char* method_name(Method m) { return m == Method::newton ? "newton" : "gra
 
 std::string TightenOptions::to_string() const {
   return fmt::format(
-      "tau={} stop_residual={} max_steps={} time_limit={} active_tolerance={} kink_tolerance={} max_step={} "
+      "tau={} stop_residual={} plateau_window={} plateau_tolerance={} max_steps={} time_limit={} active_tolerance={} kink_tolerance={} max_step={} "
       "min_step={} equilateral={} correction={} correction_tolerance={} spectral_steps={} "
       "nonmonotone_memory={} free_boost={} method={} newton_damping={} newton_max_step={} newton_switch_residual={} newton_inequality_ratio={} "
       "newton_inequality_switch_residual={} nnls=({}) isotopy=({})",
-      tau, stop_residual, max_steps, time_limit, active_tolerance, kink_tolerance, max_step, min_step, equilateral,
+      tau, stop_residual, plateau_window, plateau_tolerance, max_steps, time_limit, active_tolerance, kink_tolerance, max_step, min_step, equilateral,
       correction_name(correction), correction_tolerance, spectral_steps, nonmonotone_memory,
       free_boost, method_name(method), newton.damping, newton_max_step, newton_switch_residual,
       newton_inequality_ratio, newton_inequality_switch_residual, nnls.to_string(), isotopy.to_string());
@@ -360,21 +387,27 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     s.cpu_seconds = cpu_now() - cpu0;
     s.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const double move = largest_vertex_move(cg.direction);
     if ((contacts || !cons.empty()) && s.residual <= options.stop_residual) {
-      s.termination = Termination::converged;
-      break;
+      if (const std::string test = critical_test(options, memory.recent_ropelengths, s, move); !test.empty()) {
+        s.termination = Termination::converged;
+        s.stop_test = test;
+        break;
+      }
     }
     if (s.steps >= options.max_steps) {
       s.termination = Termination::max_steps;
+      s.stop_test = fmt::format("{} steps (max_steps)", options.max_steps);
       break;
     }
     if (options.time_limit > 0 && s.cpu_seconds >= options.time_limit) {
       s.termination = Termination::time_limit;
+      s.stop_test = fmt::format("{:g} CPU s (time_limit)", options.time_limit);
       break;
     }
-    const double move = largest_vertex_move(cg.direction);
     if (!(move > 0)) {
       s.termination = Termination::stalled;
+      s.stop_test = "the constrained gradient vanished without contacts";
       break;
     }
     // Line search: from the spectral step (or twice the last one), halving until accepted.
@@ -459,12 +492,22 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
       continue;
     }
     if (!accepted) {
-      s.termination = out_of_time ? Termination::time_limit : Termination::stalled;
+      // With a residual already small, that no step at all lowers the ropelength says it is critical.
+      const bool critical = (contacts || !cons.empty()) && s.residual <= options.stop_residual;
+      s.termination = out_of_time ? Termination::time_limit
+                      : critical  ? Termination::converged
+                                  : Termination::stalled;
+      s.stop_test = out_of_time ? fmt::format("{:g} CPU s (time_limit)", options.time_limit)
+                    : fmt::format("{}no step lowered the ropelength, from the largest move down to min_step",
+                                  critical ? fmt::format("residual {:.3g} <= {:g} and ", s.residual,
+                                                         options.stop_residual)
+                                           : "");
       break;
     }
     retried = false;
     ++s.steps;
     ++s.certified_steps;
+    remember_ropelength(memory.recent_ropelengths, s.ropelength, options.plateau_window);
     if (callback) {
       carry_counters(s, memory);
       memory.step_size = h;
@@ -491,6 +534,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
       p.failed_corrections = s.failed_corrections;
       if (!callback(p)) {
         s.termination = Termination::interrupted;
+        s.stop_test = "interrupted by the caller";
         break;
       }
     }

@@ -23,6 +23,9 @@ struct CorrectionOptions {
   /// Constraints within this relative distance above the target are held where they are (to first
   /// order), so that pushing one strut out does not pull its neighbours in.
   double contact_tolerance = 1e-4;
+  /// The kink set's tolerance of the measurements (negative: contact_tolerance), as in
+  /// ThicknessOptions::kink_tolerance; the tightener passes its own, since it reuses the report.
+  double kink_tolerance = -1.0;
   /// Newton iterations at most; each re-measures the polygon (so new contacts join in).
   int max_iterations = 4;
   /// Done when the thickness is within this relative distance below the target.

@@ -35,8 +35,13 @@ const char* method_name(Method m);
 struct TightenOptions {
   /// Stiffness tau >= 1: MinRad >= tau x thickness.
   double tau = 1.0;
-  /// Stop when the residual |(-grad f)_I| / |grad f| is at most this (with contacts present).
+  /// Converged: the residual |(-grad f)_I| / |grad f| is at most this (with contacts present) and,
+  /// with plateau_window > 0, the ropelength fell by at most plateau_tolerance (relative) over
+  /// the last plateau_window accepted steps. The residual alone flickers: a curve still falling
+  /// by 2 % can show a residual below 1e-3 at one step (the (2,5) torus knot at 48.26).
   double stop_residual = 1e-3;
+  long plateau_window = 100;
+  double plateau_tolerance = 1e-5;
   /// Stop after this many accepted steps.
   long max_steps = 1'000'000;
   /// Stop after this much CPU time in seconds (0: no limit).
@@ -120,6 +125,8 @@ struct TightenStart {
   /// Every constraint of the previous step, sorted (the warm start treats the others as new):
   /// part of the state, so that a resumed run solves exactly what the uninterrupted one did.
   std::vector<std::array<int, 5>> previous_constraints;
+  /// The ropelength before each of the last plateau_window accepted steps (the plateau test).
+  std::vector<double> recent_ropelengths;
 };
 
 struct TightenProgress {
@@ -144,6 +151,8 @@ struct TightenProgress {
 
 struct TightenSummary {
   Termination termination = Termination::max_steps;
+  /// Which test ended the run, in words (e.g. the residual and the fall over the window).
+  std::string stop_test;
   long steps = 0, certified_steps = 0, rejected_trials = 0, failed_solves = 0;
   long failed_corrections = 0;  ///< Newton corrections that failed (the step fell back on rescaling)
   long newton_steps = 0;        ///< accepted SQP steps (Method::newton)

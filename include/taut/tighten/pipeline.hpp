@@ -1,0 +1,130 @@
+#pragma once
+// The tightening pipeline: the strategy that turns a start curve into a tight one, shared by the
+// CLI, the atlas and any other caller. A Plan is a list of stages (a coarse start on every K-th
+// vertex, refinement to a resolution, doublings back to the input's vertex counts), each a run of
+// tighten() from where the last one ended; make_plan() chooses it from the curve unless the
+// caller fixes it. The whole state of a run is a PipelineState, which run directories store as
+// their checkpoint (run_directory.hpp), so that a resumed run repeats the uninterrupted one.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "taut/geom/link.hpp"
+#include "taut/tighten/tighten.hpp"
+#include "taut/topology/identify.hpp"
+
+namespace taut::tighten {
+
+enum class StageKind { plain, coarsen, refine, restore };
+const char* stage_kind_name(StageKind k);
+
+struct Stage {
+  StageKind kind = StageKind::plain;
+  /// coarsen: K; refine: vertices per unit ropelength (0: the curve as it is); restore: the
+  /// coarse vertex counts are doubled this many times (at most the input's).
+  double value = 0;
+};
+
+/// What the caller fixes; everything left unset is chosen by make_plan() from the curve.
+struct PipelineOptions {
+  /// The options of every stage's tighten() (max_steps per stage, time_limit for the whole run).
+  /// Its method is replaced by `method` or the automatic choice.
+  TightenOptions tighten;
+  /// The step direction; unset: Method::newton (SQP steps near critical, gradient steps before).
+  std::optional<Method> method;
+  /// A coarse start on every K-th vertex (1: none); unset: automatic (see make_plan).
+  std::optional<int> coarsen;
+  /// Refinement stages, vertices per unit ropelength (0: the curve as it is); empty: after a
+  /// coarse start, doublings back to the input's vertex counts.
+  std::vector<double> refine;
+  /// CPU seconds of each stage (0: none; tighten.time_limit still ends the run).
+  double stage_time_limit = 0;
+
+  void validate() const;
+  std::string to_string() const;
+};
+
+/// The stages of a run and the options they run with: everything a resumed run needs to carry on
+/// as the uninterrupted one would (it is stored in the checkpoint).
+struct Plan {
+  std::vector<Stage> stages;
+  TightenOptions tighten;  ///< with the chosen method
+  int coarsen = 1;
+  std::vector<int> input_counts;  ///< vertices per component of the input
+  double stage_time_limit = 0;
+  /// Why this plan, in words (summary.json's "strategy").
+  std::string strategy;
+};
+
+/// Below this residual a start counts as nearly critical: it is tightened as it is, since a
+/// coarse start would throw away its shape.
+constexpr double kNearlyCriticalResidual = 0.05;
+/// The automatic coarse start aims at this many vertices per unit of the start's ropelength
+/// (about one per unit of the tight ropelength: trefoil150 on every 5th vertex, fig8_180 on every 4th).
+constexpr double kCoarseVerticesPerRopelength = 0.6;
+
+/// The plan for `input` (validated options). Automatic choices: Method::newton; a coarse start
+/// where the start is far from critical (residual above kNearlyCriticalResidual) and every K-th
+/// vertex keeps the knot type, K aimed at kCoarseVerticesPerRopelength (none when refinement stages
+/// are given); curves with vertex constraints run as they are. Throws std::invalid_argument for a refused --coarsen.
+Plan make_plan(const geom::Link& input, const PipelineOptions& options,
+               const std::optional<topology::Identification>& type);
+
+/// One finished stage.
+struct StageRecord {
+  Stage stage;
+  int vertices = 0;
+  double ropelength = 0, residual = 1;
+  long steps = 0;  ///< the run's step count at the stage's end
+  Termination termination = Termination::max_steps;
+  std::string stop_test;
+};
+
+/// Where a run is: its plan, the input, the curve and stage now, the method's memory and the log.
+struct PipelineState {
+  Plan plan;
+  geom::Link input;  ///< as given (its type and vertex counts)
+  geom::Link link;   ///< the curve now (at the current stage's resolution once it started)
+  int stage = 0;
+  bool stage_started = false;  ///< the current stage's curve is prepared and its counters set
+  long stage_first_step = 0;
+  double stage_first_cpu = 0;
+  std::vector<StageRecord> records;
+  TightenStart start;  ///< counters and method memory where the run carries on
+  std::string log;     ///< log.csv so far, header included
+  bool finished = false;
+  std::string input_name;  ///< what the input was called (summary.json's "input")
+};
+
+/// The header of log.csv, and its row for one step of stage `stage`.
+const std::string& log_header();
+std::string log_row(const TightenProgress& p, int stage);
+
+/// A fresh run of `input` with plan `plan`: the coarse start applied, the log begun.
+PipelineState start_pipeline(const geom::Link& input, Plan plan,
+                             const std::optional<topology::Identification>& type);
+
+struct PipelineResult {
+  TightenSummary summary;  ///< the last stage's (counters of the whole run)
+  bool interrupted = false;
+  std::optional<topology::Identification> type_initial, type_final;
+  bool open = false;  ///< some component is open (its type is that of its direct closure)
+};
+
+/// Called after every accepted step with the stage index; false stops the run (interrupted).
+using PipelineCallback = std::function<bool(const TightenProgress&, int stage)>;
+/// Given the state to store: every `every` steps and when the run is interrupted.
+struct CheckpointSink {
+  long every = 0;
+  std::function<void(const PipelineState&)> write;
+};
+
+/// Runs (or continues) the stages of `state` in place: state.link ends as the tight curve at unit
+/// thickness, state.finished unless interrupted. Throws std::invalid_argument for a stage whose
+/// resampling is refused or a curve tighten() refuses.
+PipelineResult run_pipeline(PipelineState& state, const PipelineCallback& progress = {},
+                            const CheckpointSink& checkpoints = {});
+
+}  // namespace taut::tighten

@@ -1,0 +1,230 @@
+#include "taut/tighten/pipeline.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "taut/tighten/stage_curves.hpp"
+#include "taut/topology/type_check.hpp"
+
+namespace taut::tighten {
+namespace {
+
+std::vector<int> vertex_counts(const geom::Link& link) {
+  std::vector<int> counts;
+  for (const auto& c : link.components) counts.push_back(c.vertex_count());
+  return counts;
+}
+
+// The stages of a plan with coarse start K and refinement rates: the coarse start, then the
+// refinement stages or, without them, doublings back to the input's resolution (each small
+// enough for the tube check).
+std::vector<Stage> stages_of(int coarsen, const std::vector<double>& refine) {
+  std::vector<Stage> stages;
+  if (coarsen > 1) stages.push_back({StageKind::coarsen, static_cast<double>(coarsen)});
+  for (const double rate : refine) stages.push_back({StageKind::refine, rate});
+  if (refine.empty() && coarsen <= 1) stages.push_back({StageKind::plain, 0});
+  if (refine.empty() && coarsen > 1)
+    for (int j = 1; (1 << (j - 1)) < coarsen; ++j) stages.push_back({StageKind::restore, static_cast<double>(j)});
+  return stages;
+}
+
+// The residual and ropelength of the start as tighten() sees them (no step taken).
+TightenSummary measure_start(const geom::Link& input, const TightenOptions& options) {
+  geom::Link copy = input;
+  TightenOptions o = options;
+  o.max_steps = 0;
+  o.time_limit = 0;
+  return tighten(copy, o);
+}
+
+// The automatic coarse start: K aimed at kCoarseVerticesPerRopelength, lowered until every K-th
+// vertex keeps the type; 1 when none does or the start is nearly critical.
+int automatic_coarsening(const geom::Link& input, const TightenOptions& options,
+                         const std::optional<topology::Identification>& type, std::string& why) {
+  const TightenSummary start = measure_start(input, options);
+  if (start.residual <= kNearlyCriticalResidual) {
+    why = fmt::format("the start is nearly critical (residual {:.3g}): no coarse start", start.residual);
+    return 1;
+  }
+  const double wanted = kCoarseVerticesPerRopelength * start.ropelength_initial;
+  const int k0 = static_cast<int>(std::lround(input.vertex_count() / std::max(wanted, 1.0)));
+  for (int k = k0; k >= 2; --k) {
+    try {
+      coarsened(input, k, type);
+      why = fmt::format("coarse start on every {}th vertex (aimed at {:.0f} vertices: {} per unit of the "
+                        "start's Rop_p {:.4g})",
+                        k, wanted, kCoarseVerticesPerRopelength, start.ropelength_initial);
+      return k;
+    } catch (const std::invalid_argument&) {
+    }
+  }
+  why = k0 >= 2 ? "no coarse start keeps the knot type" : "the start is coarse already: no coarse start";
+  return 1;
+}
+
+// The options a stage runs with: its step and CPU budgets; only the last stage, whose end is the
+// run's result, must pass the plateau test (an earlier one only has to be near critical).
+TightenOptions stage_options(const PipelineState& st) {
+  TightenOptions o = st.plan.tighten;
+  o.max_steps = st.stage_first_step + st.plan.tighten.max_steps;  // max_steps is per stage
+  if (st.plan.stage_time_limit > 0) {
+    const double stage_end = st.stage_first_cpu + st.plan.stage_time_limit;
+    o.time_limit = o.time_limit > 0 ? std::min(o.time_limit, stage_end) : stage_end;
+  }
+  if (st.stage + 1 < static_cast<int>(st.plan.stages.size())) o.plateau_window = 0;
+  return o;
+}
+
+// The curve stage `st.stage` starts from (the coarse start was applied by start_pipeline).
+void prepare_stage(PipelineState& st) {
+  const Stage& stage = st.plan.stages[static_cast<size_t>(st.stage)];
+  const double tau = st.plan.tighten.tau;
+  if (stage.kind == StageKind::refine && stage.value > 0) st.link = refined(st.link, stage.value, tau);
+  if (stage.kind == StageKind::restore) {
+    std::vector<int> counts = st.plan.input_counts;  // the coarse counts doubled j times, at most these
+    const int k = st.plan.coarsen;
+    for (int& n : counts) n = std::min(n, ((n + k - 1) / k) << static_cast<int>(stage.value));
+    st.link = resampled_within_tube(st.link, counts, tau);
+  }
+  st.stage_first_step = st.start.steps;
+  st.stage_first_cpu = st.start.cpu_seconds;
+  st.stage_started = true;
+}
+
+// The state as it is after the step `p` reported (the checkpoint of that moment).
+PipelineState snapshot(const PipelineState& st, const TightenProgress& p) {
+  PipelineState out = st;
+  out.link = *p.link;
+  out.start = p.checkpoint();
+  return out;
+}
+
+}  // namespace
+
+const char* stage_kind_name(StageKind k) {
+  switch (k) {
+    case StageKind::coarsen: return "coarsen";
+    case StageKind::refine: return "refine";
+    case StageKind::restore: return "restore";
+    case StageKind::plain: break;
+  }
+  return "plain";
+}
+
+void PipelineOptions::validate() const {
+  tighten.validate();
+  if (coarsen && (*coarsen < 1 || *coarsen > 1000))
+    throw std::invalid_argument("PipelineOptions.coarsen must be in [1, 1000]");
+  for (const double rate : refine)
+    if (!(rate >= 0) || !std::isfinite(rate))
+      throw std::invalid_argument("PipelineOptions.refine (--refine) expects vertex counts per unit ropelength >= 0");
+  if (!(stage_time_limit >= 0)) throw std::invalid_argument("PipelineOptions.stage_time_limit must be >= 0");
+}
+
+std::string PipelineOptions::to_string() const {
+  std::string rates;
+  for (const double r : refine) rates += (rates.empty() ? "" : ",") + fmt::format("{:g}", r);
+  return fmt::format("method={} coarsen={} refine={} stage_time_limit={} tighten=({})",
+                     method ? method_name(*method) : "auto", coarsen ? std::to_string(*coarsen) : "auto",
+                     rates, stage_time_limit, tighten.to_string());
+}
+
+Plan make_plan(const geom::Link& input, const PipelineOptions& options,
+               const std::optional<topology::Identification>& type) {
+  options.validate();
+  Plan plan;
+  plan.tighten = options.tighten;
+  plan.tighten.method = options.method.value_or(Method::newton);
+  plan.input_counts = vertex_counts(input);
+  plan.stage_time_limit = options.stage_time_limit;
+  const bool constrained = !input.constraint_lines.empty();
+  if (constrained && ((options.coarsen && *options.coarsen > 1) || !options.refine.empty()))
+    throw std::invalid_argument(
+        "--refine and --coarsen renumber the vertices, which the curve's constraint lines name; not "
+        "supported for constrained curves");
+  std::string why;
+  if (options.coarsen) {
+    plan.coarsen = *options.coarsen;
+    why = plan.coarsen > 1 ? fmt::format("coarse start on every {}th vertex (as given)", plan.coarsen)
+                           : "no coarse start (as given)";
+    if (plan.coarsen > 1) coarsened(input, plan.coarsen, type);  // refused here, before anything runs
+  } else if (constrained) {
+    why = "vertex constraints: the curve as it is";
+  } else if (!options.refine.empty()) {
+    why = "refinement stages given: no coarse start";
+  } else {
+    plan.coarsen = automatic_coarsening(input, plan.tighten, type, why);
+  }
+  plan.stages = stages_of(plan.coarsen, options.refine);
+  plan.strategy = fmt::format("method {}{}; {}; {}", method_name(plan.tighten.method),
+                              options.method ? " (as given)" : "", why,
+                              options.refine.empty() ? "back to the input's vertex counts"
+                                                     : "the given refinement stages");
+  return plan;
+}
+
+const std::string& log_header() {
+  static const std::string header =
+      "step,wall_s,cpu_s,length,thickness,ropelength,residual,struts,kinks,step_size,corrections,"
+      "failed_solves,stage\n";
+  return header;
+}
+
+std::string log_row(const TightenProgress& p, int stage) {
+  return fmt::format("{},{:.6f},{:.6f},{:.12g},{:.12g},{:.12g},{:.6g},{},{},{:.6g},{},{},{}\n", p.step,
+                     p.wall_seconds, p.cpu_seconds, p.length, p.thickness, p.ropelength, p.residual, p.struts,
+                     p.kinks, p.step_size, p.corrections, p.failed_solves, stage);
+}
+
+PipelineState start_pipeline(const geom::Link& input, Plan plan,
+                             const std::optional<topology::Identification>& type) {
+  PipelineState st;
+  st.input = input;
+  st.link = input;
+  st.log = log_header();
+  // The run starts from the input, whatever polygon its first stage works on.
+  st.start.ropelength_initial = measure_start(input, plan.tighten).ropelength_initial;
+  if (plan.coarsen > 1) st.link = coarsened(input, plan.coarsen, type);
+  st.plan = std::move(plan);
+  return st;
+}
+
+PipelineResult run_pipeline(PipelineState& st, const PipelineCallback& progress,
+                            const CheckpointSink& checkpoints) {
+  PipelineResult result;
+  result.type_initial = topology::identify_quietly(st.input);
+  result.open = std::any_of(st.input.components.begin(), st.input.components.end(),
+                            [](const geom::Component& c) { return !c.closed; });
+  TightenSummary& s = result.summary;
+  for (; st.stage < static_cast<int>(st.plan.stages.size()); ++st.stage) {
+    if (!st.stage_started) prepare_stage(st);
+    auto on_step = [&](const TightenProgress& p) {
+      st.log += log_row(p, st.stage);
+      const bool go_on = !progress || progress(p, st.stage);
+      const bool due = checkpoints.every > 0 && p.step % checkpoints.every == 0;
+      if (checkpoints.write && (due || !go_on)) checkpoints.write(snapshot(st, p));
+      return go_on;
+    };
+    s = tighten(st.link, stage_options(st), on_step, st.start);
+    if (s.termination == Termination::interrupted) {
+      result.interrupted = true;
+      return result;
+    }
+    const Stage& stage = st.plan.stages[static_cast<size_t>(st.stage)];
+    st.records.push_back({stage, s.vertices, s.ropelength, s.residual, s.steps, s.termination, s.stop_test});
+    st.start = {};  // counters and clocks carry on; the method's memory does not
+    carry_counters(s, st.start);
+    st.stage_started = false;
+    // A stage's own budget ends the stage; the run's time limit ends the run.
+    const double limit = st.plan.tighten.time_limit;
+    if (s.termination == Termination::time_limit && limit > 0 && s.cpu_seconds >= limit) break;
+  }
+  st.finished = true;
+  result.type_final = topology::identify_quietly(st.link);
+  return result;
+}
+
+}  // namespace taut::tighten

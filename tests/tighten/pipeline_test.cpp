@@ -1,0 +1,128 @@
+// The tightening pipeline: the automatic plan, the honest stop, and the kink tolerance of a run.
+
+#include "taut/tighten/pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/shared_data.hpp"
+#include "taut/catalog/builtin.hpp"
+#include "taut/geom/resample.hpp"
+#include "taut/io/curve_file.hpp"
+#include "taut/thickness/thickness.hpp"
+#include "taut/topology/type_check.hpp"
+
+namespace taut::tighten {
+namespace {
+
+PipelineResult run_plan(geom::Link input, const PipelineOptions& o, PipelineState* out = nullptr) {
+  const auto type = topology::identify_quietly(input);
+  PipelineState st = start_pipeline(input, make_plan(input, o, type), type);
+  PipelineResult r = run_pipeline(st);
+  if (out) *out = std::move(st);
+  return r;
+}
+
+TEST(Pipeline, AutomaticPlanStartsARoughCurveCoarseWithSqpSteps) {
+  const geom::Link rough = catalog::builtin_curve("trefoil:150");
+  const Plan plan = make_plan(rough, {}, topology::identify_quietly(rough));
+  EXPECT_EQ(plan.tighten.method, Method::newton);
+  EXPECT_GE(plan.coarsen, 4);  // ~0.6 vertices per unit of its Rop_p 47
+  EXPECT_LE(plan.coarsen, 6);
+  ASSERT_GE(plan.stages.size(), 2u);
+  EXPECT_EQ(plan.stages.front().kind, StageKind::coarsen);
+  EXPECT_EQ(plan.stages.back().kind, StageKind::restore);
+  EXPECT_NE(plan.strategy.find("coarse start on every"), std::string::npos) << plan.strategy;
+  // What the caller fixes is kept.
+  PipelineOptions fixed;
+  fixed.coarsen = 1;
+  fixed.method = Method::gradient;
+  const Plan given = make_plan(rough, fixed, topology::identify_quietly(rough));
+  EXPECT_EQ(given.tighten.method, Method::gradient);
+  ASSERT_EQ(given.stages.size(), 1u);
+  EXPECT_EQ(given.stages[0].kind, StageKind::plain);
+}
+
+TEST(Pipeline, NearlyCriticalStartIsTightenedAsItIs) {
+  TAUT_REQUIRE_SHARED(path, "tight_cc0/4_1.tsv");
+  const geom::Link tight = io::read_curve_file(path);
+  const Plan plan = make_plan(tight, {}, topology::identify_quietly(tight));
+  EXPECT_EQ(plan.coarsen, 1) << plan.strategy;
+  EXPECT_NE(plan.strategy.find("nearly critical"), std::string::npos) << plan.strategy;
+}
+
+TEST(Pipeline, RefusedCoarseningIsAnError) {
+  PipelineOptions o;
+  o.coarsen = 10;
+  const geom::Link small = catalog::builtin_curve("trefoil:60");
+  EXPECT_THROW(make_plan(small, o, topology::identify_quietly(small)), std::invalid_argument);
+  o.coarsen = 0;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+}
+
+// The ropelength of `link` after `steps` more SQP steps with no stop test: how far it still falls.
+double fall_after(geom::Link link, long steps) {
+  TightenOptions o;
+  o.method = Method::newton;
+  o.stop_residual = 0;
+  o.plateau_window = 0;
+  o.max_steps = steps;
+  const double before = thickness::measure_thickness(link).ropelength;
+  const TightenSummary s = tighten(link, o);
+  EXPECT_EQ(s.steps, steps);
+  return (before - s.ropelength) / before;
+}
+
+// The (2,5) torus knot at 200 vertices shows a residual below 1e-3 at 48.26 while it is still
+// falling to 47.26: the residual alone called that converged. The default run must not.
+TEST(Pipeline, NoConvergedRunIsStillFalling) {
+  geom::Link start = catalog::builtin_curve("torus:2,5");  // as `taut make torus:2,5 --vertices 200`
+  for (auto& c : start.components) c = geom::resample(c, 200);
+  PipelineState st;
+  const PipelineResult r = run_plan(start, {}, &st);
+  ASSERT_EQ(r.summary.termination, Termination::converged);
+  EXPECT_NE(r.summary.stop_test.find("fell"), std::string::npos) << r.summary.stop_test;
+  EXPECT_LE(r.summary.ropelength, 47.28);
+  EXPECT_EQ(r.summary.vertices, 200);
+  EXPECT_LT(fall_after(st.link, 300), 1e-4);
+  // The residual test alone stops where 300 more steps still lower it by more than 0.1 %: the
+  // test above has something to catch.
+  PipelineOptions residual_only;
+  residual_only.coarsen = 1;
+  residual_only.tighten.plateau_window = 0;
+  PipelineState early;
+  const PipelineResult e = run_plan(start, residual_only, &early);
+  ASSERT_EQ(e.summary.termination, Termination::converged);
+  EXPECT_GT(fall_after(early.link, 300), 1e-3) << e.summary.ropelength;
+}
+
+TEST(Pipeline, KinkToleranceSurvivesTheNewtonCorrection) {
+  // A stiff rope (tau 2) is curvature-limited; with a 20 % kink tolerance every step's kink set
+  // is the one measured with it, also after a Newton correction (whose report the next step reuses).
+  geom::Link link = catalog::builtin_curve("trefoil:80");
+  TightenOptions o;
+  o.tau = 2;
+  o.kink_tolerance = 0.2;
+  o.max_steps = 40;
+  thickness::ThicknessOptions measure;
+  measure.tau = o.tau;
+  measure.tolerance = o.active_tolerance;
+  measure.kink_tolerance = o.kink_tolerance;
+  measure.contact_radius = 1.0;
+  measure.rho_g = false;
+  int expected = -1, compared = 0, mismatched = 0, corrected = 0;
+  tighten(link, o, [&](const TightenProgress& p) {
+    if (expected >= 0) {
+      ++compared;
+      mismatched += p.kinks != expected;
+    }
+    corrected += p.corrections > 0;
+    expected = static_cast<int>(thickness::measure_thickness(*p.link, measure).kinks.size());
+    return true;
+  });
+  EXPECT_GT(compared, 30);
+  EXPECT_GT(corrected, 10);
+  EXPECT_EQ(mismatched, 0);
+}
+
+}  // namespace
+}  // namespace taut::tighten
