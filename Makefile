@@ -15,11 +15,12 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
 
-# The main job on the built-in default: tighten a trefoil (coarse start on every 5th vertex, then
-# doubling back to 150 vertices), measure the result and write its HTML report.
+# The main job on the built-in default: tighten a trefoil with the default strategy (chosen by
+# the library: here a coarse start on every 5th vertex, then doubling back to 150 vertices, SQP
+# steps near critical), measure the result and write its HTML report.
 RUN_DIR ?= run/trefoil
 run: build
-	@$(BUILD)/bin/taut tighten builtin:trefoil:150 -o $(RUN_DIR) --coarsen 5 --time-limit 20 --force
+	@$(BUILD)/bin/taut tighten builtin:trefoil:150 -o $(RUN_DIR) --force
 	@$(BUILD)/bin/taut measure $(RUN_DIR)/final.vect --smooth
 	@$(BUILD)/bin/taut report $(RUN_DIR) --force
 	@echo "open $(RUN_DIR)/report.html in a browser (also there: summary.json, log.csv, final.vect, final.struts, frames.json)"

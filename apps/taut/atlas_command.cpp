@@ -31,6 +31,7 @@
 #include "taut/io/curve_file.hpp"
 #include "taut/thickness/smooth_bound.hpp"
 #include "taut/thickness/thickness.hpp"
+#include "taut/tighten/run_directory.hpp"
 #include "taut/topology/identify.hpp"
 
 namespace taut::cli {
@@ -74,7 +75,7 @@ void add_stage_arguments(const AtlasArgs& a, std::vector<std::string>& args) {
 }
 
 std::string settings_of(const AtlasArgs& a) {
-  std::string key = fmt::format("refine={};stop_residual={:g};time_limit={:g};max_steps={};sticks=redrawn:3/32",
+  std::string key = fmt::format("refine={};stop_residual={:g};time_limit={:g};max_steps={};sticks=redrawn:3/32;pipeline=auto-1",
                                 refine_list(a), a.stop_residual, a.time_limit, a.max_steps);
   if (a.stage_time_limit > 0) key += fmt::format(";stage_time_limit={:g}", a.stage_time_limit);
   return key;
@@ -123,19 +124,15 @@ int run_child(const std::vector<std::string>& args, const fs::path& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::vector<std::string> tighten_arguments(const AtlasArgs& a, const fs::path& start,
-                                           const fs::path& rundir) {
-  std::vector<std::string> args = {"tighten",
-                                   start.string(),
-                                   "-o",
-                                   rundir.string(),
-                                   "--stop-residual",
-                                   fmt::format("{:g}", a.stop_residual),
-                                   "--time-limit",
-                                   fmt::format("{:g}", a.time_limit)};
-  if (a.max_steps > 0) args.insert(args.end(), {"--max-steps", std::to_string(a.max_steps)});
-  add_stage_arguments(a, args);
-  return args;
+// The options of each run: the default pipeline with the atlas's budgets and stages.
+tighten::PipelineOptions pipeline_options(const AtlasArgs& a) {
+  tighten::PipelineOptions o;
+  o.tighten.stop_residual = a.stop_residual;
+  o.tighten.time_limit = a.time_limit;
+  if (a.max_steps > 0) o.tighten.max_steps = a.max_steps;
+  o.refine = a.refine;
+  o.stage_time_limit = a.stage_time_limit;
+  return o;
 }
 
 // The start for a stick polygon: a minimal stick knot nearly touches itself (Rop_p in the
@@ -178,7 +175,7 @@ std::vector<std::string> child_arguments(const AtlasArgs& a, const atlas::Job& j
   return args;
 }
 
-// One run: the input identified, stick polygons rounded, `taut tighten` in RUNS/NAME (resumed
+// One run: the input identified, stick polygons rounded, the tightening pipeline (tighten_in_directory, as `taut tighten`) in RUNS/NAME (resumed
 // from its checkpoint when an earlier atlas was killed during it), the final curve measured and
 // identified again.
 atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas::Job& job) {
@@ -187,8 +184,7 @@ atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas:
   row.name = job.name;
   row.settings = settings;
   const fs::path runs(a.runs);
-  const fs::path rundir = runs / job.name, start = runs / (job.name + ".start.vect"),
-                 log = runs / (job.name + ".log");
+  const fs::path rundir = runs / job.name, start = runs / (job.name + ".start.vect");
   row.rundir = rundir.string();
   auto failed = [&](const std::string& why) {
     row.termination = "failed";
@@ -216,12 +212,19 @@ atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas:
   fs::create_directories(runs);
   const bool finished_earlier = fs::exists(rundir / "summary.json");
   if (!finished_earlier) {
+    // The pipeline of `taut tighten`, in this process (already a child of the atlas).
     io::write_curve_file(start.string(), curve, io::CurveFormat::vect, true);
-    std::vector<std::string> args = tighten_arguments(a, start, rundir);
-    args.push_back(fs::exists(rundir / "checkpoint.json") ? "--resume" : "--force");
-    const int code = run_child(args, log);
-    if (code != 0 && !fs::exists(rundir / "summary.json"))
-      return failed(fmt::format("taut tighten exited with {}: {}", code, last_line(log)));
+    tighten::RunRequest request;
+    request.input_name = start.string();
+    request.input = curve;
+    request.options = pipeline_options(a);
+    request.dir = rundir.string();
+    request.resume = fs::exists(rundir / "checkpoint.json");
+    try {
+      tighten::tighten_in_directory(request, [](const tighten::TightenProgress&, int) { return !g_stop.load(); });
+    } catch (const std::exception& e) {
+      return failed(start.string() + ": " + e.what());
+    }
   }
   nlohmann::json summary;
   try {

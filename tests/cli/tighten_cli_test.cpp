@@ -127,6 +127,22 @@ TEST_F(TightenCli, KilledRunResumedFromItsCheckpointEndsLikeAnUninterruptedOne) 
     EXPECT_EQ(a[key], b[key]) << key;
 }
 
+TEST_F(TightenCli, CtrlCInTheFirstStepsLeavesACheckpointAndExitCode130) {
+  const std::string args = " --max-steps 300 --checkpoint-every 100000";  // no periodic checkpoint
+  const fs::path whole = dir_ / "whole", cut = dir_ / "cut";
+  ASSERT_EQ(run("tighten builtin:trefoil:80 -o '" + whole.string() + "'" + args), 0);
+  const std::string cmd = "timeout --preserve-status -s INT 0.2 '" TAUT_CLI "' tighten builtin:trefoil:80 -o '" +
+                          cut.string() + "'" + args + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  ASSERT_TRUE(fs::exists(cut / "checkpoint.json"));
+  EXPECT_EQ(nlohmann::json::parse(slurp(cut / "summary.json"))["termination"], "interrupted");
+  ASSERT_EQ(run("tighten -o '" + cut.string() + "' --resume"), 0);
+  EXPECT_EQ(slurp(whole / "final.vect"), slurp(cut / "final.vect"));
+  EXPECT_EQ(slurp(whole / "final.struts"), slurp(cut / "final.struts"));
+}
+
 TEST_F(TightenCli, NewtonRunResumedFromItsCheckpointRepeatsTheUninterruptedOne) {
   // The SQP method's memory (damping, back-off) is in the checkpoint too.
   const std::string args = " --method newton --stop-residual 1e-6 --max-steps 800 --checkpoint-every 700";
@@ -191,7 +207,7 @@ TEST_F(TightenCli, KinkToleranceReachesTheRunAndItsKinkSet) {
 namespace taut::cli {
 namespace {
 
-TEST_F(TightenCli, RefinementStagesResampleAndResumeWhereTheyStopped) {
+TEST_F(TightenCli, RefinementStagesResampleAndAFinishedRunIsNotResumed) {
   // Checkpoint at step 120 only: in the middle of the second stage (steps 81-160).
   const std::string args = " --refine 1.5,3 --max-steps 80 --checkpoint-every 120";
   const fs::path out = dir_ / "stages";
@@ -207,12 +223,13 @@ TEST_F(TightenCli, RefinementStagesResampleAndResumeWhereTheyStopped) {
   EXPECT_EQ(j["vertices"], fine);
   EXPECT_EQ(j["steps"], 160);
   EXPECT_LT(j["stages"][1]["ropelength"].get<double>(), j["ropelength_initial"].get<double>());
+  // The last checkpoint is of the finished run: a resume leaves it as it is (resumes in the
+  // middle of a stage: tests/tighten/run_directory_test.cpp).
   const auto cp = nlohmann::json::parse(slurp(out / "checkpoint.json"));
-  EXPECT_EQ(cp["stage"], 1);
-  EXPECT_EQ(cp["stages"].size(), 1u);
-  // Resuming from that checkpoint redoes steps 121-160 of the second stage exactly.
+  EXPECT_EQ(cp["finished"], true);
+  EXPECT_EQ(cp["stages"].size(), 2u);
   const std::string final_vect = slurp(out / "final.vect");
-  ASSERT_EQ(run("tighten builtin:trefoil:200 -o '" + out.string() + "'" + args + " --resume"), 0);
+  ASSERT_EQ(run("tighten -o '" + out.string() + "' --resume"), 0);
   EXPECT_EQ(slurp(out / "final.vect"), final_vect);
   const auto again = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(again["stages"], j["stages"]);
