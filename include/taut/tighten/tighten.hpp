@@ -6,7 +6,7 @@
 //
 // Drift below the thickness is undone by Newton correction (§4.7) or rescaling; the first trial of
 // each line search is a spectral (Barzilai-Borwein) step; f = Len + Eq with the optional
-// equilateral term. Refinement stages are the CLI's (geom/resample.hpp between tighten() calls).
+// equilateral term. Stages (coarse starts, refinement) are the pipeline's (pipeline.hpp).
 // Not yet: open-curve end constraints, tau in the VB set (see issue 3).
 
 #include <array>
