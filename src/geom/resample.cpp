@@ -83,6 +83,41 @@ Component resample_polygon(const Component& c, int vertices) {
   return equal_arc_length(points, c, vertices);
 }
 
+Component subdivide(const Component& c, int vertices) {
+  const int n = c.vertex_count(), edges = c.edge_count();
+  if (vertices < n || edges < 1) throw std::invalid_argument("subdivide: fewer vertices than the polygon has");
+  std::vector<double> length(edges);
+  double total = 0;
+  for (int e = 0; e < edges; ++e) total += length[e] = (c.vertex((e + 1) % n) - c.vertex(e)).norm();
+  // New points per edge: the floor of its share, then one more for the largest remainders.
+  const int extra = vertices - n;
+  std::vector<int> add(edges);
+  std::vector<std::pair<double, int>> remainder;
+  int given = 0;
+  for (int e = 0; e < edges; ++e) {
+    const double share = total > 0 ? extra * length[e] / total : 0.0;
+    add[e] = static_cast<int>(share);
+    given += add[e];
+    remainder.push_back({share - add[e], e});
+  }
+  std::sort(remainder.begin(), remainder.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
+  for (int k = 0; k < extra - given; ++k) ++add[remainder[static_cast<size_t>(k % edges)].second];
+  Component out;
+  out.closed = c.closed;
+  if (c.colors.size() == 1) out.colors = c.colors;
+  out.vertices.resize(vertices, 3);
+  int row = 0;
+  for (int i = 0; i < n; ++i) {
+    out.vertices.row(row++) = c.vertices.row(i);
+    if (i >= edges) break;  // an open component's last vertex
+    const Vec3 a = c.vertex(i), b = c.vertex((i + 1) % n);
+    for (int k = 1; k <= add[i]; ++k) out.vertices.row(row++) = (a + (b - a) * k / (add[i] + 1.0)).transpose();
+  }
+  return out;
+}
+
 namespace {
 Component equal_arc_length(const std::vector<Vec3>& dense, const Component& c, int vertices) {
   std::vector<double> s(dense.size(), 0.0);

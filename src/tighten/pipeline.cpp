@@ -1,6 +1,7 @@
 #include "taut/tighten/pipeline.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,14 +22,24 @@ std::vector<int> vertex_counts(const geom::Link& link) {
 // The stages of a plan with coarse start K and refinement rates: the coarse start, then the
 // refinement stages or, without them, doublings back to the input's resolution (each small
 // enough for the tube check).
-std::vector<Stage> stages_of(int coarsen, const std::vector<double>& refine) {
+std::vector<Stage> stages_of(int coarsen, const std::vector<double>& refine, int attempt = 0) {
   std::vector<Stage> stages;
-  if (coarsen > 1) stages.push_back({StageKind::coarsen, static_cast<double>(coarsen)});
-  for (const double rate : refine) stages.push_back({StageKind::refine, rate});
-  if (refine.empty() && coarsen <= 1) stages.push_back({StageKind::plain, 0});
+  auto add = [&](StageKind kind, double value) { stages.push_back({kind, value, attempt, coarsen}); };
+  if (coarsen > 1) add(StageKind::coarsen, coarsen);
+  for (const double rate : refine) add(StageKind::refine, rate);
+  if (refine.empty() && coarsen <= 1) add(StageKind::plain, 0);
   if (refine.empty() && coarsen > 1)
-    for (int j = 1; (1 << (j - 1)) < coarsen; ++j) stages.push_back({StageKind::restore, static_cast<double>(j)});
+    for (int j = 1; (1 << (j - 1)) < coarsen; ++j) add(StageKind::restore, j);
   return stages;
+}
+
+// A rough guess of the tight ropelength from the crossing number (the atlas: 32.7 at 3 crossings,
+// 63.9 for 7_2, about 90 at 10), to cap the ropelength of a start drawn far from tight.
+double tight_ropelength_guess(int crossings) { return 16 + 7.3 * crossings; }
+
+int crossing_number(const std::optional<topology::Identification>& type) {
+  if (!type) return 0;
+  return type->candidates.empty() ? type->crossings : type->candidates.front().crossings;
 }
 
 // The residual and ropelength of the start as tighten() sees them (no step taken).
@@ -49,20 +60,34 @@ int automatic_coarsening(const geom::Link& input, const TightenOptions& options,
     why = fmt::format("the start is nearly critical (residual {:.3g}): no coarse start", start.residual);
     return 1;
   }
-  const double wanted = kCoarseVerticesPerRopelength * start.ropelength_initial;
+  const int crossings = crossing_number(type);
+  const double reference = crossings > 0 ? std::min(start.ropelength_initial, 1.5 * tight_ropelength_guess(crossings))
+                                         : start.ropelength_initial;
+  const double wanted = kCoarseVerticesPerRopelength * reference;
   const int k0 = static_cast<int>(std::lround(input.vertex_count() / std::max(wanted, 1.0)));
   for (int k = k0; k >= 2; --k) {
     try {
       coarsened(input, k, type);
       why = fmt::format("coarse start on every {}th vertex (aimed at {:.0f} vertices: {} per unit of the "
-                        "start's Rop_p {:.4g})",
-                        k, wanted, kCoarseVerticesPerRopelength, start.ropelength_initial);
+                        "start's Rop_p {:.4g}{})",
+                        k, wanted, kCoarseVerticesPerRopelength, start.ropelength_initial,
+                        reference < start.ropelength_initial ? fmt::format(", capped at {:.4g}", reference) : "");
       return k;
     } catch (const std::invalid_argument&) {
     }
   }
   why = k0 >= 2 ? "no coarse start keeps the knot type" : "the start is coarse already: no coarse start";
   return 1;
+}
+
+bool first_of_attempt(const PipelineState& st, int stage) {
+  return stage == 0 || st.plan.stages[static_cast<size_t>(stage - 1)].attempt !=
+                           st.plan.stages[static_cast<size_t>(stage)].attempt;
+}
+
+bool last_of_attempt(const PipelineState& st, int stage) {
+  return stage + 1 == static_cast<int>(st.plan.stages.size()) ||
+         st.plan.stages[static_cast<size_t>(stage + 1)].attempt != st.plan.stages[static_cast<size_t>(stage)].attempt;
 }
 
 // The options a stage runs with: its step and CPU budgets; only the last stage, whose end is the
@@ -74,18 +99,21 @@ TightenOptions stage_options(const PipelineState& st) {
     const double stage_end = st.stage_first_cpu + st.plan.stage_time_limit;
     o.time_limit = o.time_limit > 0 ? std::min(o.time_limit, stage_end) : stage_end;
   }
-  if (st.stage + 1 < static_cast<int>(st.plan.stages.size())) o.plateau_window = 0;
+  if (!last_of_attempt(st, st.stage)) o.plateau_window = 0;
   return o;
 }
 
-// The curve stage `st.stage` starts from (the coarse start was applied by start_pipeline).
-void prepare_stage(PipelineState& st) {
+// The curve stage `st.stage` starts from: a start begins from the input (every K-th vertex of it for a
+// coarse start), a later stage from where the last one ended.
+void prepare_stage(PipelineState& st, const std::optional<topology::Identification>& type) {
   const Stage& stage = st.plan.stages[static_cast<size_t>(st.stage)];
   const double tau = st.plan.tighten.tau;
+  if (first_of_attempt(st, st.stage)) st.link = st.input;
+  if (stage.kind == StageKind::coarsen) st.link = coarsened(st.input, static_cast<int>(stage.value), type);
   if (stage.kind == StageKind::refine && stage.value > 0) st.link = refined(st.link, stage.value, tau);
   if (stage.kind == StageKind::restore) {
     std::vector<int> counts = st.plan.input_counts;  // the coarse counts doubled j times, at most these
-    const int k = st.plan.coarsen;
+    const int k = stage.coarsen;
     for (int& n : counts) n = std::min(n, ((n + k - 1) / k) << static_cast<int>(stage.value));
     st.link = resampled_within_tube(st.link, counts, tau);
   }
@@ -100,6 +128,45 @@ PipelineState snapshot(const PipelineState& st, const TightenProgress& p) {
   out.link = *p.link;
   out.start = p.checkpoint();
   return out;
+}
+
+// A start tightened to its end: recorded, and kept if it is the best so far with the type kept.
+void finish_attempt(PipelineState& st, const TightenSummary& s, const std::optional<topology::Identification>& type) {
+  const Stage& stage = st.plan.stages[static_cast<size_t>(st.stage)];
+  AttemptRecord a{stage.coarsen, s.ropelength, s.residual, s.steps, s.termination, std::nullopt};
+  const auto final_type = type ? topology::identify_quietly(st.link) : std::nullopt;
+  if (type && final_type) a.type_preserved = topology::same_type(*type, *final_type);
+  const bool better = st.best_attempt < 0 || s.ropelength < st.attempts[static_cast<size_t>(st.best_attempt)].ropelength;
+  if (a.type_preserved.value_or(true) && better) {
+    st.best_attempt = static_cast<int>(st.attempts.size());
+    st.best_link = st.link;
+  }
+  st.attempts.push_back(a);
+}
+
+// The run's result is the best start's curve: where that is not the last one run, its contact
+// sets and figures are measured again (a run of no steps), the run's counters kept.
+void keep_best(PipelineState& st, TightenSummary& s) {
+  if (st.best_attempt < 0 || st.best_attempt + 1 == static_cast<int>(st.attempts.size())) return;
+  st.link = st.best_link;
+  TightenOptions o = st.plan.tighten;
+  o.max_steps = 0;
+  o.time_limit = 0;
+  TightenSummary best = tighten(st.link, o);
+  const AttemptRecord& a = st.attempts[static_cast<size_t>(st.best_attempt)];
+  for (const auto& r : st.records)
+    if (r.stage.attempt == st.best_attempt) best.stop_test = r.stop_test;
+  best.termination = a.termination;
+  best.steps = s.steps;
+  best.certified_steps = s.certified_steps;
+  best.rejected_trials = s.rejected_trials;
+  best.failed_solves = s.failed_solves;
+  best.failed_corrections = s.failed_corrections;
+  best.newton_steps = s.newton_steps;
+  best.cpu_seconds = s.cpu_seconds;
+  best.wall_seconds = s.wall_seconds;
+  best.ropelength_initial = s.ropelength_initial;
+  s = std::move(best);
 }
 
 }  // namespace
@@ -159,6 +226,24 @@ Plan make_plan(const geom::Link& input, const PipelineOptions& options,
     plan.coarsen = automatic_coarsening(input, plan.tighten, type, why);
   }
   plan.stages = stages_of(plan.coarsen, options.refine);
+  const bool automatic = !options.coarsen && !constrained && options.refine.empty();
+  if (automatic && plan.coarsen > 1 && crossing_number(type) >= kMultiStartCrossings) {
+    std::vector<int> more;
+    for (int k = plan.coarsen + 1; k <= plan.coarsen + kCoarseStarts - 1; ++k) {
+      try {
+        coarsened(input, k, type);
+        more.push_back(k);
+      } catch (const std::invalid_argument&) {
+      }
+    }
+    for (size_t a = 0; a < more.size(); ++a) {
+      const auto extra = stages_of(more[a], {}, static_cast<int>(a + 1));
+      plan.stages.insert(plan.stages.end(), extra.begin(), extra.end());
+    }
+    if (!more.empty())
+      why += fmt::format("; {} crossings: also from every {}th vertex, the best kept", crossing_number(type),
+                         fmt::join(more, "th and "));
+  }
   plan.strategy = fmt::format("method {}{}; {}; {}", method_name(plan.tighten.method),
                               options.method ? " (as given)" : "", why,
                               options.refine.empty() ? "back to the input's vertex counts"
@@ -187,7 +272,7 @@ PipelineState start_pipeline(const geom::Link& input, Plan plan,
   st.log = log_header();
   // The run starts from the input, whatever polygon its first stage works on.
   st.start.ropelength_initial = measure_start(input, plan.tighten).ropelength_initial;
-  if (plan.coarsen > 1) st.link = coarsened(input, plan.coarsen, type);
+  if (plan.coarsen > 1) coarsened(input, plan.coarsen, type);  // refused here, before anything runs
   st.plan = std::move(plan);
   return st;
 }
@@ -200,7 +285,7 @@ PipelineResult run_pipeline(PipelineState& st, const PipelineCallback& progress,
                             [](const geom::Component& c) { return !c.closed; });
   TightenSummary& s = result.summary;
   for (; st.stage < static_cast<int>(st.plan.stages.size()); ++st.stage) {
-    if (!st.stage_started) prepare_stage(st);
+    if (!st.stage_started) prepare_stage(st, result.type_initial);
     auto on_step = [&](const TightenProgress& p) {
       st.log += log_row(p, st.stage);
       const bool go_on = !progress || progress(p, st.stage);
@@ -220,8 +305,11 @@ PipelineResult run_pipeline(PipelineState& st, const PipelineCallback& progress,
     st.stage_started = false;
     // A stage's own budget ends the stage; the run's time limit ends the run.
     const double limit = st.plan.tighten.time_limit;
-    if (s.termination == Termination::time_limit && limit > 0 && s.cpu_seconds >= limit) break;
+    const bool out_of_time = s.termination == Termination::time_limit && limit > 0 && s.cpu_seconds >= limit;
+    if (last_of_attempt(st, st.stage) || out_of_time) finish_attempt(st, s, result.type_initial);
+    if (out_of_time) break;
   }
+  keep_best(st, result.summary);
   st.finished = true;
   result.type_final = topology::identify_quietly(st.link);
   return result;

@@ -41,7 +41,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(TightenOptions, tau, stop_residu
                                                 free_boost, method, newton, newton_max_step,
                                                 newton_switch_residual, newton_inequality_ratio,
                                                 newton_inequality_switch_residual, nnls, isotopy)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Stage, kind, value)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Stage, kind, value, attempt, coarsen)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Plan, stages, tighten, coarsen, input_counts, stage_time_limit,
                                                 strategy)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(TightenStart, steps, certified_steps, rejected_trials,
@@ -63,6 +63,8 @@ nlohmann::json record_json(const StageRecord& r) {
           {"vertices_per_unit_ropelength", r.stage.kind == StageKind::refine ? r.stage.value : 0.0},
           {"coarsen", r.stage.kind == StageKind::coarsen ? r.stage.value : 1.0},
           {"value", r.stage.value},
+          {"attempt", r.stage.attempt},
+          {"start_coarsen", r.stage.coarsen},
           {"vertices", r.vertices},
           {"ropelength", r.ropelength},
           {"residual", r.residual},
@@ -73,7 +75,8 @@ nlohmann::json record_json(const StageRecord& r) {
 
 StageRecord record_from_json(const nlohmann::json& j) {
   StageRecord r;
-  r.stage = {j.at("kind").get<StageKind>(), j.at("value").get<double>()};
+  r.stage = {j.at("kind").get<StageKind>(), j.at("value").get<double>(), j.at("attempt").get<int>(),
+             j.at("start_coarsen").get<int>()};
   r.vertices = j.at("vertices").get<int>();
   r.ropelength = j.at("ropelength").get<double>();
   r.residual = j.at("residual").get<double>();
@@ -83,9 +86,30 @@ StageRecord record_from_json(const nlohmann::json& j) {
   return r;
 }
 
-nlohmann::json records_json(const std::vector<StageRecord>& records) {
+// The stage records of one start (attempt), or of all (-1).
+nlohmann::json records_json(const std::vector<StageRecord>& records, int attempt = -1) {
   nlohmann::json a = nlohmann::json::array();
-  for (const auto& r : records) a.push_back(record_json(r));
+  for (const auto& r : records)
+    if (attempt < 0 || r.stage.attempt == attempt) a.push_back(record_json(r));
+  return a;
+}
+
+nlohmann::json attempt_json(const AttemptRecord& a, bool chosen) {
+  return {{"coarsen", a.coarsen},       {"ropelength", a.ropelength},
+          {"residual", a.residual},     {"steps", a.steps},
+          {"termination", termination_name(a.termination)},
+          {"type_preserved", a.type_preserved ? nlohmann::json(*a.type_preserved) : nlohmann::json()},
+          {"chosen", chosen}};
+}
+
+AttemptRecord attempt_from_json(const nlohmann::json& j) {
+  AttemptRecord a;
+  a.coarsen = j.at("coarsen").get<int>();
+  a.ropelength = j.at("ropelength").get<double>();
+  a.residual = j.at("residual").get<double>();
+  a.steps = j.at("steps").get<long>();
+  a.termination = j.at("termination").get<Termination>();
+  if (!j.at("type_preserved").is_null()) a.type_preserved = j.at("type_preserved").get<bool>();
   return a;
 }
 
@@ -135,6 +159,11 @@ nlohmann::json state_to_json(const PipelineState& st) {
   j["log_bytes"] = st.log.size();
   j["finished"] = st.finished;
   j["input_name"] = st.input_name;
+  j["attempts"] = nlohmann::json::array();
+  for (size_t a = 0; a < st.attempts.size(); ++a)
+    j["attempts"].push_back(attempt_json(st.attempts[a], static_cast<int>(a) == st.best_attempt));
+  j["best_attempt"] = st.best_attempt;
+  if (st.best_attempt >= 0) j["best_vect"] = io::write_vect(st.best_link);
   return j;
 }
 
@@ -153,11 +182,14 @@ PipelineState state_from_json(const nlohmann::json& j, const std::string& name) 
     for (const auto& r : j.at("stages")) st.records.push_back(record_from_json(r));
     st.finished = j.at("finished").get<bool>();
     st.input_name = j.value("input_name", "");
+    for (const auto& a : j.at("attempts")) st.attempts.push_back(attempt_from_json(a));
+    st.best_attempt = j.at("best_attempt").get<int>();
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(name + ": expected a taut checkpoint (" + e.what() + ")");
   }
   st.input = io::read_vect(j.at("input_vect").get<std::string>(), name + " (input_vect)");
   st.link = io::read_vect(j.at("curve_vect").get<std::string>(), name + " (curve_vect)");
+  if (st.best_attempt >= 0) st.best_link = io::read_vect(j.at("best_vect").get<std::string>(), name + " (best_vect)");
   if (st.stage < 0 || st.stage > static_cast<int>(st.plan.stages.size()))
     throw std::invalid_argument(name + ": expected a stage of the plan");
   st.plan.tighten.validate();
@@ -207,12 +239,17 @@ std::string struts_text(const TightenSummary& s) {
 nlohmann::json summary_json(const PipelineState& st, const PipelineResult& r) {
   const TightenSummary& s = r.summary;
   nlohmann::json j;
-  j["stages"] = records_json(st.records);
+  // The stages of the start the result is from; every start in "starts".
+  const int chosen = std::max(st.best_attempt, 0);
+  j["stages"] = records_json(st.records, st.attempts.empty() ? -1 : st.attempts.size() > 1 ? chosen : 0);
+  j["starts"] = nlohmann::json::array();
+  for (size_t a = 0; a < st.attempts.size(); ++a)
+    j["starts"].push_back(attempt_json(st.attempts[a], static_cast<int>(a) == st.best_attempt));
   j["input"] = st.input_name;
   j["termination"] = termination_name(s.termination);
   j["stop_test"] = s.stop_test;
   j["strategy"] = st.plan.strategy;
-  j["coarsen"] = st.plan.coarsen;
+  j["coarsen"] = st.attempts.empty() ? st.plan.coarsen : st.attempts[static_cast<size_t>(chosen)].coarsen;
   j["ropelength_initial"] = s.ropelength_initial;
   j["ropelength"] = s.ropelength;
   j["thickness"] = kOutputRadius;

@@ -64,6 +64,13 @@ geom::Link resampled_within_tube(const geom::Link& link, const std::vector<int>&
       next.components[k] = geom::resample_polygon(link.components[k], counts[k]);
     moved = geom::hausdorff_distance(link, next);
   }
+  const bool more = std::equal(counts.begin(), counts.end(), link.components.begin(), link.components.end(),
+                               [](int n, const geom::Component& c) { return n >= c.vertex_count(); });
+  if (!(moved < kResampleTube * t) && more) {
+    // Equal arc length cuts sharp corners too deep; subdividing the edges moves nothing.
+    for (size_t k = 0; k < counts.size(); ++k) next.components[k] = geom::subdivide(link.components[k], counts[k]);
+    moved = geom::hausdorff_distance(link, next);
+  }
   if (!(moved < kResampleTube * t))
     throw std::invalid_argument(fmt::format("resampling to {} vertices moved the curve by {:.3g} tube radii; refusing",
                                             next.vertex_count(), moved / t));

@@ -100,6 +100,35 @@ TEST(Resample, PolygonResamplingKeepsTheVerticesOnThePolygon) {
 namespace taut::geom {
 namespace {
 
+TEST(Resample, SubdivisionKeepsEveryVertexAndMovesNothing) {
+  const Link coarse = catalog::parametric_trefoil(20);
+  for (const bool closed : {true, false}) {
+    Component c = coarse.components[0];
+    c.closed = closed;
+    const Component r = subdivide(c, 57);
+    ASSERT_EQ(r.vertex_count(), 57);
+    EXPECT_EQ(r.closed, closed);
+    // The old vertices appear in order, the same polygon.
+    int found = 0;
+    for (int i = 0, j = 0; i < r.vertex_count() && j < c.vertex_count(); ++i)
+      if ((r.vertex(i) - c.vertex(j)).norm() == 0) ++found, ++j;
+    EXPECT_EQ(found, c.vertex_count());
+    Link a, b;
+    a.components = {c};
+    b.components = {r};
+    EXPECT_LT(hausdorff_distance(a, b), 1e-12);
+    EXPECT_NEAR(component_length(r), component_length(c), 1e-12 * component_length(c));
+    // Longer edges get more of the new points: the edges are nearly equal afterwards.
+    double shortest = 1e300, longest = 0;
+    for (int e = 0; e < r.edge_count(); ++e) {
+      const double l = (r.vertex(r.edge_end(e)) - r.vertex(e)).norm();
+      shortest = std::min(shortest, l), longest = std::max(longest, l);
+    }
+    EXPECT_LT(longest / shortest, 2.5);
+  }
+  EXPECT_THROW(subdivide(coarse.components[0], 19), std::invalid_argument);
+}
+
 TEST(RoundCorners, KeepsTheTypeOfEveryMinimalStickKnot) {
   const std::filesystem::path dir = std::filesystem::path(test::shared_dir()) / "data/stick_knots_mit/mseq_knots_le10";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " is absent (set TAUT_SHARED to the shared folder)";

@@ -21,6 +21,12 @@ Component resample(const Component& c, int vertices);
 /// the corners the new edges cut. The fall-back when the spline moves a coarse polygon too far.
 Component resample_polygon(const Component& c, int vertices);
 
+/// The component with `vertices` >= its own count: every old vertex kept and the new ones placed
+/// evenly on the edges, each edge getting a share of them by its length (the largest remainders
+/// first). The polygon is the same point set, so it is the same knot at any thickness: the exact
+/// fall-back when both resamplings above cut a coarse polygon's corners too deep.
+Component subdivide(const Component& c, int vertices);
+
 /// A coarse polygon (a stick knot) with each corner replaced by a quadratic Bezier arc from the
 /// point at distance c before the corner to the point at distance c after it (`points_per_corner`
 /// points): c = `gap_fraction` x the smallest distance between non-adjacent edges, and at most a

@@ -25,6 +25,10 @@ struct Stage {
   /// coarsen: K; refine: vertices per unit ropelength (0: the curve as it is); restore: the
   /// coarse vertex counts are doubled this many times (at most the input's).
   double value = 0;
+  /// The start this stage belongs to (a plan may tighten several starts and keep the best) and
+  /// that start's coarse K (1: none).
+  int attempt = 0;
+  int coarsen = 1;
 };
 
 /// What the caller fixes; everything left unset is chosen by make_plan() from the curve.
@@ -49,9 +53,10 @@ struct PipelineOptions {
 /// The stages of a run and the options they run with: everything a resumed run needs to carry on
 /// as the uninterrupted one would (it is stored in the checkpoint).
 struct Plan {
+  /// The stages of every start, one start after the other.
   std::vector<Stage> stages;
   TightenOptions tighten;  ///< with the chosen method
-  int coarsen = 1;
+  int coarsen = 1;  ///< of the first start
   std::vector<int> input_counts;  ///< vertices per component of the input
   double stage_time_limit = 0;
   /// Why this plan, in words (summary.json's "strategy").
@@ -65,10 +70,20 @@ constexpr double kNearlyCriticalResidual = 0.05;
 /// (about one per unit of the tight ropelength: trefoil150 on every 5th vertex, fig8_180 on every 4th).
 constexpr double kCoarseVerticesPerRopelength = 0.6;
 
+/// From this many crossings on, the automatic plan tightens several coarse starts and keeps the
+/// best: different coarse polygons settle in different critical configurations (7_2 from its DT
+/// code: 65.01 from every 2nd, 3rd, 4th or 6th vertex, 64.10 from every 5th), while the trefoil
+/// and figure-eight land in one.
+constexpr int kMultiStartCrossings = 5;
+/// How many coarse starts then: K, K + 1, ..., each coarser (longer first moves).
+constexpr int kCoarseStarts = 3;
+
 /// The plan for `input` (validated options). Automatic choices: Method::newton; a coarse start
 /// where the start is far from critical (residual above kNearlyCriticalResidual) and every K-th
-/// vertex keeps the knot type, K aimed at kCoarseVerticesPerRopelength (none when refinement stages
-/// are given); curves with vertex constraints run as they are. Throws std::invalid_argument for a refused --coarsen.
+/// vertex keeps the knot type, K aimed at kCoarseVerticesPerRopelength of the start's Rop_p (at
+/// most 1.5 times a tight ropelength estimated from the crossing number) — none when refinement
+/// stages are given; kCoarseStarts such starts from kMultiStartCrossings crossings on; curves with
+/// vertex constraints run as they are. Throws std::invalid_argument for a refused --coarsen.
 Plan make_plan(const geom::Link& input, const PipelineOptions& options,
                const std::optional<topology::Identification>& type);
 
@@ -80,6 +95,15 @@ struct StageRecord {
   long steps = 0;  ///< the run's step count at the stage's end
   Termination termination = Termination::max_steps;
   std::string stop_test;
+};
+
+/// One start of a plan, tightened to its last stage.
+struct AttemptRecord {
+  int coarsen = 1;
+  double ropelength = 0, residual = 1;
+  long steps = 0;  ///< the run's step count at its end
+  Termination termination = Termination::max_steps;
+  std::optional<bool> type_preserved;  ///< unknown when either type is
 };
 
 /// Where a run is: its plan, the input, the curve and stage now, the method's memory and the log.
@@ -96,13 +120,18 @@ struct PipelineState {
   std::string log;     ///< log.csv so far, header included
   bool finished = false;
   std::string input_name;  ///< what the input was called (summary.json's "input")
+  /// The starts finished so far, and the best of them (lowest Rop_p with the type kept).
+  std::vector<AttemptRecord> attempts;
+  int best_attempt = -1;
+  geom::Link best_link;
 };
 
 /// The header of log.csv, and its row for one step of stage `stage`.
 const std::string& log_header();
 std::string log_row(const TightenProgress& p, int stage);
 
-/// A fresh run of `input` with plan `plan`: the coarse start applied, the log begun.
+/// A fresh run of `input` with plan `plan`: the log begun (each start's coarse polygon is made when
+/// its first stage begins).
 PipelineState start_pipeline(const geom::Link& input, Plan plan,
                              const std::optional<topology::Identification>& type);
 
@@ -121,8 +150,9 @@ struct CheckpointSink {
   std::function<void(const PipelineState&)> write;
 };
 
-/// Runs (or continues) the stages of `state` in place: state.link ends as the tight curve at unit
-/// thickness, state.finished unless interrupted. Throws std::invalid_argument for a stage whose
+/// Runs (or continues) the stages of `state` in place: state.link ends as the best start's tight
+/// curve at unit thickness, state.finished unless interrupted; the summary's figures and contact
+/// sets are that curve's, its counters the whole run's. Throws std::invalid_argument for a stage whose
 /// resampling is refused or a curve tighten() refuses.
 PipelineResult run_pipeline(PipelineState& state, const PipelineCallback& progress = {},
                             const CheckpointSink& checkpoints = {});

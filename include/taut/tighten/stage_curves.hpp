@@ -25,7 +25,8 @@ geom::Link coarsened(const geom::Link& link, int k, const std::optional<topology
 geom::Link refined(const geom::Link& link, double rate, double tau);
 
 /// Resampled to the given vertex count per component, with the tube check (a spline first; where it
-/// bulges out of a coarse polygon's tube, points on the polygon itself). Throws as refined().
+/// bulges out of a coarse polygon's tube, points at equal arc length on the polygon itself; where
+/// those cut its corners too deep and the counts grow, the edges subdivided). Throws as refined().
 geom::Link resampled_within_tube(const geom::Link& link, const std::vector<int>& counts, double tau);
 
 }  // namespace taut::tighten
