@@ -253,6 +253,11 @@ std::function<int()> add_tighten_command(CLI::App& app) {
                   "each stage, e.g. 2,4,8; 0 keeps the curve's own vertices for that stage, e.g. 0,2,4 "
                   "(--max-steps and --stop-residual apply per stage, --time-limit to the whole run)")
       ->delimiter(',');
+  cmd->add_option("--resolution", args->pipeline.resolution,
+                  "The result has at least this many vertices per unit ropelength: a last stage refines the "
+                  "best start where it has fewer (default 4 unless --refine is given; 0: the input's vertex "
+                  "counts; the atlas of Ashton et al. is at 8)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--coarsen", args->coarsen,
                   "Start on every K-th vertex of the input (checked to be the same knot type), then the "
                   "--refine stages, or stages doubling the vertex counts back to the input's: a coarse "

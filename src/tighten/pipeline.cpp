@@ -108,7 +108,12 @@ TightenOptions stage_options(const PipelineState& st) {
 void prepare_stage(PipelineState& st, const std::optional<topology::Identification>& type) {
   const Stage& stage = st.plan.stages[static_cast<size_t>(st.stage)];
   const double tau = st.plan.tighten.tau;
-  if (first_of_attempt(st, st.stage)) st.link = st.input;
+  if (stage.kind == StageKind::polish) {
+    if (st.best_attempt >= 0) st.link = st.best_link;
+    st.link = refined(st.link, stage.value, tau);
+  } else if (first_of_attempt(st, st.stage)) {
+    st.link = st.input;
+  }
   if (stage.kind == StageKind::coarsen) st.link = coarsened(st.input, static_cast<int>(stage.value), type);
   if (stage.kind == StageKind::refine && stage.value > 0) st.link = refined(st.link, stage.value, tau);
   if (stage.kind == StageKind::restore) {
@@ -128,6 +133,16 @@ PipelineState snapshot(const PipelineState& st, const TightenProgress& p) {
   out.link = *p.link;
   out.start = p.checkpoint();
   return out;
+}
+
+// The polish stage is skipped where the best start has the resolution already (5 % short of it
+// counts: the restored counts are the input's).
+bool skip_polish(const PipelineState& st) {
+  const Stage& stage = st.plan.stages[static_cast<size_t>(st.stage)];
+  if (stage.kind != StageKind::polish || st.attempts.empty()) return false;
+  const auto& best = st.attempts[static_cast<size_t>(std::max(st.best_attempt, 0))];
+  const geom::Link& link = st.best_attempt >= 0 ? st.best_link : st.link;
+  return link.vertex_count() >= 0.95 * stage.value * best.ropelength;
 }
 
 // A start tightened to its end: recorded, and kept if it is the best so far with the type kept.
@@ -176,6 +191,7 @@ const char* stage_kind_name(StageKind k) {
     case StageKind::coarsen: return "coarsen";
     case StageKind::refine: return "refine";
     case StageKind::restore: return "restore";
+    case StageKind::polish: return "polish";
     case StageKind::plain: break;
   }
   return "plain";
@@ -189,14 +205,17 @@ void PipelineOptions::validate() const {
     if (!(rate >= 0) || !std::isfinite(rate))
       throw std::invalid_argument("PipelineOptions.refine (--refine) expects vertex counts per unit ropelength >= 0");
   if (!(stage_time_limit >= 0)) throw std::invalid_argument("PipelineOptions.stage_time_limit must be >= 0");
+  if (resolution && (!(*resolution >= 0) || !std::isfinite(*resolution)))
+    throw std::invalid_argument("PipelineOptions.resolution (--resolution) must be a number >= 0");
 }
 
 std::string PipelineOptions::to_string() const {
   std::string rates;
   for (const double r : refine) rates += (rates.empty() ? "" : ",") + fmt::format("{:g}", r);
-  return fmt::format("method={} coarsen={} refine={} stage_time_limit={} tighten=({})",
+  return fmt::format("method={} coarsen={} refine={} stage_time_limit={} resolution={} tighten=({})",
                      method ? method_name(*method) : "auto", coarsen ? std::to_string(*coarsen) : "auto",
-                     rates, stage_time_limit, tighten.to_string());
+                     rates, stage_time_limit, resolution ? fmt::format("{:g}", *resolution) : "auto",
+                     tighten.to_string());
 }
 
 Plan make_plan(const geom::Link& input, const PipelineOptions& options,
@@ -208,9 +227,10 @@ Plan make_plan(const geom::Link& input, const PipelineOptions& options,
   plan.input_counts = vertex_counts(input);
   plan.stage_time_limit = options.stage_time_limit;
   const bool constrained = !input.constraint_lines.empty();
-  if (constrained && ((options.coarsen && *options.coarsen > 1) || !options.refine.empty()))
+  if (constrained && ((options.coarsen && *options.coarsen > 1) || !options.refine.empty() ||
+                      options.resolution.value_or(0) > 0))
     throw std::invalid_argument(
-        "--refine and --coarsen renumber the vertices, which the curve's constraint lines name; not "
+        "--refine, --coarsen and --resolution renumber the vertices, which the curve's constraint lines name; not "
         "supported for constrained curves");
   std::string why;
   if (options.coarsen) {
@@ -244,10 +264,15 @@ Plan make_plan(const geom::Link& input, const PipelineOptions& options,
       why += fmt::format("; {} crossings: also from every {}th vertex, the best kept", crossing_number(type),
                          fmt::join(more, "th and "));
   }
-  plan.strategy = fmt::format("method {}{}; {}; {}", method_name(plan.tighten.method),
+  const double resolution =
+      options.resolution.value_or(options.refine.empty() && !constrained ? kMinimumResolution : 0.0);
+  if (resolution > 0) plan.stages.push_back({StageKind::polish, resolution, kPolishAttempt, 1});
+  plan.strategy = fmt::format("method {}{}; {}; {}{}", method_name(plan.tighten.method),
                               options.method ? " (as given)" : "", why,
                               options.refine.empty() ? "back to the input's vertex counts"
-                                                     : "the given refinement stages");
+                                                     : "the given refinement stages",
+                              resolution > 0 ? fmt::format("; at least {:g} vertices per unit ropelength", resolution)
+                                             : "");
   return plan;
 }
 
@@ -285,6 +310,7 @@ PipelineResult run_pipeline(PipelineState& st, const PipelineCallback& progress,
                             [](const geom::Component& c) { return !c.closed; });
   TightenSummary& s = result.summary;
   for (; st.stage < static_cast<int>(st.plan.stages.size()); ++st.stage) {
+    if (!st.stage_started && skip_polish(st)) continue;
     if (!st.stage_started) prepare_stage(st, result.type_initial);
     auto on_step = [&](const TightenProgress& p) {
       st.log += log_row(p, st.stage);
@@ -306,10 +332,12 @@ PipelineResult run_pipeline(PipelineState& st, const PipelineCallback& progress,
     // A stage's own budget ends the stage; the run's time limit ends the run.
     const double limit = st.plan.tighten.time_limit;
     const bool out_of_time = s.termination == Termination::time_limit && limit > 0 && s.cpu_seconds >= limit;
-    if (last_of_attempt(st, st.stage) || out_of_time) finish_attempt(st, s, result.type_initial);
+    const bool polish = stage.kind == StageKind::polish;
+    if (!polish && (last_of_attempt(st, st.stage) || out_of_time)) finish_attempt(st, s, result.type_initial);
     if (out_of_time) break;
   }
-  keep_best(st, result.summary);
+  // The polish stage's result is the run's; without it, the best start's.
+  if (st.records.empty() || st.records.back().stage.kind != StageKind::polish) keep_best(st, result.summary);
   st.finished = true;
   result.type_final = topology::identify_quietly(st.link);
   return result;

@@ -23,7 +23,8 @@ NLOHMANN_JSON_SERIALIZE_ENUM(Correction, {{Correction::newton, "newton"}, {Corre
 NLOHMANN_JSON_SERIALIZE_ENUM(StageKind, {{StageKind::plain, "plain"},
                                          {StageKind::coarsen, "coarsen"},
                                          {StageKind::refine, "refine"},
-                                         {StageKind::restore, "restore"}})
+                                         {StageKind::restore, "restore"},
+                                         {StageKind::polish, "polish"}})
 NLOHMANN_JSON_SERIALIZE_ENUM(Termination, {{Termination::converged, "converged"},
                                            {Termination::max_steps, "max_steps"},
                                            {Termination::time_limit, "time_limit"},
@@ -60,7 +61,8 @@ constexpr const char* kCheckpointFormat = "taut-tighten-checkpoint-2";
 // A stage record as summary.json and the checkpoint spell it (the fields are the user's contract).
 nlohmann::json record_json(const StageRecord& r) {
   return {{"kind", stage_kind_name(r.stage.kind)},
-          {"vertices_per_unit_ropelength", r.stage.kind == StageKind::refine ? r.stage.value : 0.0},
+          {"vertices_per_unit_ropelength",
+           r.stage.kind == StageKind::refine || r.stage.kind == StageKind::polish ? r.stage.value : 0.0},
           {"coarsen", r.stage.kind == StageKind::coarsen ? r.stage.value : 1.0},
           {"value", r.stage.value},
           {"attempt", r.stage.attempt},
@@ -90,7 +92,7 @@ StageRecord record_from_json(const nlohmann::json& j) {
 nlohmann::json records_json(const std::vector<StageRecord>& records, int attempt = -1) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& r : records)
-    if (attempt < 0 || r.stage.attempt == attempt) a.push_back(record_json(r));
+    if (attempt < 0 || r.stage.attempt == attempt || r.stage.attempt == kPolishAttempt) a.push_back(record_json(r));
   return a;
 }
 

@@ -43,7 +43,7 @@ class TightenCli : public ::testing::Test {
 
 TEST_F(TightenCli, WritesTheRunDirectory) {
   const fs::path out = dir_ / "run";
-  ASSERT_EQ(run("tighten builtin:trefoil:80 -o '" + out.string() + "' --max-steps 50 --coarsen 1"), 0);
+  ASSERT_EQ(run("tighten builtin:trefoil:80 -o '" + out.string() + "' --max-steps 50 --coarsen 1 --resolution 0"), 0);
   for (const char* f : {"final.vect", "final.struts", "log.csv", "summary.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   std::ifstream in(out / "summary.json");
@@ -271,7 +271,7 @@ TEST_F(TightenCli, StageTimeLimitEndsTheStageNotTheRun) {
 
 TEST_F(TightenCli, CoarseStartOnEveryKthVertexThenBackToTheInputResolution) {
   const fs::path out = dir_ / "coarse";
-  ASSERT_EQ(run("tighten builtin:trefoil:120 -o '" + out.string() + "' --coarsen 3 --max-steps 60"), 0);
+  ASSERT_EQ(run("tighten builtin:trefoil:120 -o '" + out.string() + "' --coarsen 3 --max-steps 60 --resolution 0"), 0);
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
   // 40 vertices, then doubling back: 80, 120.
   ASSERT_EQ(j["stages"].size(), 3u);

@@ -30,7 +30,10 @@ TEST(Pipeline, AutomaticPlanStartsARoughCurveCoarseWithSqpSteps) {
   EXPECT_LE(plan.coarsen, 6);
   ASSERT_GE(plan.stages.size(), 2u);
   EXPECT_EQ(plan.stages.front().kind, StageKind::coarsen);
-  EXPECT_EQ(plan.stages.back().kind, StageKind::restore);
+  EXPECT_EQ(plan.stages[plan.stages.size() - 2].kind, StageKind::restore);
+  EXPECT_EQ(plan.stages.back().kind, StageKind::polish);  // skipped at run time: 150 vertices suffice
+  EXPECT_EQ(plan.stages.back().value, kMinimumResolution);
+  for (size_t k = 0; k + 1 < plan.stages.size(); ++k) EXPECT_EQ(plan.stages[k].attempt, 0);  // one start
   EXPECT_NE(plan.strategy.find("coarse start on every"), std::string::npos) << plan.strategy;
   // What the caller fixes is kept.
   PipelineOptions fixed;
@@ -38,8 +41,58 @@ TEST(Pipeline, AutomaticPlanStartsARoughCurveCoarseWithSqpSteps) {
   fixed.method = Method::gradient;
   const Plan given = make_plan(rough, fixed, topology::identify_quietly(rough));
   EXPECT_EQ(given.tighten.method, Method::gradient);
-  ASSERT_EQ(given.stages.size(), 1u);
+  ASSERT_EQ(given.stages.size(), 2u);
   EXPECT_EQ(given.stages[0].kind, StageKind::plain);
+  EXPECT_EQ(given.stages[1].kind, StageKind::polish);
+  fixed.resolution = 0;
+  EXPECT_EQ(make_plan(rough, fixed, topology::identify_quietly(rough)).stages.size(), 1u);
+}
+
+TEST(Pipeline, FromFiveCrossingsSeveralCoarseStartsAreTriedAndTheBestKept) {
+  geom::Link start = catalog::builtin_curve("torus:2,5");  // 5_1
+  for (auto& c : start.components) c = geom::resample(c, 200);
+  const auto type = topology::identify_quietly(start);
+  const Plan plan = make_plan(start, {}, type);
+  std::vector<int> ks;
+  for (const Stage& st : plan.stages)
+    if (st.kind == StageKind::coarsen) ks.push_back(st.coarsen);
+  ASSERT_EQ(ks.size(), static_cast<size_t>(kCoarseStarts));
+  for (size_t k = 1; k < ks.size(); ++k) EXPECT_EQ(ks[k], ks[0] + static_cast<int>(k));  // each coarser
+  EXPECT_NE(plan.strategy.find("the best kept"), std::string::npos) << plan.strategy;
+  // Run with a small step budget: every start is recorded, the result is the best one's.
+  PipelineOptions o;
+  o.tighten.max_steps = 40;
+  PipelineState st = start_pipeline(start, make_plan(start, o, type), type);
+  const PipelineResult r = run_pipeline(st);
+  ASSERT_EQ(st.attempts.size(), static_cast<size_t>(kCoarseStarts));
+  double best = 1e300;
+  for (const auto& a : st.attempts) {
+    EXPECT_EQ(a.type_preserved, true);
+    best = std::min(best, a.ropelength);
+  }
+  EXPECT_EQ(st.attempts[static_cast<size_t>(st.best_attempt)].ropelength, best);
+  EXPECT_NEAR(r.summary.ropelength, best, 1e-9 * best);  // measured again on the kept curve
+  EXPECT_NEAR(thickness::measure_thickness(st.link).ropelength, best, 1e-6 * best);
+  EXPECT_EQ(r.summary.steps, st.attempts.back().steps);  // the counters are the whole run's
+}
+
+TEST(Pipeline, ACoarseResultIsPolishedToTheMinimumResolution) {
+  // 40 vertices of a trefoil: 1.2 per unit of its tight ropelength, refined to 4 at the end.
+  const geom::Link coarse = catalog::builtin_curve("trefoil:40");
+  PipelineOptions o;
+  o.tighten.max_steps = 300;
+  PipelineState st;
+  const PipelineResult r = run_plan(coarse, o, &st);
+  ASSERT_FALSE(st.records.empty());
+  EXPECT_EQ(st.records.back().stage.kind, StageKind::polish);
+  EXPECT_GE(r.summary.vertices, 0.95 * kMinimumResolution * r.summary.ropelength);
+  EXPECT_EQ(st.link.vertex_count(), r.summary.vertices);
+  ASSERT_TRUE(r.type_initial && r.type_final);
+  EXPECT_TRUE(topology::same_type(*r.type_initial, *r.type_final));
+  // Off with resolution 0: the input's 40 vertices.
+  o.resolution = 0;
+  const PipelineResult plain = run_plan(coarse, o);
+  EXPECT_EQ(plain.summary.vertices, 40);
 }
 
 TEST(Pipeline, NearlyCriticalStartIsTightenedAsItIs) {

@@ -71,6 +71,7 @@ PipelineOptions staged() {
   PipelineOptions o;
   o.coarsen = 3;
   o.tighten.max_steps = 60;
+  o.resolution = 0;  // no polish stage (its resume is that of any stage)
   return o;
 }
 
@@ -114,6 +115,7 @@ TEST_F(RunDirectory, RefinementStageResumedRepeatsTheUninterruptedRun) {
 TEST_F(RunDirectory, KillBetweenTheCheckpointsFilesResumesFromTheOlderCheckpointAsAWhole) {
   PipelineOptions o;
   o.coarsen = 1;
+  o.resolution = 0;
   o.tighten.max_steps = 200;
   o.tighten.stop_residual = 0;
   tighten_in_directory(request("whole", o, 50));

@@ -17,7 +17,9 @@
 
 namespace taut::tighten {
 
-enum class StageKind { plain, coarsen, refine, restore };
+/// polish: after the starts, the best one's curve resampled to at least `value` vertices per unit
+/// ropelength (skipped where it has them already) and tightened once more.
+enum class StageKind { plain, coarsen, refine, restore, polish };
 const char* stage_kind_name(StageKind k);
 
 struct Stage {
@@ -45,6 +47,10 @@ struct PipelineOptions {
   std::vector<double> refine;
   /// CPU seconds of each stage (0: none; tighten.time_limit still ends the run).
   double stage_time_limit = 0;
+  /// The result has at least this many vertices per unit ropelength (a polish stage refines the
+  /// best start where it has fewer; 0: the input's counts). Unset: kMinimumResolution, unless
+  /// refinement stages are given.
+  std::optional<double> resolution;
 
   void validate() const;
   std::string to_string() const;
@@ -78,12 +84,21 @@ constexpr int kMultiStartCrossings = 5;
 /// How many coarse starts then: K, K + 1, ..., each coarser (longer first moves).
 constexpr int kCoarseStarts = 3;
 
+/// The automatic resolution of the result, vertices per unit ropelength: a drawing from a diagram
+/// code (2.6 per unit for 7_2 from its DT code) is refined to it, the starts of ridgerunner's
+/// examples (4.2-4.6 per unit) are not. Ropelengths of coarser polygons are not comparable: 7_2's
+/// best start is 64.097 at 2.6 per unit and 63.914 at 8 (the atlas' resolution; table 63.8684).
+constexpr double kMinimumResolution = 4;
+/// The attempt index of the polish stage.
+constexpr int kPolishAttempt = -1;
+
 /// The plan for `input` (validated options). Automatic choices: Method::newton; a coarse start
 /// where the start is far from critical (residual above kNearlyCriticalResidual) and every K-th
 /// vertex keeps the knot type, K aimed at kCoarseVerticesPerRopelength of the start's Rop_p (at
 /// most 1.5 times a tight ropelength estimated from the crossing number) — none when refinement
 /// stages are given; kCoarseStarts such starts from kMultiStartCrossings crossings on; curves with
-/// vertex constraints run as they are. Throws std::invalid_argument for a refused --coarsen.
+/// vertex constraints run as they are; then a polish stage to kMinimumResolution. Throws
+/// std::invalid_argument for a refused --coarsen.
 Plan make_plan(const geom::Link& input, const PipelineOptions& options,
                const std::optional<topology::Identification>& type);
 
