@@ -51,6 +51,8 @@ struct AtlasArgs {
   int jobs = 1;
   std::vector<double> refine;
   double stop_residual = 1e-3, time_limit = 60, stage_time_limit = 0;
+  int coarsen = 0;         ///< 0: the pipeline chooses
+  double resolution = -1;  ///< < 0: the pipeline chooses
   long max_steps = 0;
   bool summary = false, mpi = false;
   // One run in a process of its own (what the pool's workers start): its row goes to row_file.
@@ -78,6 +80,8 @@ std::string settings_of(const AtlasArgs& a) {
   std::string key = fmt::format("refine={};stop_residual={:g};time_limit={:g};max_steps={};sticks=redrawn:3/32;pipeline=auto-1",
                                 refine_list(a), a.stop_residual, a.time_limit, a.max_steps);
   if (a.stage_time_limit > 0) key += fmt::format(";stage_time_limit={:g}", a.stage_time_limit);
+  if (a.coarsen > 0) key += fmt::format(";coarsen={}", a.coarsen);
+  if (a.resolution >= 0) key += fmt::format(";resolution={:g}", a.resolution);
   return key;
 }
 
@@ -132,6 +136,8 @@ tighten::PipelineOptions pipeline_options(const AtlasArgs& a) {
   if (a.max_steps > 0) o.tighten.max_steps = a.max_steps;
   o.refine = a.refine;
   o.stage_time_limit = a.stage_time_limit;
+  if (a.coarsen > 0) o.coarsen = a.coarsen;
+  if (a.resolution >= 0) o.resolution = a.resolution;
   return o;
 }
 
@@ -172,6 +178,8 @@ std::vector<std::string> child_arguments(const AtlasArgs& a, const atlas::Job& j
                                    "--max-steps-per-run",
                                    std::to_string(a.max_steps)};
   add_stage_arguments(a, args);
+  if (a.coarsen > 0) args.insert(args.end(), {"--coarsen", std::to_string(a.coarsen)});
+  if (a.resolution >= 0) args.insert(args.end(), {"--resolution", fmt::format("{:g}", a.resolution)});
   return args;
 }
 
@@ -383,6 +391,14 @@ std::function<int()> add_atlas_command(CLI::App& app) {
                   "CPU seconds per stage of each run, within --time-limit-per-run (0: none; e.g. "
                   "--refine 0,2,4 --stage-time-limit 20 always reaches the last stage)")
       ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--coarsen", a->coarsen,
+                  "Coarse start of each run on every K-th vertex (1: none; default: chosen by the pipeline, "
+                  "as for taut tighten)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--resolution", a->resolution,
+                  "Vertices per unit ropelength each result has at least (0: the start's counts; default: "
+                  "as for taut tighten)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--mpi", a->mpi,
                 "Under mpirun: rank 0 owns the database, the other ranks run the jobs");

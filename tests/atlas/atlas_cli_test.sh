@@ -27,7 +27,7 @@ rows() { "$taut" atlas --db "$1" --summary --format csv | tail -n +2 | grep -v '
 # The columns that must agree between runs: all but CPU seconds (8th).
 stable() { rows "$1" | cut -d, -f1-7,9- | sort; }
 
-"$taut" atlas "$work/in" --db "$work/local.sqlite" --jobs 2 --max-steps-per-run 300 > "$work/local.out" 2>&1
+"$taut" atlas "$work/in" --db "$work/local.sqlite" --jobs 2 --max-steps-per-run 300 --coarsen 1 --resolution 0 > "$work/local.out" 2>&1
 code=$?
 cat "$work/local.out"
 check "local pool exits 1 (one row failed)" "[ $code -eq 1 ]"
@@ -38,7 +38,7 @@ check "the bad file's row names FILE:LINE" "rows $work/local.sqlite | grep -q 'b
 if command -v mpirun > /dev/null; then
   # (LeakSanitizer, in an ASan build, reports OpenMPI's own allocations at exit.)
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0} OMPI_MCA_rmaps_base_oversubscribe=1 mpirun --allow-run-as-root --oversubscribe -np 3 \
-    "$taut" atlas "$work/in" --db "$work/mpi.sqlite" --mpi --max-steps-per-run 300 > "$work/mpi.out" 2>&1
+    "$taut" atlas "$work/in" --db "$work/mpi.sqlite" --mpi --max-steps-per-run 300 --coarsen 1 --resolution 0 > "$work/mpi.out" 2>&1
   tail -3 "$work/mpi.out"
   check "mpirun -np 3 gives the same rows" "diff <(stable $work/local.sqlite) <(stable $work/mpi.sqlite)"
 else
@@ -46,8 +46,9 @@ else
   fail=1
 fi
 
-# kill -9 mid-atlas: runs of 1500 steps (checkpoints every 1000), killed after some rows.
-"$taut" atlas "$work/in" --db "$work/killed.sqlite" --jobs 2 --max-steps-per-run 1500 > "$work/killed1.out" 2>&1 &
+# kill -9 mid-atlas: runs of 1500 steps (checkpoints every 1000), killed after some rows. The runs
+# are one stage each (--coarsen 1 --resolution 0): this tests the atlas, not the strategy.
+"$taut" atlas "$work/in" --db "$work/killed.sqlite" --jobs 2 --max-steps-per-run 1500 --coarsen 1 --resolution 0 > "$work/killed1.out" 2>&1 &
 pid=$!
 for _ in $(seq 1 100); do
   sleep 0.2
@@ -57,7 +58,7 @@ kill -9 $pid
 wait $pid 2> /dev/null
 before=$(rows "$work/killed.sqlite" | wc -l)
 echo "killed with $before rows written"
-"$taut" atlas "$work/in" --db "$work/killed.sqlite" --jobs 2 --max-steps-per-run 1500 > "$work/killed2.out" 2>&1
+"$taut" atlas "$work/in" --db "$work/killed.sqlite" --jobs 2 --max-steps-per-run 1500 --coarsen 1 --resolution 0 > "$work/killed2.out" 2>&1
 head -1 "$work/killed2.out"
 check "rows survived the kill" "[ $before -ge 1 ] && [ $before -lt 21 ]"
 check "the re-run skipped them" "grep -q \"$before done earlier\" $work/killed2.out"
