@@ -13,7 +13,8 @@
 namespace taut::cli {
 
 /// A run directory must be new or empty; when reuse_ours (--force, --resume) it may hold files
-/// the command writes (`outputs`), and nothing else. Returns the problem, or "".
+/// the command writes (`outputs`, and their temporaries NAME.tmp-taut that a kill during a write
+/// leaves), and nothing else. Returns the problem, or "".
 inline std::string check_run_directory(const std::string& dir, const std::vector<std::string>& outputs,
                                        bool reuse_ours, const std::string& not_empty_hint) {
   namespace fs = std::filesystem;
@@ -23,7 +24,12 @@ inline std::string check_run_directory(const std::string& dir, const std::vector
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
     if (!reuse_ours) return dir + ": not empty (" + not_empty_hint + ")";
-    if (std::find(outputs.begin(), outputs.end(), name) == outputs.end())
+    // A run killed while writing leaves a temporary file of ours (io::write_file_atomically's).
+    const std::string suffix = ".tmp-taut";
+    const bool ours_temporary = name.size() > suffix.size() && name.ends_with(suffix) &&
+                                std::find(outputs.begin(), outputs.end(), name.substr(0, name.size() - suffix.size())) !=
+                                    outputs.end();
+    if (!ours_temporary && std::find(outputs.begin(), outputs.end(), name) == outputs.end())
       return dir + ": holds " + name + ", which taut did not write; refusing to use it";
   }
   return "";

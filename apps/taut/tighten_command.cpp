@@ -271,7 +271,8 @@ std::function<int()> add_tighten_command(CLI::App& app) {
                 "Continue the run in RUNDIR from its last checkpoint, with the plan and options stored there "
                 "(the options given now are not used); a finished run is left as it is");
   cmd->add_option("--checkpoint-every", args->checkpoint_every,
-                  "Write checkpoint.vect/.json and log.csv every this many steps (0: never)")
+                  "Write checkpoint.vect/.json and log.csv every this many steps (0: only when interrupted; a "
+                  "resume keeps the run's)")
       ->capture_default_str();
   cmd->footer(
       "With no options the strategy is chosen from the curve (summary.json's \"strategy\"): SQP steps, a "

@@ -161,6 +161,7 @@ nlohmann::json state_to_json(const PipelineState& st) {
   j["log_bytes"] = st.log.size();
   j["finished"] = st.finished;
   j["input_name"] = st.input_name;
+  j["checkpoint_every"] = st.checkpoint_every;
   j["attempts"] = nlohmann::json::array();
   for (size_t a = 0; a < st.attempts.size(); ++a)
     j["attempts"].push_back(attempt_json(st.attempts[a], static_cast<int>(a) == st.best_attempt));
@@ -184,6 +185,7 @@ PipelineState state_from_json(const nlohmann::json& j, const std::string& name) 
     for (const auto& r : j.at("stages")) st.records.push_back(record_from_json(r));
     st.finished = j.at("finished").get<bool>();
     st.input_name = j.value("input_name", "");
+    st.checkpoint_every = j.at("checkpoint_every").get<long>();
     for (const auto& a : j.at("attempts")) st.attempts.push_back(attempt_from_json(a));
     st.best_attempt = j.at("best_attempt").get<int>();
   } catch (const nlohmann::json::exception& e) {
@@ -291,9 +293,10 @@ RunOutcome tighten_in_directory(const RunRequest& request, const PipelineCallbac
     const auto type = topology::identify_quietly(request.input);
     out.state = start_pipeline(request.input, make_plan(request.input, request.options, type), type);
     out.state.input_name = request.input_name;
+    out.state.checkpoint_every = request.checkpoint_every;
   }
   fs::create_directories(dir);
-  CheckpointSink sink{request.checkpoint_every,
+  CheckpointSink sink{out.state.checkpoint_every,
                       [&](const PipelineState& st) { write_checkpoint(request.dir, st); }};
   out.result = run_pipeline(out.state, progress, sink);
   out.summary = summary_json(out.state, out.result);

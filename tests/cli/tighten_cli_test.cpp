@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -125,6 +126,41 @@ TEST_F(TightenCli, KilledRunResumedFromItsCheckpointEndsLikeAnUninterruptedOne) 
   const auto b = nlohmann::json::parse(slurp(killed / "summary.json"));
   for (const char* key : {"ropelength", "residual", "steps", "certified_steps", "struts", "kinks"})
     EXPECT_EQ(a[key], b[key]) << key;
+}
+
+TEST_F(TightenCli, KilledAgainAndAgainInEveryStageAndResumedEndsLikeTheUninterruptedRun) {
+  // A staged run (coarse start on every 3rd vertex, two doublings back, a polish stage) with a
+  // checkpoint every 20 steps, SIGKILLed at random moments and resumed until it finishes.
+  const std::string args = " --coarsen 3 --max-steps 150 --checkpoint-every 20";
+  const fs::path whole = dir_ / "whole", killed = dir_ / "killed";
+  ASSERT_EQ(run("tighten builtin:trefoil:90 -o '" + whole.string() + "'" + args), 0);
+  const std::string script =
+      "cli='" TAUT_CLI "'; out='" + killed.string() + "'; kills=0\n"
+      "for round in $(seq 1 40); do\n"
+      "  if [ -e \"$out/checkpoint.json\" ]; then \"$cli\" tighten -o \"$out\" --resume > /dev/null 2>&1 & \n"
+      "  else \"$cli\" tighten builtin:trefoil:90 -o \"$out\" --force" + args + " > /dev/null 2>&1 & fi\n"
+      "  pid=$!; sleep 0.$((RANDOM % 6 + 1)); kill -9 $pid 2> /dev/null && kills=$((kills + 1))\n"
+      "  wait $pid 2> /dev/null; code=$?\n"
+      "  [ $code -eq 0 ] && break\n"
+      "done\n"
+      "echo $kills > \"$out.kills\"\n";
+  const fs::path script_file = dir_ / "kill.sh";
+  std::ofstream(script_file) << script;
+  std::system(("bash '" + script_file.string() + "'").c_str());
+  const int kills = std::stoi(slurp(dir_ / "killed.kills"));
+  EXPECT_GT(kills, 2);  // it was killed in the middle, more than once
+  ASSERT_TRUE(fs::exists(killed / "summary.json"));
+  const auto cp = nlohmann::json::parse(slurp(killed / "checkpoint.json"));
+  ASSERT_EQ(cp["finished"], true);  // it ran to its end
+  EXPECT_EQ(slurp(whole / "final.vect"), slurp(killed / "final.vect"));
+  EXPECT_EQ(slurp(whole / "final.struts"), slurp(killed / "final.struts"));
+  auto a = nlohmann::json::parse(slurp(whole / "summary.json"));
+  auto b = nlohmann::json::parse(slurp(killed / "summary.json"));
+  for (const char* clock : {"cpu_seconds", "wall_seconds"}) a.erase(clock), b.erase(clock);
+  EXPECT_EQ(a, b);
+  std::set<std::string> kinds;
+  for (const auto& st : a["stages"]) kinds.insert(st["kind"].get<std::string>());
+  EXPECT_EQ(kinds, (std::set<std::string>{"coarsen", "restore", "polish"}));
 }
 
 TEST_F(TightenCli, CtrlCInTheFirstStepsLeavesACheckpointAndExitCode130) {

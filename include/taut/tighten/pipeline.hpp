@@ -135,6 +135,7 @@ struct PipelineState {
   std::string log;     ///< log.csv so far, header included
   bool finished = false;
   std::string input_name;  ///< what the input was called (summary.json's "input")
+  long checkpoint_every = 0;  ///< the run directory's checkpoint cadence, kept by a resume
   /// The starts finished so far, and the best of them (lowest Rop_p with the type kept).
   std::vector<AttemptRecord> attempts;
   int best_attempt = -1;

@@ -31,7 +31,7 @@ struct RunRequest {
   PipelineOptions options;  ///< ignored when resuming
   std::string dir;
   bool resume = false;
-  long checkpoint_every = 1000;  ///< steps between checkpoints (0: only at an interruption)
+  long checkpoint_every = 1000;  ///< steps between checkpoints (0: only at an interruption); a resume keeps the run's
 };
 
 struct RunOutcome {
