@@ -218,21 +218,26 @@ atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas:
                   [](const geom::Component& c) { return c.vertex_count() < kStickVertices; }))
     curve = stick_start(raw);
   fs::create_directories(runs);
-  const bool finished_earlier = fs::exists(rundir / "summary.json");
-  if (!finished_earlier) {
-    // The pipeline of `taut tighten`, in this process (already a child of the atlas).
-    io::write_curve_file(start.string(), curve, io::CurveFormat::vect, true);
-    tighten::RunRequest request;
-    request.input_name = start.string();
-    request.input = curve;
-    request.options = pipeline_options(a);
-    request.dir = rundir.string();
-    request.resume = fs::exists(rundir / "checkpoint.json");
+  // The pipeline of `taut tighten`, in this process (already a child of the atlas): resumed from
+  // its checkpoint where an earlier atlas was stopped during it (a no-op for a finished run).
+  io::write_curve_file(start.string(), curve, io::CurveFormat::vect, true);
+  tighten::RunRequest request;
+  request.input_name = start.string();
+  request.input = curve;
+  request.options = pipeline_options(a);
+  request.dir = rundir.string();
+  request.resume = fs::exists(rundir / "checkpoint.json");
+  const auto keep_going = [](const tighten::TightenProgress&, int) { return !g_stop.load(); };
+  try {
     try {
-      tighten::tighten_in_directory(request, [](const tighten::TightenProgress&, int) { return !g_stop.load(); });
-    } catch (const std::exception& e) {
-      return failed(start.string() + ": " + e.what());
+      tighten::tighten_in_directory(request, keep_going);
+    } catch (const std::invalid_argument&) {
+      if (!request.resume) throw;
+      request.resume = false;  // a checkpoint of an older taut, or unreadable: the run starts again
+      tighten::tighten_in_directory(request, keep_going);
     }
+  } catch (const std::exception& e) {
+    return failed(start.string() + ": " + e.what());
   }
   nlohmann::json summary;
   try {
@@ -293,6 +298,9 @@ int run_atlas(AtlasArgs& a) {
   if (a.runs.empty()) a.runs = fs::path(a.db).replace_extension(".runs").string();
   const std::string settings = settings_of(a);
   if (!a.run_one_input.empty()) {  // the child of a worker
+    // Ctrl-C reaches the whole process group: the run stops with a checkpoint to resume from.
+    std::signal(SIGINT, request_stop);
+    std::signal(SIGTERM, request_stop);
     const atlas::Row row = run_one(a, settings, {a.run_one_input, a.run_one_name});
     io::write_file_atomically(a.row_file, row_to_json(row).dump() + "\n", true);
     return kExitOk;
@@ -343,6 +351,8 @@ int run_atlas(AtlasArgs& a) {
     atlas::run_pool(
         pending, a.jobs, runner,
         [&](const atlas::Row& r) {
+          // An interrupted run is not a result: the next atlas resumes it from its checkpoint.
+          if (r.termination == "interrupted") return;
           store.put(r);
           failed += !r.error.empty();
           std::cout << row_line(r) << std::endl;

@@ -218,6 +218,8 @@ std::string PipelineOptions::to_string() const {
                      tighten.to_string());
 }
 
+std::vector<int> coarse_start_candidates(int k) { return {k, k + 1, k + 2, 2 * k + 2}; }
+
 Plan make_plan(const geom::Link& input, const PipelineOptions& options,
                const std::optional<topology::Identification>& type) {
   options.validate();
@@ -249,7 +251,8 @@ Plan make_plan(const geom::Link& input, const PipelineOptions& options,
   const bool automatic = !options.coarsen && !constrained && options.refine.empty();
   if (automatic && plan.coarsen > 1 && crossing_number(type) >= kMultiStartCrossings) {
     std::vector<int> more;
-    for (int k = plan.coarsen + 1; k <= plan.coarsen + kCoarseStarts - 1; ++k) {
+    for (const int k : coarse_start_candidates(plan.coarsen)) {
+      if (k == plan.coarsen) continue;
       try {
         coarsened(input, k, type);
         more.push_back(k);

@@ -56,15 +56,15 @@ TEST(Pipeline, FromFiveCrossingsSeveralCoarseStartsAreTriedAndTheBestKept) {
   std::vector<int> ks;
   for (const Stage& st : plan.stages)
     if (st.kind == StageKind::coarsen) ks.push_back(st.coarsen);
-  ASSERT_EQ(ks.size(), static_cast<size_t>(kCoarseStarts));
-  for (size_t k = 1; k < ks.size(); ++k) EXPECT_EQ(ks[k], ks[0] + static_cast<int>(k));  // each coarser
+  EXPECT_EQ(ks, coarse_start_candidates(ks[0]));  // all of them keep the type of a (2,5) torus knot
+  for (size_t k = 1; k < ks.size(); ++k) EXPECT_GT(ks[k], ks[k - 1]);  // each coarser
   EXPECT_NE(plan.strategy.find("the best kept"), std::string::npos) << plan.strategy;
   // Run with a small step budget: every start is recorded, the result is the best one's.
   PipelineOptions o;
   o.tighten.max_steps = 40;
   PipelineState st = start_pipeline(start, make_plan(start, o, type), type);
   const PipelineResult r = run_pipeline(st);
-  ASSERT_EQ(st.attempts.size(), static_cast<size_t>(kCoarseStarts));
+  ASSERT_EQ(st.attempts.size(), coarse_start_candidates(plan.coarsen).size());
   double best = 1e300;
   for (const auto& a : st.attempts) {
     EXPECT_EQ(a.type_preserved, true);

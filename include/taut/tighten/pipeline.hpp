@@ -78,11 +78,11 @@ constexpr double kCoarseVerticesPerRopelength = 0.6;
 
 /// From this many crossings on, the automatic plan tightens several coarse starts and keeps the
 /// best: different coarse polygons settle in different critical configurations (7_2 from its DT
-/// code: 65.01 from every 2nd, 3rd, 4th or 6th vertex, 64.10 from every 5th), while the trefoil
-/// and figure-eight land in one.
+/// code: 65.01 from every 2nd, 3rd, 4th or 6th vertex, 64.10 from every 5th; 6_1: 57.69 from every
+/// 2nd to 7th, 56.78 from every 8th), while the trefoil and figure-eight land in one.
 constexpr int kMultiStartCrossings = 5;
-/// How many coarse starts then: K, K + 1, ..., each coarser (longer first moves).
-constexpr int kCoarseStarts = 3;
+/// The coarse starts then: K, its two coarser neighbours and one much coarser, 2K + 2.
+std::vector<int> coarse_start_candidates(int k);
 
 /// The automatic resolution of the result, vertices per unit ropelength: a drawing from a diagram
 /// code (2.6 per unit for 7_2 from its DT code) is refined to it, the starts of ridgerunner's
@@ -96,7 +96,7 @@ constexpr int kPolishAttempt = -1;
 /// where the start is far from critical (residual above kNearlyCriticalResidual) and every K-th
 /// vertex keeps the knot type, K aimed at kCoarseVerticesPerRopelength of the start's Rop_p (at
 /// most 1.5 times a tight ropelength estimated from the crossing number) — none when refinement
-/// stages are given; kCoarseStarts such starts from kMultiStartCrossings crossings on; curves with
+/// stages are given; the coarse_start_candidates from kMultiStartCrossings crossings on; curves with
 /// vertex constraints run as they are; then a polish stage to kMinimumResolution. Throws
 /// std::invalid_argument for a refused --coarsen.
 Plan make_plan(const geom::Link& input, const PipelineOptions& options,
