@@ -38,22 +38,23 @@ struct TightenArgs {
   std::string input, format, rundir;
   bool force = false, resume = false, report = false;
   long checkpoint_every = 1000;
+  double progress_every = 5;  ///< seconds between progress lines without a terminal
   std::string method, coarsen;  ///< "" or "auto": the pipeline chooses
   tighten::PipelineOptions pipeline;
 };
-
-// Without a terminal (batch logs), a progress line this often, in wall seconds.
-constexpr double kBatchProgressSeconds = 5;
 
 // The progress line: every 100 steps in place on a terminal, every few seconds as a line of its
 // own otherwise.
 class ProgressLine {
  public:
-  explicit ProgressLine(const tighten::TightenOptions& o)
-      : terminal_(::isatty(STDERR_FILENO) != 0), eta_(o.stop_residual, o.max_steps, o.time_limit) {}
+  ProgressLine(const tighten::TightenOptions& o, double batch_seconds)
+      : terminal_(::isatty(STDERR_FILENO) != 0),
+        batch_seconds_(batch_seconds),
+        eta_(o.stop_residual, o.max_steps, o.time_limit),
+        next_(batch_seconds) {}
   void update(const tighten::TightenProgress& p, int stage) {
-    if (terminal_ ? p.step % 100 != 0 : p.wall_seconds < next_) return;
-    next_ = p.wall_seconds + kBatchProgressSeconds;
+    if (terminal_ ? p.step % 100 != 0 : !(batch_seconds_ > 0) || p.wall_seconds < next_) return;
+    next_ = p.wall_seconds + batch_seconds_;
     const double left = eta_.update(p.step, p.wall_seconds, p.cpu_seconds, p.residual);
     std::cerr << fmt::format("{}stage {}  step {:>8}  Rop {:.6f}  residual {:.2e}  {:.0f} steps/s  ETA {}{}",
                              terminal_ ? "\r" : "", stage, p.step, p.ropelength, p.residual,
@@ -67,8 +68,9 @@ class ProgressLine {
 
  private:
   bool terminal_;
+  double batch_seconds_;  ///< without a terminal, a line this often (wall seconds; 0: none)
   StopRuleEta eta_;
-  double next_ = kBatchProgressSeconds;
+  double next_;
   bool shown_ = false;
 };
 
@@ -122,7 +124,7 @@ int run(TightenArgs& a) {
     std::cerr << problem << "\n";
     return kExitBadInput;
   }
-  ProgressLine line(a.pipeline.tighten);
+  ProgressLine line(a.pipeline.tighten, a.progress_every);
   report::FrameRecorder frames;  // for the report's player, at the output radius
   auto progress = [&](const tighten::TightenProgress& p, int stage) {
     if (frames.wants(p.step) && p.thickness > 0) {
@@ -264,6 +266,11 @@ std::function<int()> add_tighten_command(CLI::App& app) {
                   "0.6 vertices per unit of the start's ropelength where the start is far from critical "
                   "(trefoil150: 5, fig8_180: 4), 1 otherwise")
       ->default_str("auto");
+  cmd->add_option("--progress-every", args->progress_every,
+                  "Without a terminal (batch logs), a progress line on stderr this often, in wall seconds "
+                  "(0: none; on a terminal the line is updated every 100 steps)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--force", args->force, "Replace the files of a previous run in the run directory");
   cmd->add_flag("--report", args->report, "Also write RUNDIR/report.html (as taut report)");
   cmd->add_flag("--resume", args->resume,

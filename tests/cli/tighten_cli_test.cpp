@@ -163,6 +163,19 @@ TEST_F(TightenCli, KilledAgainAndAgainInEveryStageAndResumedEndsLikeTheUninterru
   EXPECT_EQ(kinds, (std::set<std::string>{"coarsen", "restore", "polish"}));
 }
 
+TEST_F(TightenCli, WithoutATerminalAProgressLineEveryFewSeconds) {
+  // stderr is a pipe here: lines of their own at the interval, none with --progress-every 0.
+  std::string err;
+  ASSERT_EQ(run("tighten builtin:trefoil:90 -o '" + (dir_ / "a").string() + "' --progress-every 0.05", &err), 0);
+  size_t lines = 0;
+  for (size_t at = err.find("stage "); at != std::string::npos; at = err.find("stage ", at + 1)) ++lines;
+  EXPECT_GT(lines, 3u) << err;
+  EXPECT_NE(err.find("residual"), std::string::npos) << err;
+  EXPECT_EQ(err.find('\r'), std::string::npos);  // not the terminal's line drawn over itself
+  ASSERT_EQ(run("tighten builtin:trefoil:90 -o '" + (dir_ / "b").string() + "' --progress-every 0", &err), 0);
+  EXPECT_EQ(err.find("stage "), std::string::npos) << err;
+}
+
 TEST_F(TightenCli, CtrlCInTheFirstStepsLeavesACheckpointAndExitCode130) {
   const std::string args = " --max-steps 300 --checkpoint-every 100000";  // no periodic checkpoint
   const fs::path whole = dir_ / "whole", cut = dir_ / "cut";
