@@ -49,7 +49,7 @@ void BM_DefaultPipeline(benchmark::State& state, const char* spec, int vertices)
   }
   for (auto _ : state) {
     const auto type = topology::identify_quietly(input);
-    tighten::PipelineState st = tighten::start_pipeline(input, tighten::make_plan(input, {}, type), type);
+    tighten::PipelineState st = tighten::start_pipeline(input, tighten::make_plan(input, {}, type));
     const tighten::PipelineResult r = tighten::run_pipeline(st);
     state.counters["rop_p"] = r.summary.ropelength;
     state.counters["residual"] = r.summary.residual;

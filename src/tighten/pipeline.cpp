@@ -292,15 +292,13 @@ std::string log_row(const TightenProgress& p, int stage) {
                      p.kinks, p.step_size, p.corrections, p.failed_solves, stage);
 }
 
-PipelineState start_pipeline(const geom::Link& input, Plan plan,
-                             const std::optional<topology::Identification>& type) {
+PipelineState start_pipeline(const geom::Link& input, Plan plan) {
   PipelineState st;
   st.input = input;
   st.link = input;
   st.log = log_header();
   // The run starts from the input, whatever polygon its first stage works on.
   st.start.ropelength_initial = measure_start(input, plan.tighten).ropelength_initial;
-  if (plan.coarsen > 1) coarsened(input, plan.coarsen, type);  // refused here, before anything runs
   st.plan = std::move(plan);
   return st;
 }

@@ -291,7 +291,7 @@ RunOutcome tighten_in_directory(const RunRequest& request, const PipelineCallbac
   } else {
     request.options.validate();
     const auto type = topology::identify_quietly(request.input);
-    out.state = start_pipeline(request.input, make_plan(request.input, request.options, type), type);
+    out.state = start_pipeline(request.input, make_plan(request.input, request.options, type));
     out.state.input_name = request.input_name;
     out.state.checkpoint_every = request.checkpoint_every;
   }

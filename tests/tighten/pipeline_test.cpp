@@ -16,7 +16,7 @@ namespace {
 
 PipelineResult run_plan(geom::Link input, const PipelineOptions& o, PipelineState* out = nullptr) {
   const auto type = topology::identify_quietly(input);
-  PipelineState st = start_pipeline(input, make_plan(input, o, type), type);
+  PipelineState st = start_pipeline(input, make_plan(input, o, type));
   PipelineResult r = run_pipeline(st);
   if (out) *out = std::move(st);
   return r;
@@ -62,7 +62,7 @@ TEST(Pipeline, FromFiveCrossingsSeveralCoarseStartsAreTriedAndTheBestKept) {
   // Run with a small step budget: every start is recorded, the result is the best one's.
   PipelineOptions o;
   o.tighten.max_steps = 40;
-  PipelineState st = start_pipeline(start, make_plan(start, o, type), type);
+  PipelineState st = start_pipeline(start, make_plan(start, o, type));
   const PipelineResult r = run_pipeline(st);
   ASSERT_EQ(st.attempts.size(), coarse_start_candidates(plan.coarsen).size());
   double best = 1e300;

@@ -146,10 +146,9 @@ struct PipelineState {
 const std::string& log_header();
 std::string log_row(const TightenProgress& p, int stage);
 
-/// A fresh run of `input` with plan `plan`: the log begun (each start's coarse polygon is made when
-/// its first stage begins).
-PipelineState start_pipeline(const geom::Link& input, Plan plan,
-                             const std::optional<topology::Identification>& type);
+/// A fresh run of `input` with plan `plan` (make_plan's, which checked its coarse starts): the log
+/// begun (each start's coarse polygon is made when its first stage begins).
+PipelineState start_pipeline(const geom::Link& input, Plan plan);
 
 struct PipelineResult {
   TightenSummary summary;  ///< the last stage's (counters of the whole run)
