@@ -177,7 +177,7 @@ std::function<int()> add_tighten_command(CLI::App& app) {
       ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "json"}));
   cmd->add_option("--tau", args->pipeline.tighten.tau, "Stiffness tau >= 1")->capture_default_str();
   cmd->add_option("--stop-residual", args->pipeline.tighten.stop_residual,
-                  "Stop when |(-grad L)_I| / |grad L| is at most this")
+                  "Converged when |(-grad L)_I| / |grad L| is at most this (and the plateau test holds)")
       ->capture_default_str();
   cmd->add_option("--plateau-window", args->pipeline.tighten.plateau_window,
                   "Converged also needs the ropelength to have fallen by at most --plateau-tolerance "
@@ -192,8 +192,8 @@ std::function<int()> add_tighten_command(CLI::App& app) {
                   "Stop after this many CPU seconds (0: none)")
       ->capture_default_str();
   cmd->add_option("--stage-time-limit", args->pipeline.stage_time_limit,
-                  "End each --refine/--coarsen stage after this many CPU seconds of its own and go on "
-                  "to the next (0: none; --time-limit still ends the run)")
+                  "End each stage after this many CPU seconds of its own and go on to the next (0: none; "
+                  "--time-limit still ends the run)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--active-tolerance", args->pipeline.tighten.active_tolerance,
@@ -282,7 +282,8 @@ std::function<int()> add_tighten_command(CLI::App& app) {
       ->capture_default_str();
   cmd->footer(
       "With no options the strategy is chosen from the curve (summary.json's \"strategy\"): SQP steps, a "
-      "coarse start where the start is far from critical, then back to the input's vertex counts; "
+      "coarse start where the start is far from critical, then back to the input's vertex counts, four "
+      "coarse starts (the best kept) from 5 crossings on, at least 4 vertices per unit ropelength; "
       "\"converged\" needs the residual and the plateau test (\"stop_test\"). Exit codes: 0 done, 2 bad "
       "input, 130/143 interrupted by SIGINT/SIGTERM (a checkpoint is left to --resume).");
   return [args] { return run(*args); };
