@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -140,10 +141,19 @@ std::vector<double> parallel_times(const Moving& u, const Moving& w, double scal
   return roots_in_unit(c[best], kRelTol * scale2);
 }
 
-bool segments_meet(const Moving& p0, const Moving& p1, const Moving& q0, const Moving& q1,
-                   double scale) {
+// The size of a motion's relative vectors, the scale of its tolerances: a pair's own, so that
+// tiny edges far from the rest of the link are judged by their own size (with the link's
+// diagonal, a pair 1e-4 of it across counted as coplanar and its passages went unseen).
+double motion_size(std::initializer_list<const Moving*> vectors) {
+  double s = 0;
+  for (const Moving* m : vectors) s = std::max(s, m->x.norm() + m->v.norm());
+  return s;
+}
+
+bool segments_meet(const Moving& p0, const Moving& p1, const Moving& q0, const Moving& q1) {
   const Moving e{p1.x - p0.x, p1.v - p0.v}, g{q0.x - p0.x, q0.v - p0.v}, h{q1.x - p0.x, q1.v - p0.v};
   const auto f = triple_product(e, g, h);
+  const double scale = motion_size({&e, &g, &h});
   const double tol = kRelTol * scale;
   auto meet_at = [&](double t) {
     return geom::closest_points(p0.at(t), p1.at(t), q0.at(t), q1.at(t)).distance <= tol;
@@ -166,8 +176,9 @@ bool segments_meet(const Moving& p0, const Moving& p1, const Moving& q0, const M
 
 // Vertex i of a component folds when u = v[i-1] - v[i] and w = v[i+1] - v[i] become parallel
 // and point the same way.
-bool vertex_folds(const Moving& prev, const Moving& mid, const Moving& next, double scale) {
+bool vertex_folds(const Moving& prev, const Moving& mid, const Moving& next) {
   const Moving u{prev.x - mid.x, prev.v - mid.v}, w{next.x - mid.x, next.v - mid.v};
+  const double scale = motion_size({&u, &w});
   for (double t : parallel_times(u, w, scale * scale)) {
     const Vec3 a = u.at(t), b = w.at(t);
     if (a.cross(b).norm() <= 1e-9 * a.norm() * b.norm() && a.dot(b) > 0) return true;
@@ -214,7 +225,7 @@ bool motion_is_intersection_free(const geom::Link& before, const geom::Link& aft
     // Folds at the interior vertices (every vertex of a closed component).
     const int n = A.vertex_count();
     for (int i = A.closed ? 0 : 1; i < (A.closed ? n : n - 1); ++i)
-      if (vertex_folds(verts[k][(i + n - 1) % n], verts[k][i], verts[k][(i + 1) % n], scale)) return false;
+      if (vertex_folds(verts[k][(i + n - 1) % n], verts[k][i], verts[k][(i + 1) % n])) return false;
   }
   const geom::ChainTree tree(std::move(boxes), std::move(owner));
   bool meet = false;
@@ -226,8 +237,7 @@ bool motion_is_intersection_free(const geom::Link& before, const geom::Link& aft
     const auto& A = before.components[ca];
     const auto& B = before.components[cb];
     if (ca == cb && share_vertex(A, ea, eb)) return;
-    meet = segments_meet(verts[ca][ea], verts[ca][A.edge_end(ea)], verts[cb][eb],
-                         verts[cb][B.edge_end(eb)], scale);
+    meet = segments_meet(verts[ca][ea], verts[ca][A.edge_end(ea)], verts[cb][eb], verts[cb][B.edge_end(eb)]);
   });
   return !meet;
 }

@@ -183,5 +183,45 @@ TEST(IsotopyExact, NearMissIsSafe) {
   EXPECT_FALSE(motion_is_intersection_free(a, b));
 }
 
+// Tolerances come from each pair's own size, not the link's: random pairs of short edges that pass
+// through each other stay caught when a still triangle far away makes the link 1e4 wide.
+TEST(IsotopyExact, PassagesOfTinyEdgesAreCaughtWhateverElseTheLinkHolds) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  geom::Component far;
+  far.vertices.resize(3, 3);
+  far.vertices << 1e4, 0, 0, 1e4 + 1, 0, 0, 1e4, 1, 0;
+  int caught_alone = 0, caught_with_far = 0, tried = 0;
+  for (int k = 0; k < 200; ++k) {
+    // Edge p through the origin, edge q moving straight through it along a random direction.
+    const geom::Vec3 dp = geom::Vec3(u(rng), u(rng), u(rng)).normalized();
+    const geom::Vec3 dq = dp.cross(geom::Vec3(u(rng), u(rng), u(rng))).normalized();
+    const geom::Vec3 n = dp.cross(dq).normalized();
+    const double len = 1e-3, gap = 2e-4 * (0.5 + 0.5 * std::abs(u(rng)));
+    geom::Component p, q;
+    p.closed = q.closed = false;
+    p.vertices.resize(2, 3);
+    q.vertices.resize(2, 3);
+    p.vertices.row(0) = (-len * dp).transpose();
+    p.vertices.row(1) = (len * dp).transpose();
+    q.vertices.row(0) = (-len * dq + gap * n).transpose();
+    q.vertices.row(1) = (len * dq + gap * n).transpose();
+    geom::Link a;
+    a.components = {p, q};
+    geom::Link b = a;
+    // To the other side, through p at a time other than 1/2.
+    const double through = gap * (1.3 + 1.5 * std::abs(u(rng)));
+    b.components[1].vertices.rowwise() -= (through * n).transpose();
+    ++tried;
+    caught_alone += !certify_isotopy(a, b).certified;
+    a.components.push_back(far);
+    b.components.push_back(far);
+    caught_with_far += !certify_isotopy(a, b).certified;
+  }
+  EXPECT_EQ(tried, 200);
+  EXPECT_EQ(caught_alone, 200);
+  EXPECT_EQ(caught_with_far, 200);
+}
+
 }  // namespace
 }  // namespace taut::topology
