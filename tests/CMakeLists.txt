@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(taut_tests
+  support/finite_difference_test.cpp
   geom/link_test.cpp
   geom/segment_distance_test.cpp
   geom/chain_tree_test.cpp

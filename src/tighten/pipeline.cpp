@@ -174,6 +174,7 @@ void keep_best(PipelineState& st, TightenSummary& s) {
   best.termination = a.termination;
   best.steps = s.steps;
   best.certified_steps = s.certified_steps;
+  best.isotopy_refusals = s.isotopy_refusals;
   best.rejected_trials = s.rejected_trials;
   best.failed_solves = s.failed_solves;
   best.failed_corrections = s.failed_corrections;

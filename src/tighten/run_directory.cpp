@@ -45,7 +45,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(TightenOptions, tau, stop_residu
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Stage, kind, value, attempt, coarsen)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Plan, stages, tighten, coarsen, input_counts, stage_time_limit,
                                                 strategy)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(TightenStart, steps, certified_steps, rejected_trials,
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(TightenStart, steps, certified_steps, isotopy_refusals, rejected_trials,
                                                 failed_solves, failed_corrections, step_size, cpu_seconds,
                                                 wall_seconds, ropelength_initial, previous_positions,
                                                 previous_direction, recent_merits, loaded_constraints,
@@ -260,6 +260,7 @@ nlohmann::json summary_json(const PipelineState& st, const PipelineResult& r) {
   j["residual"] = s.residual;
   j["steps"] = s.steps;
   j["certified_steps"] = s.certified_steps;
+  j["isotopy_refusals"] = s.isotopy_refusals;
   j["rejected_trials"] = s.rejected_trials;
   j["failed_solves"] = s.failed_solves;
   j["failed_corrections"] = s.failed_corrections;

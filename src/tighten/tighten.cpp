@@ -276,6 +276,7 @@ TightenStart TightenProgress::checkpoint() const { return memory ? *memory : Tig
 void carry_counters(const TightenSummary& s, TightenStart& to) {
   to.steps = s.steps;
   to.certified_steps = s.certified_steps;
+  to.isotopy_refusals = s.isotopy_refusals;
   to.rejected_trials = s.rejected_trials;
   to.failed_solves = s.failed_solves;
   to.failed_corrections = s.failed_corrections;
@@ -322,6 +323,7 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
                                                       : stiff_ropelength(report, options.tau);
   s.steps = start.steps;
   s.certified_steps = start.certified_steps;
+  s.isotopy_refusals = start.isotopy_refusals;
   s.rejected_trials = start.rejected_trials;
   s.failed_solves = start.failed_solves;
   s.failed_corrections = start.failed_corrections;
@@ -435,11 +437,18 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
         }
         Trial trial = make_trial(link, direction, h / dir_move, system, options, cons, s);
         if (trial.report.self_intersection ||
-            !(merit(trial.link, trial.report, options, !cons.empty()) < reference) ||
-            !topology::certify_isotopy(link, trial.link, options.isotopy).certified) {
+            !(merit(trial.link, trial.report, options, !cons.empty()) < reference)) {
           ++s.rejected_trials;
           continue;
         }
+        // The gate: only a motion certified an isotopy is taken, and the count of certificates is
+        // kept here, where they are issued (steps are counted where they are accepted).
+        if (!topology::certify_isotopy(link, trial.link, options.isotopy).certified) {
+          ++s.rejected_trials;
+          ++s.isotopy_refusals;
+          continue;
+        }
+        ++s.certified_steps;
         link = std::move(trial.link);
         report = std::move(trial.report);
         corrections = trial.corrections;
@@ -506,7 +515,6 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
     }
     retried = false;
     ++s.steps;
-    ++s.certified_steps;
     remember_ropelength(memory.recent_ropelengths, s.ropelength, options.plateau_window);
     if (callback) {
       carry_counters(s, memory);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "taut/topology/identify.hpp"
+
 #include "support/random_curves.hpp"
 #include "support/shared_data.hpp"
 #include "taut/catalog/builtin.hpp"
@@ -34,6 +36,37 @@ TEST(Tighten, RopelengthFallsMonotonicallyAndEveryStepIsCertified) {
   EXPECT_NEAR(r.thickness, 1.0, 1e-9);
   EXPECT_NEAR(r.ropelength, s.ropelength, 1e-9 * s.ropelength);
   EXPECT_EQ(s.multipliers.size(), static_cast<long>(s.final_struts.size() + s.final_kinks.size()));
+}
+
+TEST(Tighten, TheIsotopyGateRefusesWhatItCannotCertifyAndEveryStepHasItsCertificate) {
+  // Steps of up to 2 thicknesses against the cheap test alone (no bisection, no exact check): a
+  // trial moving a vertex by half the clearance or more cannot be certified, and the gate must
+  // refuse it; the run goes on with the shorter trials it can certify.
+  geom::Link link = catalog::parametric_trefoil(60);
+  const auto type = topology::identify(link);
+  TightenOptions o;
+  o.max_steps = 150;
+  o.max_step = 2.0;
+  o.spectral_steps = false;  // first trials at twice the last step: large ones keep coming
+  o.isotopy.max_depth = 0;
+  o.isotopy.exact_fallback = false;
+  long certified_by_callback = 0;
+  const auto s = tighten(link, o, [&](const TightenProgress& p) {
+    // Each step the callback sees was certified just now: the count rose by exactly one.
+    EXPECT_EQ(p.certified_steps, ++certified_by_callback);
+    return true;
+  });
+  EXPECT_GT(s.steps, 20);
+  EXPECT_GT(s.isotopy_refusals, 0);  // the gate had something to catch
+  EXPECT_EQ(s.certified_steps, s.steps);
+  EXPECT_LT(s.ropelength, s.ropelength_initial);
+  EXPECT_TRUE(topology::same_type(type, topology::identify(link)));
+  // With the default gate (bisection and the exact check) the same trials are certified.
+  geom::Link again = catalog::parametric_trefoil(60);
+  o.isotopy = {};
+  const auto d = tighten(again, o);
+  EXPECT_LT(d.isotopy_refusals, s.isotopy_refusals);
+  EXPECT_EQ(d.certified_steps, d.steps);
 }
 
 TEST(Tighten, SingleThreadedRunsAreDeterministic) {

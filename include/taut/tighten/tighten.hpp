@@ -107,6 +107,7 @@ const char* termination_name(Termination t);
 /// uninterrupted run would have done (single-threaded runs are deterministic).
 struct TightenStart {
   long steps = 0, certified_steps = 0, rejected_trials = 0, failed_solves = 0;
+  long isotopy_refusals = 0;
   long failed_corrections = 0;
   double step_size = 0;  ///< 0: options.max_step
   double newton_damping = 0;  ///< μ of Method::newton; 0: options.newton.damping
@@ -153,7 +154,10 @@ struct TightenSummary {
   Termination termination = Termination::max_steps;
   /// Which test ended the run, in words (e.g. the residual and the fall over the window).
   std::string stop_test;
+  /// certified_steps counts the isotopy certificates of accepted trials where they are issued (it
+  /// equals steps unless the gate is broken); isotopy_refusals the trials the gate refused.
   long steps = 0, certified_steps = 0, rejected_trials = 0, failed_solves = 0;
+  long isotopy_refusals = 0;
   long failed_corrections = 0;  ///< Newton corrections that failed (the step fell back on rescaling)
   long newton_steps = 0;        ///< accepted SQP steps (Method::newton)
   double ropelength_initial = 0, ropelength = 0, thickness = 0, residual = 1;
