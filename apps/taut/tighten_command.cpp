@@ -144,6 +144,10 @@ int run(TightenArgs& a) {
   } catch (const std::invalid_argument& e) {
     std::cerr << (a.input.empty() ? a.rundir : a.input) << ": " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const std::exception& e) {  // a file that cannot be written (a full disk, no permission)
+    line.finish();
+    std::cerr << "tighten: " << e.what() << "\n";
+    return kExitRunFailed;
   }
   line.finish();
   const auto& j = out.summary;

@@ -104,9 +104,13 @@ void write_file_atomically(const std::string& path, const std::string& text, boo
   const std::string tmp = path + ".tmp-taut";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(tmp + ": cannot open for writing");
+    if (!out) throw std::runtime_error(path + ": cannot open for writing");
     out << text;
-    if (!out.flush()) throw std::runtime_error(tmp + ": write failed");
+    out.close();
+    if (!out) {  // a full disk: no half-written file stays behind
+      fs::remove(tmp, ec);
+      throw std::runtime_error(path + ": write failed (disk full?)");
+    }
   }
   fs::rename(tmp, path, ec);
   if (ec) {

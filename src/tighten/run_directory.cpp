@@ -296,7 +296,15 @@ RunOutcome tighten_in_directory(const RunRequest& request, const PipelineCallbac
     out.state.input_name = request.input_name;
     out.state.checkpoint_every = request.checkpoint_every;
   }
-  fs::create_directories(dir);
+  // Before any work: a folder that cannot be made or written fails now, not after the run.
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(request.dir + ": cannot create the run directory (" + ec.message() + ")");
+  try {
+    write_text(dir / "log.csv", out.state.log);
+  } catch (const std::exception&) {
+    throw std::runtime_error(request.dir + ": cannot write into the run directory");
+  }
   CheckpointSink sink{out.state.checkpoint_every,
                       [&](const PipelineState& st) { write_checkpoint(request.dir, st); }};
   out.result = run_pipeline(out.state, progress, sink);

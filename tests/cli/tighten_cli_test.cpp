@@ -176,6 +176,45 @@ TEST_F(TightenCli, WithoutATerminalAProgressLineEveryFewSeconds) {
   EXPECT_EQ(err.find("stage "), std::string::npos) << err;
 }
 
+TEST_F(TightenCli, AFolderThatCannotBeMadeFailsBeforeTheRun) {
+  const fs::path file = dir_ / "a-file";
+  std::ofstream(file) << "not a folder\n";
+  std::string err;
+  EXPECT_EQ(run("tighten builtin:trefoil:90 -o '" + (file / "run").string() + "'", &err), 1);
+  EXPECT_NE(err.find("cannot create the run directory"), std::string::npos) << err;
+  EXPECT_EQ(err.find("step"), std::string::npos) << err;  // nothing was run
+}
+
+TEST_F(TightenCli, AFullDiskEndsTheRunWithAClearErrorAndTheLastCheckpointIntact) {
+  const fs::path mnt = dir_ / "small";
+  fs::create_directories(mnt);
+  if (std::system(("mount -t tmpfs -o size=48k tmpfs '" + mnt.string() + "' 2> /dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs here (needs root)";
+  std::string err;
+  const int code = run("tighten builtin:trefoil:90 -o '" + (mnt / "run").string() + "' --checkpoint-every 10", &err);
+  const fs::path cp = mnt / "run" / "checkpoint.json";
+  const bool have_checkpoint = fs::exists(cp);
+  nlohmann::json j;
+  bool parses = false;
+  if (have_checkpoint) {
+    try {
+      j = nlohmann::json::parse(slurp(cp));
+      parses = true;
+    } catch (const std::exception&) {
+    }
+  }
+  std::vector<std::string> temporaries;
+  for (const auto& e : fs::directory_iterator(mnt / "run"))
+    if (e.path().string().ends_with(".tmp-taut")) temporaries.push_back(e.path().filename().string());
+  std::system(("umount '" + mnt.string() + "'").c_str());
+  EXPECT_EQ(code, 1);
+  EXPECT_NE(err.find("disk full"), std::string::npos) << err;
+  ASSERT_TRUE(have_checkpoint);
+  EXPECT_TRUE(parses);  // the last checkpoint that was written whole
+  EXPECT_GT(j.value("steps", 0L), 0);
+  EXPECT_TRUE(temporaries.empty());
+}
+
 TEST_F(TightenCli, CtrlCInTheFirstStepsLeavesACheckpointAndExitCode130) {
   const std::string args = " --max-steps 300 --checkpoint-every 100000";  // no periodic checkpoint
   const fs::path whole = dir_ / "whole", cut = dir_ / "cut";

@@ -43,7 +43,8 @@ struct RunOutcome {
 
 /// Runs or resumes the tightening in request.dir (created when missing). Throws io::ParseError for
 /// an unreadable checkpoint, std::invalid_argument for a refused plan, curve or missing checkpoint,
-/// std::runtime_error when a file cannot be written. An interrupted run (the callback returned
+/// std::runtime_error when a file cannot be written (a directory that cannot be made or written
+/// into fails before the run starts). An interrupted run (the callback returned
 /// false) leaves a checkpoint at the interruption and its results so far.
 RunOutcome tighten_in_directory(const RunRequest& request, const PipelineCallback& progress = {});
 
