@@ -61,6 +61,58 @@ Laurent2 split_circle() {
   return p;
 }
 
+// The diagram's connected pieces: components joined by a crossing belong to one piece; each piece
+// with its crossings renumbered from 0. libhomfly crashes (SIGSEGV) on a split diagram of two or
+// more pieces with crossings, and the polynomial of a split union is the product of the pieces'
+// times (v^-1 - v) / z for each split.
+std::vector<Diagram> split_pieces(const Diagram& d) {
+  const int n = d.component_count();
+  std::vector<int> root(n);
+  for (int c = 0; c < n; ++c) root[c] = c;
+  auto find = [&](int c) {
+    while (root[c] != c) c = root[c] = root[root[c]];
+    return c;
+  };
+  for (const auto& [over, under] : crossing_components(d)) root[find(over)] = find(under);
+  std::vector<Diagram> pieces;
+  std::vector<int> piece_of_root(n, -1);
+  std::vector<int> renumbered(d.crossing_count(), -1);
+  for (int c = 0; c < n; ++c) {
+    int& k = piece_of_root[find(c)];
+    if (k < 0) {
+      k = static_cast<int>(pieces.size());
+      pieces.emplace_back();
+    }
+    Diagram& piece = pieces[static_cast<size_t>(k)];
+    std::vector<Pass> seq = d.components[c];
+    for (Pass& pass : seq) {
+      int& x = renumbered[pass.crossing];
+      if (x < 0) {
+        x = piece.crossing_count();
+        piece.signs.push_back(d.signs[pass.crossing]);
+      }
+      pass.crossing = x;
+    }
+    piece.components.push_back(std::move(seq));
+  }
+  return pieces;
+}
+
+// libhomfly on one connected diagram with crossings.
+Laurent2 connected_homfly(const Diagram& piece) {
+  std::string input = jenkins_input(piece);
+  std::lock_guard<std::mutex> lock(library_mutex());
+  static const bool gc_ready = [] {
+    GC_INIT();
+    GC_set_warn_proc([](char*, GC_word) {});  // the library never prints
+    return true;
+  }();
+  (void)gc_ready;
+  const Poly* poly = homfly(input.data());
+  if (!poly) throw std::runtime_error("homfly: libhomfly returned no polynomial");
+  return from_jenkins(*poly);
+}
+
 }  // namespace
 
 Laurent2 homfly_polynomial(const Diagram& d) {
@@ -78,22 +130,13 @@ Laurent2 homfly_polynomial(const Diagram& d) {
     }
   }
   Laurent2 p = Laurent2::monomial(1, 0, 0);
+  int splits = circles - 1;  // the unknot itself, when there is nothing else
   if (!core.components.empty()) {
-    std::string input = jenkins_input(core);
-    std::lock_guard<std::mutex> lock(library_mutex());
-    static const bool gc_ready = [] {
-      GC_INIT();
-      GC_set_warn_proc([](char*, GC_word) {});  // the library never prints
-      return true;
-    }();
-    (void)gc_ready;
-    const Poly* poly = homfly(input.data());
-    if (!poly) throw std::runtime_error("homfly: libhomfly returned no polynomial");
-    p = from_jenkins(*poly);
-  } else {
-    --circles;  // one circle is the unknot itself
+    const auto pieces = split_pieces(core);
+    for (const Diagram& piece : pieces) p = p * connected_homfly(piece);
+    splits = static_cast<int>(pieces.size()) - 1 + circles;
   }
-  for (int k = 0; k < circles; ++k) p = p * split_circle();
+  for (int k = 0; k < splits; ++k) p = p * split_circle();
   return p;
 }
 

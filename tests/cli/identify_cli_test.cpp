@@ -51,6 +51,18 @@ TEST_F(IdentifyCli, JsonHasTheContractFields) {
   EXPECT_EQ(j["candidates"], nlohmann::json::array({"3_1"}));
 }
 
+TEST_F(IdentifyCli, SplitDiagramsAreIdentifiedNotCrashedOn) {
+  // Two separate Hopf links, and a trefoil beside a Hopf link: libhomfly alone died with SIGSEGV.
+  for (const char* pd : {"pd:[[1,3,2,4],[4,2,3,1],[5,7,6,8],[8,6,7,5]]",
+                         "pd:[[1,5,2,4],[3,1,4,6],[5,3,6,2],[7,9,8,10],[10,8,9,7]]"}) {
+    const Result r = run(std::string("'") + pd + "' --json");
+    ASSERT_EQ(r.code, 0) << pd << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j["homfly"].is_null()) << pd;
+    EXPECT_FALSE(j["jones"].is_null()) << pd;
+  }
+}
+
 TEST_F(IdentifyCli, CurvesAndPdFiles) {
   Result r = run("builtin:hopf:30 --json");
   ASSERT_EQ(r.code, 0) << r.err;

@@ -18,6 +18,29 @@ TEST(Homfly, TrefoilsOfBothHands) {
   EXPECT_EQ(jones_from_homfly(homfly_polynomial(mirror(right))).to_string("t", 2), "-t^-4 + t^-3 + t^-1");
 }
 
+// Two or more pieces with crossings crashed libhomfly (SIGSEGV): the pieces are computed apart and
+// multiplied, with (v^-1 - v) / z for each split.
+TEST(Homfly, SplitDiagramsAreTheProductOfTheirPieces) {
+  const Diagram hopf = from_pd("pd:[[1,3,2,4],[4,2,3,1]]");
+  const Diagram trefoil = from_pd("pd:[[1,5,2,4],[3,1,4,6],[5,3,6,2]]");
+  Diagram unlink;
+  unlink.components.resize(2);
+  const Laurent2 split = homfly_polynomial(unlink);  // (v^-1 - v) / z
+  const Diagram two_hopf = from_pd("pd:[[1,3,2,4],[4,2,3,1],[5,7,6,8],[8,6,7,5]]");
+  EXPECT_EQ(two_hopf.component_count(), 4);
+  const Laurent2 p = homfly_polynomial(two_hopf);
+  EXPECT_EQ(p, homfly_polynomial(hopf) * homfly_polynomial(hopf) * split);
+  // A trefoil beside a Hopf link, and beside both and a circle.
+  const Diagram beside = from_pd("pd:[[1,5,2,4],[3,1,4,6],[5,3,6,2],[7,9,8,10],[10,8,9,7]]");
+  EXPECT_EQ(homfly_polynomial(beside), homfly_polynomial(trefoil) * homfly_polynomial(hopf) * split);
+  Diagram more = beside;
+  more.components.emplace_back();
+  EXPECT_EQ(homfly_polynomial(more), homfly_polynomial(beside) * split);
+  // Jones follows: V(L1 u L2) = V(L1) V(L2) (-t^(1/2) - t^(-1/2)).
+  EXPECT_EQ(jones_from_homfly(p), jones_from_homfly(homfly_polynomial(hopf)) *
+                                      jones_from_homfly(homfly_polynomial(hopf)) * jones_from_homfly(split));
+}
+
 TEST(Homfly, FigureEightIsAmphichiral) {
   const Diagram fig8 = from_pd("PD[X[4, 2, 5, 1], X[8, 6, 1, 5], X[6, 3, 7, 4], X[2, 7, 3, 8]]");
   const Laurent2 p = homfly_polynomial(fig8);
