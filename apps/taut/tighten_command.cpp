@@ -283,7 +283,8 @@ std::function<int()> add_tighten_command(CLI::App& app) {
   cmd->add_option("--checkpoint-every", args->checkpoint_every,
                   "Write checkpoint.vect/.json and log.csv every this many steps (0: only when interrupted; a "
                   "resume keeps the run's)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0L, 1'000'000'000L));
   cmd->footer(
       "With no options the strategy is chosen from the curve (summary.json's \"strategy\"): SQP steps, a "
       "coarse start where the start is far from critical, then back to the input's vertex counts, four "

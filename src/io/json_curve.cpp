@@ -73,6 +73,14 @@ geom::Link read_json(const std::string& text, const std::string& name) {
     throw ParseError(
         name, line_of_byte(text, e.byte),
         "expected valid JSON: " + (cut == std::string::npos ? what : what.substr(cut)));
+  } catch (const json::out_of_range& e) {
+    // A number beyond double's range (1e999): the library names the token, not its place.
+    const std::string what = e.what();
+    const size_t open = what.find('\''), close = what.rfind('\'');
+    const std::string token = open < close ? what.substr(open + 1, close - open - 1) : "";
+    const size_t at = token.empty() ? std::string::npos : text.find(token);
+    throw ParseError(name, at == std::string::npos ? 0 : line_of_byte(text, at + 1),
+                     "expected a finite number" + (token.empty() ? std::string() : ", found " + token));
   }
   if (!doc.is_object() || !doc.contains("components") || !doc["components"].is_array())
     throw ParseError(name, 1, "expected an object with a \"components\" array");

@@ -38,6 +38,15 @@ TEST(JsonCurve, ErrorsNameLineOrField) {
   } catch (const ParseError& e) {
     EXPECT_NE(std::string(e.what()).find("components[0].vertices[1]"), std::string::npos);
   }
+  // A number beyond double's range: a ParseError at its line (the JSON library's out_of_range
+  // escaped before and aborted measure and tighten).
+  try {
+    read_json("{\"components\": [\n {\"vertices\": [[0,0,0],[1,0,0],\n [1e999,1,0]]}]}", "big.json");
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.line(), 3) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1e999"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CurveFile, WriteRefusesToOverwriteAndLeavesNoTemporaryFile) {
