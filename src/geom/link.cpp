@@ -57,9 +57,20 @@ void validate_link(const Link& link) {
         throw std::invalid_argument(where + " vertex " + std::to_string(i) +
                                     ": coordinates must be finite numbers");
       }
+      // Squared distances and the cubics of the isotopy check overflow or underflow beyond this:
+      // a trefoil scaled by 1e100 measured Rop_p 22.46 with no struts. Ropelength is scale-free.
+      if (!(c.vertices.row(i).cwiseAbs().maxCoeff() <= kLargestCoordinate)) {
+        throw std::invalid_argument(where + " vertex " + std::to_string(i) +
+                                    ": coordinates must be at most 1e30 in size (ropelength is scale-free: "
+                                    "rescale the curve)");
+      }
     }
     for (int e = 0; e < c.edge_count(); ++e) {
       const double len = (c.vertex(c.edge_end(e)) - c.vertex(e)).norm();
+      if (len > 0 && len < kSmallestEdge) {
+        throw std::invalid_argument(where + " vertex " + std::to_string(c.edge_end(e)) +
+                                    ": an edge shorter than 1e-30 (ropelength is scale-free: rescale the curve)");
+      }
       if (!(len > 0)) {
         throw std::invalid_argument(where + " vertex " + std::to_string(c.edge_end(e)) +
                                     ": repeats vertex " + std::to_string(e) +

@@ -61,6 +61,29 @@ TEST(Thickness, RegularPolygonRopelengthIsTwoNTanPiOverN) {
   EXPECT_EQ(checked, 998);
 }
 
+// Ropelength is scale-free over the whole range of sizes taut accepts; beyond it a curve is
+// refused (a trefoil scaled by 1e100 measured 22.46 with no struts, by 1e-160 "repeats vertex 0").
+TEST(Thickness, RopelengthIsTheSameAtEveryAcceptedScaleAndOtherScalesAreRefused) {
+  const geom::Link base = catalog::builtin_curve("trefoil:120");
+  const auto reference = measure_thickness(base);
+  int compared = 0;
+  for (const double scale : {1e-29, 1e-20, 1e-8, 1e8, 1e20, 1e29}) {
+    geom::Link scaled = base;
+    for (auto& c : scaled.components) c.vertices *= scale;
+    ASSERT_NO_THROW(geom::validate_link(scaled)) << scale;
+    const auto r = measure_thickness(scaled);
+    EXPECT_NEAR(r.ropelength, reference.ropelength, 1e-9 * reference.ropelength) << scale;
+    EXPECT_EQ(r.struts.size(), reference.struts.size()) << scale;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 6);
+  for (const double scale : {1e-40, 1e-100, 1e-160, 1e40, 1e100, 1e300}) {
+    geom::Link scaled = base;
+    for (auto& c : scaled.components) c.vertices *= scale;
+    EXPECT_THROW(geom::validate_link(scaled), std::invalid_argument) << scale;
+  }
+}
+
 TEST(Thickness, FinelySampledCircleTendsToTwoPi) {
   // rho_G of a round curve needs every vertex pair (all point-tangent radii are equal), so it
   // is checked on a smaller circle.

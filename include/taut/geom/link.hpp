@@ -46,8 +46,14 @@ struct Link {
 /// Length of one component (sum of its edge lengths).
 double component_length(const Component& c);
 
+/// The range of sizes taut computes with: coordinates at most kLargestCoordinate, edges at least
+/// kSmallestEdge long (beyond, squared distances and the isotopy check's cubics leave double's
+/// range). Ropelength is scale-free, so a curve outside is refused with that advice.
+constexpr double kLargestCoordinate = 1e30;
+constexpr double kSmallestEdge = 1e-30;
+
 /// Throws std::invalid_argument naming the component and vertex at fault when a component has
-/// too few vertices (closed < 3, open < 2), a non-finite coordinate or a zero-length edge.
+/// too few vertices (closed < 3, open < 2), a non-finite coordinate, a zero-length edge or a size outside that range.
 void validate_link(const Link& link);
 
 /// A closed polygon with n vertices on the circle of the given radius in the xy-plane.
