@@ -5,6 +5,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "curve_input.hpp"
@@ -17,7 +18,7 @@ namespace {
 
 struct MeshArgs {
   std::string input, format, output;
-  double radius = 0;  // 0: the curve's thickness
+  std::optional<double> radius;  // none: the curve's thickness
   int sides = 16;
   bool force = false;
 };
@@ -25,10 +26,15 @@ struct MeshArgs {
 int run_mesh(const MeshArgs& a) {
   const auto loaded = load_curve_or_report(a.input, a.format);
   if (!loaded) return kExitBadInput;
+  // --radius: a positive size of the curve's own scale, or nothing (the curve's thickness).
+  if (a.radius && !(*a.radius > 0 && *a.radius <= geom::kLargestCoordinate)) {
+    std::cerr << "taut mesh: --radius expects a positive number up to 1e30 (or none: the curve's thickness)\n";
+    return kExitBadInput;
+  }
   geom::TubeOptions o;
   o.sides = a.sides;
-  o.radius = a.radius;
-  if (!(o.radius > 0)) {
+  o.radius = a.radius.value_or(0);
+  if (!a.radius) {
     const auto r = thickness::measure_thickness(*loaded);
     if (!(r.thickness > 0)) {
       std::cerr << a.input << ": the curve meets itself (thickness 0); give --radius\n";

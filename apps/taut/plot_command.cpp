@@ -26,6 +26,11 @@ struct PlotArgs {
 };
 
 int run_plot(const PlotArgs& a) {
+  // The plots are SVG: another extension would put SVG into a file named as something else.
+  if (std::filesystem::path(a.output).extension() != ".svg") {
+    std::cerr << "taut plot: -o " << a.output << ": the plots are SVG; expected a file name ending in .svg\n";
+    return kExitBadInput;
+  }
   if (a.kind == "convergence" || a.kind == "rho" || a.kind == "f") {
     std::string svg;
     try {

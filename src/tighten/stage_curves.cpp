@@ -83,6 +83,13 @@ geom::Link refined(const geom::Link& link, double rate, double tau) {
   // Resampling a coarse polygon thins it a little, so the counts are raised until the new curve
   // has `rate` vertices per unit of its own ropelength (two more tries at most, 10 % each).
   double per_length = rate / t;
+  // A mistyped rate (1e6) must not resample toward 5e7 vertices and gigabytes.
+  double length = 0;
+  for (const auto& c : link.components) length += geom::component_length(c);
+  const double wanted = per_length * length;
+  if (!(wanted <= kMaxResampledVertices))
+    throw std::invalid_argument(fmt::format("{:g} vertices per unit ropelength would give {:.3g} vertices (at most {})",
+                                            rate, wanted, kMaxResampledVertices));
   geom::Link next;
   for (int attempt = 0; attempt < 3; ++attempt) {
     try {

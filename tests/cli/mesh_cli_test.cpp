@@ -29,6 +29,12 @@ TEST(MeshCli, WritesEachFormatAndRefusesToOverwrite) {
   EXPECT_NE(ply.find("element face 960\n"), std::string::npos);
   EXPECT_EQ(run("builtin:trefoil:60 -o '" + (dir / "t.vect").string() + "'"), 2);  // not a mesh name
   EXPECT_FALSE(fs::exists(dir / "t.vect"));
+  // A radius that is no size is refused (it used to fall back on the thickness, or mesh 1e300).
+  for (const char* radius : {"-1", "0", "nan", "1e300"}) {
+    EXPECT_EQ(run("builtin:trefoil:60 -o '" + (dir / "r.stl").string() + "' --radius " + radius), 2) << radius;
+    EXPECT_FALSE(fs::exists(dir / "r.stl")) << radius;
+  }
+  EXPECT_EQ(run("builtin:trefoil:60 -o '" + (dir / "r.stl").string() + "' --radius 0.2"), 0);
   fs::remove_all(dir);
 }
 
@@ -50,6 +56,8 @@ TEST(PlotCli, ContactMapAndCurvaturePlot) {
   EXPECT_EQ(plot("curvature builtin:trefoil:80 -o '" + (dir / "k.svg").string() + "'"), 2);  // exists
   EXPECT_EQ(plot("bananas builtin:trefoil:80 -o '" + (dir / "x.svg").string() + "'"), 2);
   EXPECT_FALSE(fs::exists(dir / "x.svg"));
+  EXPECT_EQ(plot("curvature builtin:trefoil:80 -o '" + (dir / "k.png").string() + "'"), 2);  // SVG only
+  EXPECT_FALSE(fs::exists(dir / "k.png"));
   fs::remove_all(dir);
 }
 

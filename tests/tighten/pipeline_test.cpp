@@ -103,6 +103,20 @@ TEST(Pipeline, NearlyCriticalStartIsTightenedAsItIs) {
   EXPECT_NE(plan.strategy.find("nearly critical"), std::string::npos) << plan.strategy;
 }
 
+TEST(Pipeline, AMistypedRefinementIsRefusedBeforeItAllocates) {
+  // --refine 1e6 resampled toward 5e7 vertices (7.4 GB).
+  PipelineOptions o;
+  o.refine = {1e6};
+  const geom::Link curve = catalog::builtin_curve("trefoil:60");
+  PipelineState st = start_pipeline(curve, make_plan(curve, o, topology::identify_quietly(curve)));
+  try {
+    run_pipeline(st);
+    FAIL() << "refined";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 1000000"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Pipeline, RefusedCoarseningIsAnError) {
   PipelineOptions o;
   o.coarsen = 10;

@@ -15,6 +15,8 @@ namespace taut::tighten {
 /// A resampled polygon must stay this many tube radii inside the old tube, so that it is the
 /// same knot.
 constexpr double kResampleTube = 0.25;
+/// Refinement refuses to go beyond this many vertices.
+constexpr int kMaxResampledVertices = 1'000'000;
 
 /// Every K-th vertex of each component, checked to have the invariants of `type` (subsampling an
 /// untight curve can change its knot type). Throws std::invalid_argument saying why not.
