@@ -141,6 +141,13 @@ tighten::PipelineOptions pipeline_options(const AtlasArgs& a) {
   return o;
 }
 
+// Eight hex digits of the settings (FNV-1a): the run folders of different settings apart.
+std::string settings_digest(const std::string& settings) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char c : settings) h = (h ^ c) * 1099511628211ull;
+  return fmt::format("{:08x}", static_cast<std::uint32_t>(h ^ (h >> 32)));
+}
+
 // The start for a stick polygon: a minimal stick knot nearly touches itself (Rop_p in the
 // thousands), so it is redrawn from its own diagram (the same type, Rop_p in the hundreds) with
 // 6 vertices per crossing: coarse polygons tighten fastest (10_100: converged in 15 s at 72
@@ -192,7 +199,10 @@ atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas:
   row.name = job.name;
   row.settings = settings;
   const fs::path runs(a.runs);
-  const fs::path rundir = runs / job.name, start = runs / (job.name + ".start.vect");
+  // One run folder per input and settings: a re-run with other settings must not take up the
+  // results of the first.
+  const std::string key = job.name + "." + settings_digest(settings);
+  const fs::path rundir = runs / key, start = runs / (key + ".start.vect");
   row.rundir = rundir.string();
   auto failed = [&](const std::string& why) {
     row.termination = "failed";
@@ -214,9 +224,13 @@ atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas:
   } catch (const std::exception&) {
   }
   geom::Link curve = raw;
-  if (std::any_of(raw.components.begin(), raw.components.end(),
-                  [](const geom::Component& c) { return c.vertex_count() < kStickVertices; }))
-    curve = stick_start(raw);
+  try {
+    if (std::any_of(raw.components.begin(), raw.components.end(),
+                    [](const geom::Component& c) { return c.vertex_count() < kStickVertices; }))
+      curve = stick_start(raw);
+  } catch (const std::exception& e) {  // a stick polygon that meets itself
+    return failed(job.input + ": " + e.what());
+  }
   fs::create_directories(runs);
   // The pipeline of `taut tighten`, in this process (already a child of the atlas): resumed from
   // its checkpoint where an earlier atlas was stopped during it (a no-op for a finished run).

@@ -67,6 +67,20 @@ check "completed with one row per input" "[ \$(rows $work/killed.sqlite | wc -l)
 "$taut" atlas --db "$work/local.sqlite" --summary --against "$published" > "$work/summary.txt"
 tail -1 "$work/summary.txt"
 check "the summary compares 19 knots with the published table" "grep -q '19 compared with the published table' $work/summary.txt"
+# A stick polygon that meets itself fails its row and the atlas goes on; a re-run with other
+# settings makes rows of its own from runs of its own (not the old results from shared folders).
+mkdir -p "$work/in2"
+cp "$sticks/3_1.txt" "$work/in2/"
+printf '0 0 0\n1 1 0\n1 0 0\n0 1 0\n' > "$work/in2/bowtie.txt"
+"$taut" atlas "$work/in2" --db "$work/two.sqlite" --max-steps-per-run 100 --coarsen 1 --resolution 0 > "$work/two1.out" 2>&1
+code=$?
+check "a self-intersecting stick fails its row, exit 1" "[ $code -eq 1 ] && grep -q 'bowtie.*failed' $work/two1.out"
+check "and the other input is tightened" "grep -q '^3_1 ' $work/two1.out && ! grep -q '^3_1 .*failed' $work/two1.out"
+"$taut" atlas "$work/in2" --db "$work/two.sqlite" --max-steps-per-run 200 --coarsen 1 --resolution 0 > "$work/two2.out" 2>&1
+steps1=$(grep '^3_1 ' "$work/two1.out" | grep -o '[0-9]* steps')
+steps2=$(grep '^3_1 ' "$work/two2.out" | grep -o '[0-9]* steps')
+check "other settings, other runs ($steps1, then $steps2)" "[ \"$steps1\" = '100 steps' ] && [ \"$steps2\" = '200 steps' ]"
+
 "$taut" atlas --db "$work/none.sqlite" --summary 2> /dev/null
 code=$?
 check "a missing database is exit 2" "[ $code -eq 2 ]"
