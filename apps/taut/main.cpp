@@ -3,9 +3,43 @@
 #include <malloc.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
+
+namespace {
+
+// Edit distance, for "did you mean" on a mistyped command.
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The command a first word that is none was probably meant to be ("" when none is close).
+std::string nearest_command(const CLI::App& app, const std::string& word) {
+  std::string best;
+  size_t best_distance = 3;  // at most two edits away
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    const size_t d = edit_distance(word, sub->get_name());
+    if (d < best_distance) best_distance = d, best = sub->get_name();
+  }
+  return best;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // Every tightening step allocates and frees the same large sparse-factorisation buffers; keep
@@ -34,6 +68,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    // A first word that is no command: name the command it is closest to.
+    const auto subs = app.get_subcommands({});
+    const bool known = argc > 1 && std::any_of(subs.begin(), subs.end(), [&](const CLI::App* sub) {
+                         return sub->get_name() == argv[1];
+                       });
+    if (argc > 1 && argv[1][0] != '-' && !known) {
+      const std::string near = nearest_command(app, argv[1]);
+      std::cerr << "taut: " << argv[1] << " is not a command"
+                << (near.empty() ? "" : "; did you mean " + near + "?") << " (taut --help lists them)\n";
+      return taut::cli::kExitBadInput;
+    }
     app.exit(e);
     return taut::cli::kExitBadInput;
   }

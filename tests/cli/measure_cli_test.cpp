@@ -47,6 +47,16 @@ class MeasureCli : public ::testing::Test {
   fs::path dir_;
 };
 
+TEST(TautCli, AMistypedCommandIsNamedWithTheNearestOne) {
+  const Result typo = taut::test::run_cli("measre builtin:trefoil");
+  EXPECT_EQ(typo.code, 2);
+  EXPECT_NE(typo.err.find("did you mean measure?"), std::string::npos) << typo.err;
+  const Result far = taut::test::run_cli("bananas");
+  EXPECT_EQ(far.code, 2);
+  EXPECT_NE(far.err.find("bananas is not a command"), std::string::npos) << far.err;
+  EXPECT_EQ(far.err.find("did you mean"), std::string::npos) << far.err;
+}
+
 TEST_F(MeasureCli, JsonHasTheContractFields) {
   const Result r = run("measure builtin:trefoil:200 --json --smooth");
   ASSERT_EQ(r.code, 0) << r.err;
