@@ -184,7 +184,7 @@ std::function<int()> add_identify_command(CLI::App& app) {
                   "PD[X[...]] or one crossing per line: four labels and the handedness)")
       ->required();
   cmd->add_option("--format", args->format, "Curve format when the extension does not tell")
-      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "json"}));
+      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "csv", "json"}));
   cmd->add_flag("--json", args->json, "Print a JSON object instead of a table");
   cmd->add_option("--seed", args->options.projection.seed, "Seed of the projection directions")
       ->capture_default_str();

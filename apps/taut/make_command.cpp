@@ -90,7 +90,7 @@ std::function<int()> add_make_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Curve file to write (.vect, .tsv, .json)")
       ->required();
   cmd->add_option("--format", args->format, "Output format when the extension does not tell")
-      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "json"}));
+      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "csv", "json"}));
   cmd->add_option("--vertices", args->vertices, "Resample every component to this many vertices")
       ->check(CLI::Range(3, 100000000));
   cmd->add_option("--per-unit-ropelength", args->per_unit_ropelength,

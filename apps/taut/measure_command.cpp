@@ -149,7 +149,7 @@ std::function<int()> add_measure_command(CLI::App& app) {
                   "builtin:figure-eight[:N], builtin:circle[:N]")
       ->required();
   cmd->add_option("--format", args->format, "Input format when the extension does not tell")
-      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "json"}));
+      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "csv", "json"}));
   cmd->add_flag("--json", args->json, "Print a JSON object instead of a table");
   cmd->add_flag("--list", args->list,
                 "With --json: also the strut and kink sets (strut_list, kink_list) and rho_G at "

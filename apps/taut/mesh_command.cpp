@@ -65,7 +65,7 @@ std::function<int()> add_mesh_command(CLI::App& app) {
   cmd->add_option("input", args->input, "Curve file or builtin:NAME")->required();
   cmd->add_option("-o,--output", args->output, "Mesh file: .ply, .obj or .stl")->required();
   cmd->add_option("--format", args->format, "Input format when the extension does not tell")
-      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "json"}));
+      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "csv", "json"}));
   cmd->add_option("--radius", args->radius, "Tube radius (default: the curve's thickness)");
   cmd->add_option("--sides", args->sides, "Points around each ring")->capture_default_str();
   cmd->add_flag("--force", args->force, "Replace an existing file");

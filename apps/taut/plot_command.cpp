@@ -80,7 +80,7 @@ std::function<int()> add_plot_command(CLI::App& app) {
       ->required();
   cmd->add_option("-o,--output", args->output, "SVG file to write")->required();
   cmd->add_option("--format", args->format, "Input format when the extension does not tell")
-      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "json"}));
+      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "csv", "json"}));
   cmd->add_flag("--force", args->force, "Replace an existing file");
   return [args] { return run_plot(*args); };
 }

@@ -178,7 +178,7 @@ std::function<int()> add_tighten_command(CLI::App& app) {
                   "Curve file or builtin:NAME[:N] (as for measure); not needed with --resume");
   cmd->add_option("-o,--output", args->rundir, "Run directory for the results")->required();
   cmd->add_option("--format", args->format, "Input format when the extension does not tell")
-      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "json"}));
+      ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "csv", "json"}));
   cmd->add_option("--tau", args->pipeline.tighten.tau, "Stiffness tau >= 1")->capture_default_str();
   cmd->add_option("--stop-residual", args->pipeline.tighten.stop_residual,
                   "Converged when |(-grad L)_I| / |grad L| is at most this (and the plateau test holds)")

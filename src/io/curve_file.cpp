@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 
 CurveFormat parse_format(const std::string& name) {
   if (name == "vect") return CurveFormat::vect;
-  if (name == "tsv" || name == "xyz" || name == "txt") return CurveFormat::tsv;
+  if (name == "tsv" || name == "xyz" || name == "txt" || name == "csv") return CurveFormat::tsv;
   if (name == "json") return CurveFormat::json;
   throw std::invalid_argument("unknown curve format '" + name + "' (expected vect, tsv or json)");
 }
@@ -39,7 +39,10 @@ CurveFormat format_from_path(const std::string& path) {
   return parse_format(ext);
 }
 
-geom::Link parse_curve(const std::string& text, CurveFormat format, const std::string& name) {
+geom::Link parse_curve(const std::string& with_bom, CurveFormat format, const std::string& name) {
+  // A UTF-8 byte-order mark (editors on some systems write one) is no part of the data.
+  const std::string bom = "\xEF\xBB\xBF";
+  const std::string text = with_bom.rfind(bom, 0) == 0 ? with_bom.substr(bom.size()) : with_bom;
   switch (format) {
     case CurveFormat::vect:
       return read_vect(text, name);
@@ -70,7 +73,7 @@ geom::Link read_curve_file(const std::string& path) {
   } catch (const std::invalid_argument& e) {
     throw ParseError(path, 0,
                      std::string("cannot tell the format: ") + e.what() +
-                         " (expected .vect, .tsv, .xyz, .txt or .json)");
+                         " (expected .vect, .tsv, .xyz, .txt, .csv or .json)");
   }
   return read_curve_file(path, format);
 }

@@ -1,8 +1,11 @@
-// TSV/XYZ as in the CC0 atlas files: one vertex "x y z" per line (tabs or spaces), a blank line
-// between components, every component closed implicitly. '#' starts a comment.
+// TSV/XYZ as in the CC0 atlas files: one vertex "x y z" per line (tabs, spaces or commas: CSV
+// too), a blank line between components, every component closed implicitly. '#' starts a
+// comment. A component that repeats its first vertex at its end (KnotPlot's and pyknotid's habit
+// for closed curves) is read without the repetition.
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "taut/io/curve_file.hpp"
@@ -14,6 +17,7 @@ geom::Link read_tsv(const std::string& text, const std::string& name) {
   geom::Link link;
   std::vector<std::array<double, 3>> current;
   auto finish = [&] {
+    if (current.size() > 3 && current.back() == current.front()) current.pop_back();
     if (current.empty()) return;
     geom::Component c;
     c.closed = true;
@@ -30,6 +34,7 @@ geom::Link read_tsv(const std::string& text, const std::string& name) {
     ++number;
     const size_t hash = line.find('#');
     if (hash != std::string::npos) line.resize(hash);
+    std::replace(line.begin(), line.end(), ',', ' ');
     std::vector<Token> fields;
     std::istringstream words(line);
     std::string w;

@@ -28,7 +28,22 @@ TEST(Tsv, ReportsLineOfBadRow) {
   EXPECT_THROW(read_tsv("0 0 x\n", "x.tsv"), ParseError);
 }
 
+TEST(Tsv, ReadsWhatUsersHaveTheirClosedCurvesIn) {
+  // The first vertex repeated at the end (KnotPlot, pyknotid): the same closed square, not a
+  // zero-length edge ("repeats vertex 0").
+  const auto repeated = read_tsv("0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 0\n", "r.xyz");
+  ASSERT_EQ(repeated.components[0].vertex_count(), 4);
+  EXPECT_NO_THROW(geom::validate_link(repeated));
+  // CSV, and a UTF-8 byte-order mark before it.
+  const auto csv = parse_curve("\xEF\xBB\xBF" "0,0,0\n1,0,0\n1,1,0\n0,1,0\n", CurveFormat::tsv, "k.csv");
+  EXPECT_EQ(csv.components[0].vertices, repeated.components[0].vertices);
+  // A triangle whose last vertex equals its first is still refused as degenerate (three
+  // vertices are not dropped to two).
+  EXPECT_EQ(read_tsv("0 0 0\n1 0 0\n0 0 0\n", "t.xyz").components[0].vertex_count(), 3);
+}
+
 TEST(CurveFile, FormatFromExtension) {
+  EXPECT_EQ(format_from_path("pts.csv"), CurveFormat::tsv);
   EXPECT_EQ(format_from_path("a/b.vect"), CurveFormat::vect);
   EXPECT_EQ(format_from_path("k.TSV"), CurveFormat::tsv);
   EXPECT_EQ(format_from_path("3_1.txt"), CurveFormat::tsv);
