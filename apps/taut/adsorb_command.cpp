@@ -196,6 +196,10 @@ int run_adsorb(AdsorbArgs& a) {
     std::cerr << problem << "\n";
     return kExitBadInput;
   }
+  if (const std::string problem = check_run_directory_writable(a.rundir, "summary.json"); !problem.empty()) {
+    std::cerr << "taut adsorb: " << problem << "\n";
+    return kExitRunFailed;
+  }
 
   const bool terminal = isatty(STDERR_FILENO);
   std::string log = "stage,iteration,bending,proximity,attraction,B_inf,C_inf,step,zeta\n";

@@ -95,6 +95,10 @@ int run_inflate(InflateArgs& a) {
     std::cerr << problem << "\n";
     return kExitBadInput;
   }
+  if (const std::string problem = check_run_directory_writable(a.rundir, "summary.json"); !problem.empty()) {
+    std::cerr << "taut inflate: " << problem << "\n";
+    return kExitRunFailed;
+  }
   const bool terminal = isatty(STDERR_FILENO);
   std::string log = "outer_iteration,inner_iterations,ropelength,rho_g_min,rho_g_spread,gamma\n";
   report::FrameRecorder frames(100);  // for the report's player, one per accepted outer iteration

@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <functional>
+#include <utility>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -37,6 +39,13 @@ std::string nearest_command(const CLI::App& app, const std::string& word) {
     if (d < best_distance) best_distance = d, best = sub->get_name();
   }
   return best;
+}
+
+// Runs the command that was parsed.
+int run_command(const CLI::App& app, const std::vector<std::pair<std::string, std::function<int()>>>& commands) {
+  for (const auto& [name, run] : commands)
+    if (app.got_subcommand(name)) return run();
+  return taut::cli::kExitBadInput;
 }
 
 }  // namespace
@@ -82,16 +91,22 @@ int main(int argc, char** argv) {
     app.exit(e);
     return taut::cli::kExitBadInput;
   }
-  if (app.got_subcommand("measure")) return run_measure();
-  if (app.got_subcommand("tighten")) return run_tighten();
-  if (app.got_subcommand("adsorb")) return run_adsorb();
-  if (app.got_subcommand("inflate")) return run_inflate();
-  if (app.got_subcommand("identify")) return run_identify();
-  if (app.got_subcommand("make")) return run_make();
-  if (app.got_subcommand("mesh")) return run_mesh();
-  if (app.got_subcommand("plot")) return run_plot();
-  if (app.got_subcommand("report")) return run_report();
-  if (app.got_subcommand("atlas")) return run_atlas();
-  if (app.got_subcommand("identify-table")) return run_identify_table();
-  return taut::cli::kExitBadInput;
+  // The commands report what they can; whatever escapes them (a file that cannot be written, a
+  // full disk) is one line and exit code 1, never an abort.
+  try {
+    return run_command(app, {{"measure", run_measure},
+                             {"tighten", run_tighten},
+                             {"adsorb", run_adsorb},
+                             {"inflate", run_inflate},
+                             {"identify", run_identify},
+                             {"make", run_make},
+                             {"mesh", run_mesh},
+                             {"plot", run_plot},
+                             {"report", run_report},
+                             {"atlas", run_atlas},
+                             {"identify-table", run_identify_table}});
+  } catch (const std::exception& e) {
+    std::cerr << "taut: " << e.what() << "\n";
+    return taut::cli::kExitRunFailed;
+  }
 }

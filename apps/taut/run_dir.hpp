@@ -3,6 +3,7 @@
 // curve file of final.json.
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -33,6 +34,31 @@ inline std::string check_run_directory(const std::string& dir, const std::vector
       return dir + ": holds " + name + ", which taut did not write; refusing to use it";
   }
   return "";
+}
+
+/// Checks, before the work, that the run directory can be made and written into: a folder that
+/// cannot fails now, not after the run. What it makes for the check it takes away again (a later
+/// refusal of the input leaves nothing behind). Returns the problem, or "".
+inline std::string check_run_directory_writable(const std::string& dir, const std::string& output) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path top;  // the outermost folder this check makes
+  for (fs::path p = fs::absolute(dir, ec); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    top = p;
+    if (p == p.parent_path()) break;
+  }
+  std::string problem;
+  if (fs::create_directories(dir, ec); ec) {
+    problem = dir + ": cannot create the run directory (" + ec.message() + ")";
+  } else {
+    const fs::path probe = fs::path(dir) / (output + ".tmp-taut");  // a name of ours (see above)
+    std::FILE* f = std::fopen(probe.c_str(), "wb");
+    if (!f || std::fputs("probe\n", f) < 0) problem = dir + ": cannot write into the run directory";
+    if (f) std::fclose(f);
+    fs::remove(probe, ec);
+  }
+  if (!top.empty()) fs::remove_all(top, ec);  // it did not exist: everything in it is this check's
+  return problem;
 }
 
 /// final.json of a P2 curve (docs/file-formats.md); `extra` fields are added.

@@ -43,6 +43,18 @@ TEST(AdsorbCli, SceneWritesTheRunDirectory) {
   fs::remove_all(dir);
 }
 
+// A run folder that cannot be made fails before the work (it aborted with 134 after it).
+TEST(AdsorbCli, AndInflateFailBeforeTheRunWhereTheFolderCannotBeMade) {
+  const fs::path file = fs::temp_directory_path() / ("taut-adsorb-file-" + std::to_string(::getpid()));
+  std::ofstream(file) << "not a folder\n";
+  for (const std::string command : {"adsorb --scene tennis-ball", "inflate trefoil"}) {
+    const CliResult r = run_cli(command + " -o '" + (file / "run").string() + "'", "", 60);
+    EXPECT_EQ(r.code, 1) << command << ": " << r.err;
+    EXPECT_NE(r.err.find("cannot create the run directory"), std::string::npos) << r.err;
+  }
+  fs::remove(file);
+}
+
 TEST(AdsorbCli, GeneralFormWithAnExpressionSurface) {
   const fs::path dir = fresh_dir("expr");
   const CliResult r = run_cli("adsorb --surface 'expr:x^2+y^2+z^2-1.69' --curve "
