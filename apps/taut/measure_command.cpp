@@ -1,6 +1,7 @@
 // `taut measure FILE`: thickness, ropelength, struts and kinks of a polygon; writes no files.
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <iostream>
@@ -145,8 +146,8 @@ std::function<int()> add_measure_command(CLI::App& app) {
       "measure",
       "Thickness, ropelength, struts and kinks of a polygonal knot or link. Writes no files.");
   cmd->add_option("input", args->input,
-                  "Curve file (.vect, .tsv/.xyz/.txt, .json) or builtin:trefoil[:N], "
-                  "builtin:figure-eight[:N], builtin:circle[:N]")
+                  fmt::format("Curve file (.vect, .tsv/.xyz/.txt/.csv, .json) or builtin:NAME[:N] with NAME one of {}",
+                              fmt::join(catalog::builtin_names(), ", ")))
       ->required();
   cmd->add_option("--format", args->format, "Input format when the extension does not tell")
       ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "csv", "json"}));
