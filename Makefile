@@ -32,8 +32,10 @@ check-asan: deps
 	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DTAUT_SANITIZE=ON > /dev/null
 	@cmake --build $(ASAN_BUILD) -j$(JOBS)
 	@# Left out: the slow-labelled tests, the rounded-cube and genus2 scenes (18 min for the cube under ASan; 4-5 s each in make check)
-	@# and the two 430-iteration sphere-coil runs of the isotopy-check test (15 min under ASan; 3 s in make check).
-	@cd $(ASAN_BUILD) && ctest --output-on-failure -j$(JOBS) -LE slow -E '^Adsorb\.(RoundedCubeScene|Genus2SceneKeepsItsStrandsApartThroughout|IsotopyCheckRefusesTheStrandPassagesOfThePenaltyAlone)$$'
+	@# and the two 430-iteration sphere-coil runs of the isotopy-check test (15 min under ASan; 3 s in make check),
+	@# the default pipeline on the (2,5) torus knot (30 s in make check) and the kill-and-resume loop, whose
+	@# random kills every 0.1-0.6 s leave an ASan build too little progress per round.
+	@cd $(ASAN_BUILD) && ctest --output-on-failure -j$(JOBS) -LE slow -E '^(Adsorb\.(RoundedCubeScene|Genus2SceneKeepsItsStrandsApartThroughout|IsotopyCheckRefusesTheStrandPassagesOfThePenaltyAlone)|Pipeline\.NoConvergedRunIsStillFalling|TightenCli\.KilledAgainAndAgainInEveryStageAndResumedEndsLikeTheUninterruptedRun)$$'
 
 bench: build
 	@$(BUILD)/bin/taut_bench
