@@ -130,13 +130,14 @@ TEST_F(TightenCli, KilledRunResumedFromItsCheckpointEndsLikeAnUninterruptedOne) 
 
 TEST_F(TightenCli, KilledAgainAndAgainInEveryStageAndResumedEndsLikeTheUninterruptedRun) {
   // A staged run (coarse start on every 3rd vertex, two doublings back, a polish stage) with a
-  // checkpoint every 20 steps, SIGKILLed at random moments and resumed until it finishes.
+  // checkpoint every 20 steps, SIGKILLed at random moments and resumed until it finishes (up to
+  // 100 rounds: a loaded machine makes less progress per round).
   const std::string args = " --coarsen 3 --max-steps 150 --checkpoint-every 20";
   const fs::path whole = dir_ / "whole", killed = dir_ / "killed";
   ASSERT_EQ(run("tighten builtin:trefoil:90 -o '" + whole.string() + "'" + args), 0);
   const std::string script =
       "cli='" TAUT_CLI "'; out='" + killed.string() + "'; kills=0\n"
-      "for round in $(seq 1 40); do\n"
+      "for round in $(seq 1 100); do\n"
       "  if [ -e \"$out/checkpoint.json\" ]; then \"$cli\" tighten -o \"$out\" --resume > /dev/null 2>&1 & \n"
       "  else \"$cli\" tighten builtin:trefoil:90 -o \"$out\" --force" + args + " > /dev/null 2>&1 & fi\n"
       "  pid=$!; sleep 0.$((RANDOM % 6 + 1)); kill -9 $pid 2> /dev/null && kills=$((kills + 1))\n"
