@@ -103,8 +103,8 @@ TEST(AdsorbCli, BadInputIsExitTwoAndWritesNothing) {
       {"--surface sphere:1", "go together"},
       {"--surface sphere:1 --curve 'param:cos(t);sin(t)'", "param:X;Y;Z"},
       {"--scene tennis-ball --soft-contact --contact-after-penalty", "excludes"},
-      {"--scene sphere-coil --guard-contact 1.5", "guard_contact"},
-      {"--scene sphere-coil --pre-beta-max 1e-9", "beta_min"},
+      {"--scene sphere-coil --guard-contact 1.5", "--guard-contact"},
+      {"--scene sphere-coil --pre-beta-max 1e-9", "--beta-min"},
   };
   for (const Case& c : cases) {
     const CliResult r = run_cli("adsorb " + c.args + " -o '" + dir.string() + "'", "", 300);

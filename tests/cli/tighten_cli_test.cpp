@@ -274,6 +274,11 @@ TEST_F(TightenCli, BadInputWritesNothing) {
   EXPECT_EQ(run("tighten builtin:trefoil:80 -o '" + out.string() + "' --kink-tolerance 2", &err), 2);
   EXPECT_NE(err.find("--kink-tolerance"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out));
+  // The library's options are named as the flags that set them, not as its structs' fields.
+  EXPECT_EQ(run("tighten builtin:trefoil:80 -o '" + out.string() + "' --tau 0.5", &err), 2);
+  EXPECT_NE(err.find("--tau must be >= 1"), std::string::npos) << err;
+  EXPECT_EQ(err.find("TightenOptions"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(TightenCli, KinkToleranceReachesTheRunAndItsKinkSet) {
