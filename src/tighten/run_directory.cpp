@@ -104,6 +104,14 @@ nlohmann::json attempt_json(const AttemptRecord& a, bool chosen) {
           {"chosen", chosen}};
 }
 
+// Every start so far, the chosen one marked (the checkpoint's "attempts", summary.json's "starts").
+nlohmann::json attempts_json(const PipelineState& st) {
+  nlohmann::json a = nlohmann::json::array();
+  for (size_t k = 0; k < st.attempts.size(); ++k)
+    a.push_back(attempt_json(st.attempts[k], static_cast<int>(k) == st.best_attempt));
+  return a;
+}
+
 AttemptRecord attempt_from_json(const nlohmann::json& j) {
   AttemptRecord a;
   a.coarsen = j.at("coarsen").get<int>();
@@ -162,9 +170,7 @@ nlohmann::json state_to_json(const PipelineState& st) {
   j["finished"] = st.finished;
   j["input_name"] = st.input_name;
   j["checkpoint_every"] = st.checkpoint_every;
-  j["attempts"] = nlohmann::json::array();
-  for (size_t a = 0; a < st.attempts.size(); ++a)
-    j["attempts"].push_back(attempt_json(st.attempts[a], static_cast<int>(a) == st.best_attempt));
+  j["attempts"] = attempts_json(st);
   j["best_attempt"] = st.best_attempt;
   if (st.best_attempt >= 0) j["best_vect"] = io::write_vect(st.best_link);
   return j;
@@ -245,10 +251,8 @@ nlohmann::json summary_json(const PipelineState& st, const PipelineResult& r) {
   nlohmann::json j;
   // The stages of the start the result is from; every start in "starts".
   const int chosen = std::max(st.best_attempt, 0);
-  j["stages"] = records_json(st.records, st.attempts.empty() ? -1 : st.attempts.size() > 1 ? chosen : 0);
-  j["starts"] = nlohmann::json::array();
-  for (size_t a = 0; a < st.attempts.size(); ++a)
-    j["starts"].push_back(attempt_json(st.attempts[a], static_cast<int>(a) == st.best_attempt));
+  j["stages"] = records_json(st.records, st.attempts.empty() ? -1 : chosen);
+  j["starts"] = attempts_json(st);
   j["input"] = st.input_name;
   j["termination"] = termination_name(s.termination);
   j["stop_test"] = s.stop_test;
