@@ -2,9 +2,12 @@
 JOBS ?= 2
 BUILD ?= build
 ASAN_BUILD ?= build-asan
+FUZZ_BUILD ?= build-fuzz
+# Executions per fuzz target (`make fuzz`; `make fuzz FUZZ_RUNS=20000` is the smoke run of CI).
+FUZZ_RUNS ?= 1000000
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build run check check-asan bench install-test format clean
+.PHONY: deps configure build run check check-asan fuzz bench install-test format clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -37,6 +40,13 @@ check-asan: deps
 	@# random kills every 0.1-0.6 s leave an ASan build too little progress per round.
 	@cd $(ASAN_BUILD) && ctest --output-on-failure -j$(JOBS) -LE slow -E '^(Adsorb\.(RoundedCubeScene|Genus2SceneKeepsItsStrandsApartThroughout|IsotopyCheckRefusesTheStrandPassagesOfThePenaltyAlone)|Pipeline\.NoConvergedRunIsStillFalling|TightenCli\.KilledAgainAndAgainInEveryStageAndResumedEndsLikeTheUninterruptedRun)$$'
 
+# The parsers under libFuzzer with ASan and UBSan (clang): FUZZ_RUNS executions per target from
+# the corpus in tests/fuzz/corpus; findings in $(FUZZ_BUILD)/findings (docs/fuzzing.md).
+fuzz: deps
+	@cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTAUT_FUZZ=ON > /dev/null
+	@cmake --build $(FUZZ_BUILD) -j$(JOBS)
+	@bash scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_RUNS)
+
 bench: build
 	@$(BUILD)/bin/taut_bench
 
@@ -44,4 +54,4 @@ format:
 	@clang-format -i $$(git ls-files '*.hpp' '*.cpp')
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)

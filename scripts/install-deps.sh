@@ -18,6 +18,7 @@ packages=(
   chromium             # the browser test of the HTML reports (headless)
   admesh               # the test that a standard tool reads taut's STL meshes
   libopenmpi-dev openmpi-bin  # cluster runs of taut atlas --mpi (and its test under mpirun)
+  clang libclang-rt-14-dev    # make fuzz: the parsers under libFuzzer with ASan and UBSan
 )
 # Node.js and npm bundle three.js into the report viewer at build time. A machine may already
 # have them from elsewhere (NodeSource's nodejs includes npm and conflicts with Debian's npm).

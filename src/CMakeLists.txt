@@ -14,6 +14,7 @@ add_library(taut
   io/curve_file.cpp
   io/mesh_file.cpp
   io/svg_plot.cpp
+  io/struts_file.cpp
   thickness/minrad.cpp
   thickness/critical_pairs.cpp
   thickness/thickness.cpp

@@ -14,6 +14,7 @@ add_executable(taut_tests
   io/json_curve_test.cpp
   io/mesh_file_test.cpp
   io/svg_plot_test.cpp
+  io/struts_file_test.cpp
   thickness/minrad_test.cpp
   thickness/critical_pairs_test.cpp
   thickness/thickness_test.cpp
@@ -119,3 +120,4 @@ add_test(NAME atlas.stick_knots_local_mpi_kill
           ${CMAKE_CURRENT_BINARY_DIR}/atlas-test ${PROJECT_SOURCE_DIR}/data/published_ropelength.csv)
 # Labelled slow: make check-asan (-LE slow) leaves it out (20 tightenings under ASan take > 10 min).
 set_tests_properties(atlas.stick_knots_local_mpi_kill PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE LABELS slow)
+add_subdirectory(fuzz)

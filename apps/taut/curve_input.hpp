@@ -28,6 +28,7 @@ inline geom::Link load_curve(const std::string& input, const std::string& format
     link = io::read_curve_file(input, io::parse_format(format));
   }
   geom::validate_link(link);
+  for (const auto& note : link.reading_notes) std::cerr << "warning: " << note << "\n";
   return link;
 }
 

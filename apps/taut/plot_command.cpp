@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "curve_input.hpp"
 #include "taut/io/curve_file.hpp"
+#include "taut/io/struts_file.hpp"
 #include "taut/report/plots.hpp"
 #include "taut/thickness/thickness.hpp"
 
@@ -21,9 +22,29 @@ namespace taut::cli {
 namespace {
 
 struct PlotArgs {
-  std::string kind, input, format, output;
+  std::string kind, input, format, output, struts;
   bool force = false;
 };
+
+// The struts and kinks of a strut file (ridgerunner's, or a run's final.struts) in place of the
+// measured ones.
+thickness::ThicknessReport with_contacts_of(const io::StrutsFile& file, thickness::ThicknessReport r) {
+  r.struts.clear();
+  r.kinks.clear();
+  for (const auto& s : file.struts) {
+    thickness::CriticalPair p;
+    p.comp_a = s.comp_a;
+    p.edge_a = s.edge_a;
+    p.s = s.s;
+    p.comp_b = s.comp_b;
+    p.edge_b = s.edge_b;
+    p.t = s.t;
+    p.distance = s.length;
+    r.struts.push_back(p);
+  }
+  for (const auto& k : file.kinks) r.kinks.push_back({k.component, k.vertex, 1, k.minrad});
+  return r;
+}
 
 int run_plot(const PlotArgs& a) {
   // The plots are SVG: another extension would put SVG into a file named as something else.
@@ -46,7 +67,21 @@ int run_plot(const PlotArgs& a) {
   }
   const auto loaded = load_curve_or_report(a.input, a.format);
   if (!loaded) return kExitBadInput;
-  const auto r = thickness::measure_thickness(*loaded);
+  auto r = thickness::measure_thickness(*loaded);
+  if (!a.struts.empty()) {
+    if (a.kind != "contacts") {
+      std::cerr << "taut plot: --struts draws a contact map; it goes with 'contacts'\n";
+      return kExitBadInput;
+    }
+    try {
+      const io::StrutsFile file = io::read_struts_file(a.struts);
+      io::check_struts_fit(file, *loaded, a.struts);
+      r = with_contacts_of(file, std::move(r));
+    } catch (const io::ParseError& e) {
+      std::cerr << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
   if (!(r.thickness > 0)) {
     std::cerr << a.input << ": the curve meets itself (thickness 0): nothing to plot\n";
     return kExitBadInput;
@@ -81,6 +116,9 @@ std::function<int()> add_plot_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "SVG file to write")->required();
   cmd->add_option("--format", args->format, "Input format when the extension does not tell")
       ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "csv", "json"}));
+  cmd->add_option("--struts", args->struts,
+                  "contacts: draw the struts and kinks of this .struts file (a run's final.struts, "
+                  "ridgerunner's) instead of measuring them");
   cmd->add_flag("--force", args->force, "Replace an existing file");
   return [args] { return run_plot(*args); };
 }

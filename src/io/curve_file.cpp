@@ -1,7 +1,9 @@
 #include "taut/io/curve_file.hpp"
 
 #include <filesystem>
+#include <cctype>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -66,33 +68,72 @@ std::string format_curve(const geom::Link& link, CurveFormat format) {
   throw std::invalid_argument("unknown curve format");
 }
 
+namespace {
+
+constexpr const char* kFormatList = "expected .vect, .tsv, .xyz, .txt, .csv or .json, or --format";
+
+// The bytes of a file, or of standard input for "-".
+std::string read_all(const std::string& path) {
+  std::ostringstream buf;
+  if (path == "-") {
+    buf << std::cin.rdbuf();
+    return buf.str();
+  }
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw ParseError(path, 0, "expected a curve file, found a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path, 0, "cannot open the file for reading");
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+geom::Link parsed_and_checked(const std::string& text, CurveFormat format, const std::string& path) {
+  geom::Link link = parse_curve(text, format, path == "-" ? "<stdin>" : path);
+  try {
+    geom::validate_link(link);
+  } catch (const std::invalid_argument& e) {
+    throw ParseError(path == "-" ? "<stdin>" : path, 0, e.what());
+  }
+  return link;
+}
+
+}  // namespace
+
+CurveFormat detect_format(const std::string& text) {
+  size_t i = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+  for (;;) {  // skip blank space and '#' comment lines
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    if (i < text.size() && text[i] == '#') {
+      i = text.find('\n', i);
+      if (i == std::string::npos) i = text.size();
+      continue;
+    }
+    break;
+  }
+  if (text.compare(i, 4, "VECT") == 0) return CurveFormat::vect;
+  if (i < text.size() && (text[i] == '{' || text[i] == '[')) return CurveFormat::json;
+  return CurveFormat::tsv;
+}
+
 geom::Link read_curve_file(const std::string& path) {
+  if (path == "-") {
+    const std::string text = read_all(path);
+    return parsed_and_checked(text, detect_format(text), path);
+  }
+  const std::string ext = fs::path(path).extension().string();
   CurveFormat format{};
   try {
     format = format_from_path(path);
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::invalid_argument&) {
     throw ParseError(path, 0,
-                     std::string("cannot tell the format: ") + e.what() +
-                         " (expected .vect, .tsv, .xyz, .txt, .csv or .json)");
+                     ext.empty() ? std::string("cannot tell the format: no file extension (") + kFormatList + ")"
+                                 : "cannot tell the format of a '" + ext + "' file (" + kFormatList + ")");
   }
   return read_curve_file(path, format);
 }
 
 geom::Link read_curve_file(const std::string& path, CurveFormat format) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec))
-    throw ParseError(path, 0, "expected a curve file, found a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, 0, "cannot open the file for reading");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  geom::Link link = parse_curve(buf.str(), format, path);
-  try {
-    geom::validate_link(link);
-  } catch (const std::invalid_argument& e) {
-    throw ParseError(path, 0, e.what());
-  }
-  return link;
+  return parsed_and_checked(read_all(path), format, path);
 }
 
 void write_curve_file(const std::string& path, const geom::Link& link, CurveFormat format,

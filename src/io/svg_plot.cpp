@@ -123,7 +123,8 @@ std::string line_plot_svg(const LinePlot& p) {
   }
   if (!std::isfinite(xmin)) xmin = 0;
   if (!(xmax > xmin)) xmax = xmin + 1;
-  const auto [ymin, ymax] = y_range(p);
+  const std::pair<double, double> yr = y_range(p);
+  const double ymin = yr.first, ymax = yr.second;  // not a structured binding: clang 14 cannot capture those
   auto px = [&](double x) { return left + (x - xmin) / (xmax - xmin) * (w - left - right); };
   auto py = [&](double y) { return top + (1 - (y - ymin) / (ymax - ymin)) * (h - top - bottom); };
   std::string out = header(static_cast<int>(w), static_cast<int>(h));

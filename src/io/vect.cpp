@@ -102,15 +102,19 @@ geom::Link read_vect(const std::string& text, const std::string& name) {
         fmt::format("the header says {} vertices but the polylines have {}", nvert, vsum));
   }
   std::vector<long> ncolors(npoly);
+  std::vector<long> drop_colors;
   long csum = 0;
   for (long k = 0; k < npoly; ++k) {
     const Token& tok = take(t, name, "a polyline colour count");
     const long nv = link.components[k].vertex_count();
-    ncolors[k] = parse_integer(tok, name, "a polyline colour count", 0, nv);
+    ncolors[k] = parse_integer(tok, name, "a polyline colour count", 0, kMaxVertices);
+    // Geomview defines 0, 1 or one colour per vertex; plCurve writes other counts (its tight-knot
+    // data: 360 colours on 523 vertices). Colours do not matter to taut: read them, keep none.
     if (ncolors[k] != 0 && ncolors[k] != 1 && ncolors[k] != nv) {
-      throw ParseError(
-          name, tok.line,
-          fmt::format("expected 0, 1 or {} colours for polyline {}, found {}", nv, k, ncolors[k]));
+      link.reading_notes.push_back(fmt::format(
+          "{}:{}: polyline {} has {} colours for {} vertices (expected 0, 1 or {}); its colours are ignored", name,
+          tok.line, k, ncolors[k], nv, nv));
+      drop_colors.push_back(k);
     }
     csum += ncolors[k];
   }
@@ -139,6 +143,7 @@ geom::Link read_vect(const std::string& text, const std::string& name) {
         name, extra.line,
         "expected end of file after the last colour, found " + quote_token(extra.text));
   }
+  for (const long k : drop_colors) link.components[static_cast<size_t>(k)].colors.clear();
   link.constraint_lines = std::move(t.constraints);
   return link;
 }

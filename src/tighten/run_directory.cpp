@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "taut/io/curve_file.hpp"
+#include "taut/io/struts_file.hpp"
 #include "taut/io/parse_error.hpp"
 #include "taut/tighten/vertex_constraints.hpp"
 #include "taut/topology/type_check.hpp"
@@ -147,6 +148,17 @@ void write_results(const fs::path& dir, const PipelineState& st, const PipelineR
   if (st.finished) write_checkpoint(dir.string(), st);
 }
 
+// A curve stored in a checkpoint as VECT text: a ParseError names the field.
+geom::Link checkpoint_curve(const nlohmann::json& j, const char* field, const std::string& name) {
+  geom::Link link = io::read_vect(j.at(field).get<std::string>(), name + " (" + field + ")");
+  try {
+    geom::validate_link(link);
+  } catch (const std::invalid_argument& e) {
+    throw io::ParseError(name + " (" + field + ")", 0, e.what());
+  }
+  return link;
+}
+
 }  // namespace
 
 const std::vector<std::string>& run_directory_files() {
@@ -177,7 +189,7 @@ nlohmann::json state_to_json(const PipelineState& st) {
 }
 
 PipelineState state_from_json(const nlohmann::json& j, const std::string& name) {
-  if (j.value("format", "") != kCheckpointFormat)
+  if (!j.is_object() || j.value("format", nlohmann::json()) != kCheckpointFormat)
     throw std::invalid_argument(name + ": a checkpoint of another taut version (no plan in it); start the run "
                                        "again with --force");
   PipelineState st;
@@ -194,15 +206,30 @@ PipelineState state_from_json(const nlohmann::json& j, const std::string& name) 
     st.checkpoint_every = j.at("checkpoint_every").get<long>();
     for (const auto& a : j.at("attempts")) st.attempts.push_back(attempt_from_json(a));
     st.best_attempt = j.at("best_attempt").get<int>();
+    st.input = checkpoint_curve(j, "input_vect", name);
+    st.link = checkpoint_curve(j, "curve_vect", name);
+    if (st.best_attempt >= 0) st.best_link = checkpoint_curve(j, "best_vect", name);
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(name + ": expected a taut checkpoint (" + e.what() + ")");
   }
-  st.input = io::read_vect(j.at("input_vect").get<std::string>(), name + " (input_vect)");
-  st.link = io::read_vect(j.at("curve_vect").get<std::string>(), name + " (curve_vect)");
-  if (st.best_attempt >= 0) st.best_link = io::read_vect(j.at("best_vect").get<std::string>(), name + " (best_vect)");
   if (st.stage < 0 || st.stage > static_cast<int>(st.plan.stages.size()))
     throw std::invalid_argument(name + ": expected a stage of the plan");
+  if (st.best_attempt >= static_cast<int>(st.attempts.size()))
+    throw std::invalid_argument(name + ": expected best_attempt to be one of the attempts");
+  if (st.checkpoint_every < 0) throw std::invalid_argument(name + ": expected checkpoint_every >= 0");
   st.plan.tighten.validate();
+  return st;
+}
+
+PipelineState parse_checkpoint(const std::string& text, const std::string& name, size_t* log_bytes) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(name + ": expected a taut checkpoint (" + e.what() + ")");
+  }
+  PipelineState st = state_from_json(j, name);
+  if (log_bytes) *log_bytes = j.value("log_bytes", std::string::npos);
   return st;
 }
 
@@ -216,34 +243,28 @@ void write_checkpoint(const std::string& dir, const PipelineState& st) {
 PipelineState read_checkpoint(const std::string& dir) {
   const fs::path cp = fs::path(dir) / "checkpoint.json";
   if (!fs::exists(cp)) throw std::invalid_argument(dir + ": no checkpoint to resume from (checkpoint.json)");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_text(cp));
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(cp.string() + ": expected a taut checkpoint (" + e.what() + ")");
-  }
-  PipelineState st = state_from_json(j, cp.string());
+  size_t log_bytes = std::string::npos;
+  PipelineState st = parse_checkpoint(read_text(cp), cp.string(), &log_bytes);
   std::string log = read_text(fs::path(dir) / "log.csv");
   // Rows written after the checkpoint (a kill between the two writes) are dropped.
-  const auto log_bytes = j.value("log_bytes", std::string::npos);
   if (log_bytes < log.size()) log.resize(log_bytes);
   st.log = log.rfind(log_header(), 0) == 0 ? log : log_header();
   return st;
 }
 
 std::string struts_text(const TightenSummary& s) {
-  std::string out = fmt::format("STRUTS\n{} {}\n", s.final_struts.size(), s.final_kinks.size());
+  io::StrutsFile file;
   for (size_t k = 0; k < s.final_struts.size(); ++k) {
     const auto& st = s.final_struts[k];
-    out += fmt::format("{} {} {} {} {:.17g} {:.17g} {:.17g} {:.17g}\n", st.comp_a, st.comp_b, st.edge_a, st.edge_b,
-                       st.s, st.t, st.distance * kOutputRadius, s.multipliers[static_cast<long>(k)]);
+    file.struts.push_back({st.comp_a, st.comp_b, st.edge_a, st.edge_b, st.s, st.t, st.distance * kOutputRadius,
+                           s.multipliers[static_cast<long>(k)]});
   }
   for (size_t k = 0; k < s.final_kinks.size(); ++k) {
     const auto& kk = s.final_kinks[k];
-    out += fmt::format("{} {} {:.17g} {:.17g}\n", kk.component, kk.vertex, kk.minrad * kOutputRadius,
-                       s.multipliers[static_cast<long>(s.final_struts.size() + k)]);
+    file.kinks.push_back({kk.component, kk.vertex, kk.minrad * kOutputRadius,
+                          s.multipliers[static_cast<long>(s.final_struts.size() + k)]});
   }
-  return out;
+  return io::write_struts(file);
 }
 
 nlohmann::json summary_json(const PipelineState& st, const PipelineResult& r) {

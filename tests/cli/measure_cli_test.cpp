@@ -10,6 +10,7 @@
 
 #include "support/cli.hpp"
 #include "support/shared_data.hpp"
+#include "taut/io/struts_file.hpp"
 
 namespace {
 
@@ -162,3 +163,37 @@ TEST_F(MeasureCli, SelfIntersectingCurveIsMeasuredAsThicknessZeroAndSaysSo) {
 }
 
 }  // namespace
+
+TEST_F(MeasureCli, DashReadsTheCurveFromStandardInput) {
+  const std::string tsv = write("t.tsv", "0 0 0\n2 0 0\n2 2 0\n0 2 0.5\n");
+  const Result piped = run("measure - --json < " + tsv);
+  ASSERT_EQ(piped.code, 0) << piped.err;
+  const Result direct = run("measure t.tsv --json");
+  ASSERT_EQ(direct.code, 0) << direct.err;
+  EXPECT_EQ(nlohmann::json::parse(piped.out)["ropelength"], nlohmann::json::parse(direct.out)["ropelength"]);
+  const Result bad = run("measure - < " + write("bad.tsv", "0 0 0\n1 x 0\n"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("<stdin>:2:"), std::string::npos) << bad.err;
+}
+
+TEST_F(MeasureCli, ColoursOfAnOddCountAreAWarningNotAnError) {
+  write("plc.vect", "VECT\n1 4 2\n-4\n2\n0 0 0 2 0 0 2 2 0 0 2 0.5\n1 0 0 1 0 1 0 1\n");
+  const Result r = run("measure plc.vect --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["vertices"], 4);
+  EXPECT_NE(r.err.find("warning: plc.vect:4: polyline 0 has 2 colours for 4 vertices"), std::string::npos) << r.err;
+}
+
+TEST_F(MeasureCli, PlotsTheContactMapOfAStrutFile) {
+  ASSERT_EQ(run("tighten builtin:trefoil:48 -o run --max-steps 20").code, 0);
+  const Result r = run("plot contacts run/final.vect --struts run/final.struts -o map.svg");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string svg = slurp(dir_ / "work" / "map.svg");
+  const auto struts = taut::io::read_struts(slurp(dir_ / "work" / "run" / "final.struts"), "final.struts");
+  EXPECT_NE(svg.find(std::to_string(struts.struts.size()) + " struts"), std::string::npos) << svg.substr(0, 400);
+  // A strut file of another curve is refused, and nothing is written.
+  const Result other = run("plot contacts builtin:trefoil:12 --struts run/final.struts -o other.svg");
+  EXPECT_EQ(other.code, 2);
+  EXPECT_NE(other.err.find("run/final.struts"), std::string::npos) << other.err;
+  EXPECT_FALSE(fs::exists(dir_ / "work" / "other.svg"));
+}

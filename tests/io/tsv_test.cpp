@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <iostream>
+#include <sstream>
+
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
 
@@ -49,6 +52,36 @@ TEST(CurveFile, FormatFromExtension) {
   EXPECT_EQ(format_from_path("3_1.txt"), CurveFormat::tsv);
   EXPECT_EQ(format_from_path("k.json"), CurveFormat::json);
   EXPECT_THROW(format_from_path("k.obj"), std::invalid_argument);
+}
+
+TEST(CurveFile, AnUnknownExtensionIsNamedOnceWithTheFormatsThatAreRead) {
+  try {
+    read_curve_file("knot.dat");
+    FAIL() << "a .dat file was read";
+  } catch (const ParseError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("knot.dat: cannot tell the format of a '.dat' file"), std::string::npos) << m;
+    EXPECT_EQ(m.find("vect"), m.rfind("vect")) << "the format list twice: " << m;
+  }
+}
+
+TEST(CurveFile, FormatOfTextWithoutAnExtension) {
+  EXPECT_EQ(detect_format("VECT\n1 3 0\n"), CurveFormat::vect);
+  EXPECT_EQ(detect_format("\xEF\xBB\xBF# made by hand\n\n  VECT 1 3 0"), CurveFormat::vect);
+  EXPECT_EQ(detect_format(" {\"components\": []}"), CurveFormat::json);
+  EXPECT_EQ(detect_format("[[0,0,0]]"), CurveFormat::json);
+  EXPECT_EQ(detect_format("# x y z\n0 0 0\n"), CurveFormat::tsv);
+  EXPECT_EQ(detect_format(""), CurveFormat::tsv);
+}
+
+TEST(CurveFile, DashReadsStandardInput) {
+  std::istringstream in("0 0 0\n1 0 0\n1 1 0\n0 1 1\n");
+  std::streambuf* saved = std::cin.rdbuf(in.rdbuf());
+  const geom::Link link = read_curve_file("-");
+  std::cin.rdbuf(saved);
+  ASSERT_EQ(link.component_count(), 1);
+  EXPECT_EQ(link.vertex_count(), 4);
+  EXPECT_DOUBLE_EQ(link.components[0].vertices(3, 2), 1.0);
 }
 
 }  // namespace

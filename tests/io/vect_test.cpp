@@ -65,8 +65,23 @@ TEST(Vect, ReportsBadInputWithFileAndLine) {
   expect_error("VECT\n1 3 0\n-3\n0\n0 0 0\n1 \x01\xff 0\n0 1 0\n", 6, "\\x01\\xff");
   expect_error("VECT\n1 999999999999 0\n", 2, "number of vertices");
   expect_error("VECT\n1 3 0\n0\n0\n0 0 0 1 0 0 0 1 0\n", 3, "non-zero");
-  expect_error("VECT\n1 3 2\n-3\n2\n0 0 0 1 0 0 0 1 0 1 1 1 1 1 1 1 1\n", 4, "0, 1 or 3 colours");
+  expect_error("VECT\n1 3 2\n-3\n2\n0 0 0 1 0 0 0 1 0 1 1 1 1\n", 5, "truncated");
   expect_error("VECT\n1 3 0\n-3\n0\n0 0 0 1 0 0 0 1 0\nextra\n", 6, "end of file");
+}
+
+// plCurve writes colour counts Geomview does not define (its tight 8_8: 360 colours on 523
+// vertices): the curve is read, its colours dropped, and a note says so.
+TEST(Vect, ReadsOddColourCountsWithANote) {
+  const geom::Link link = read_vect("VECT\n2 7 3\n-3 -4\n2 1\n0 0 0 1 0 0 0 1 0\n0 0 1 1 0 1 1 1 1 0 1 1\n"
+                              "1 1 1 1 1 1 1 1 0 1 0 1\n",
+                              "plcurve.vect");
+  ASSERT_EQ(link.vertex_count(), 7);
+  EXPECT_TRUE(link.components[0].colors.empty());
+  ASSERT_EQ(link.components[1].colors.size(), 1u);
+  ASSERT_EQ(link.reading_notes.size(), 1u);
+  EXPECT_NE(link.reading_notes[0].find("plcurve.vect:4: polyline 0 has 2 colours for 3 vertices"), std::string::npos)
+      << link.reading_notes[0];
+  EXPECT_TRUE(read_vect(kTwoComponents, "x").reading_notes.empty());
 }
 
 }  // namespace

@@ -36,6 +36,9 @@ struct Link {
   std::vector<Component> components;
   /// ridgerunner "# Constraint ..." comment lines, kept verbatim so they can be written back.
   std::vector<std::string> constraint_lines;
+  /// What a reader passed over without refusing the file ("FILE:LINE: ..."), for the caller to
+  /// show as warnings: e.g. VECT colour lists of a length Geomview does not define.
+  std::vector<std::string> reading_notes;
 
   int component_count() const { return static_cast<int>(components.size()); }
   int vertex_count() const;

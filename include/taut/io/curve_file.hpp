@@ -27,7 +27,12 @@ std::string write_tsv(const geom::Link& link);
 std::string write_json(const geom::Link& link);
 std::string format_curve(const geom::Link& link, CurveFormat format);
 
-/// Reads a file, its format from the extension unless given. The link is validated
+/// The format of a curve file's text: VECT from its header, JSON from a leading '{' or '[',
+/// otherwise TSV (for standard input, which has no extension).
+CurveFormat detect_format(const std::string& text);
+
+/// Reads a file ("-": standard input, its format from the text unless given), its format from the
+/// extension unless given. The link is validated
 /// (geom::validate_link) and problems are reported as ParseError naming the file. Throws
 /// ParseError (also for an unreadable file).
 geom::Link read_curve_file(const std::string& path);

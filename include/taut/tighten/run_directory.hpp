@@ -55,6 +55,9 @@ PipelineState state_from_json(const nlohmann::json& j, const std::string& name);
 /// Writes checkpoint.json (in one rename: it carries the curve and the length of the log it
 /// belongs to) and, for viewers, checkpoint.vect and log.csv.
 void write_checkpoint(const std::string& dir, const PipelineState& state);
+/// The text of checkpoint.json read back (io::ParseError for its curves, std::invalid_argument for
+/// the rest); `log_bytes`, when given, receives the length of log.csv it belongs to.
+PipelineState parse_checkpoint(const std::string& text, const std::string& name, size_t* log_bytes = nullptr);
 /// Reads dir/checkpoint.json with log.csv (rows written after the checkpoint are dropped).
 PipelineState read_checkpoint(const std::string& dir);
 
