@@ -123,6 +123,13 @@ void Store::put(const Row& r) {
   impl_->check(sqlite3_step(st.s), "insert");
 }
 
+std::string Store::integrity() const {
+  Statement st(*impl_, "PRAGMA integrity_check");
+  std::string out;
+  for (int rc; (rc = sqlite3_step(st.s)) == SQLITE_ROW;) out += (out.empty() ? "" : "; ") + text(st.s, 0);
+  return out;
+}
+
 std::vector<Row> Store::rows() const {
   Statement st(*impl_, std::string("SELECT ") + kColumns + " FROM runs ORDER BY name, settings");
   std::vector<Row> out;

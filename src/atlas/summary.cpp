@@ -40,18 +40,22 @@ std::string summary_table(const std::vector<Row>& rows, const std::string& forma
                                      "smooth Rop",  "residual",      "steps",    "CPU s",
                                      "termination", "type preserved"};
   if (against) header.insert(header.end(), {"published Rop_p", "ours / published"});
-  int within1 = 0, within01 = 0, compared = 0;
+  int within1 = 0, within01 = 0, compared = 0, failures = 0;
   for (const auto& r : rows) {
+    // A failed run has no curve: its numbers are blank, not zeros, and its type is not "lost".
+    const bool failed = !r.error.empty();
+    auto number = [&](std::string text) { return failed ? std::string("-") : text; };
     std::vector<std::string> cells = {r.name,
-                                      r.knot_type,
-                                      std::to_string(r.vertices),
-                                      fmt::format("{:.5f}", r.ropelength),
-                                      fmt::format("{:.5f}", r.smooth_ropelength),
-                                      fmt::format("{:.2e}", r.residual),
-                                      std::to_string(r.steps),
+                                      r.knot_type.empty() ? "-" : r.knot_type,
+                                      number(std::to_string(r.vertices)),
+                                      number(fmt::format("{:.5f}", r.ropelength)),
+                                      number(fmt::format("{:.5f}", r.smooth_ropelength)),
+                                      number(fmt::format("{:.2e}", r.residual)),
+                                      number(std::to_string(r.steps)),
                                       fmt::format("{:.1f}", r.cpu_seconds),
-                                      r.error.empty() ? r.termination : "failed: " + r.error,
-                                      r.type_preserved ? "yes" : "NO"};
+                                      failed ? "failed: " + r.error : r.termination,
+                                      failed ? "-" : r.type_preserved ? "yes" : "NO"};
+    failures += failed;
     if (against) {
       const auto it =
           published.find(r.knot_type.substr(0, r.knot_type.find(' ')));  // "8_19 (mirror)" is 8_19
@@ -105,6 +109,7 @@ std::string summary_table(const std::vector<Row>& rows, const std::string& forma
     for (const auto& r : table) out += line(r);
   }
   out += fmt::format("{} runs", rows.size());
+  if (failures > 0) out += fmt::format(" ({} failed)", failures);
   if (against)
     out += fmt::format("; {} compared with the published table: {} within 1 %, {} within 0.1 %",
                        compared, within1, within01);

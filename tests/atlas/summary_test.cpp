@@ -42,6 +42,20 @@ TEST(AtlasSummary, RatiosAgainstThePublishedTableCountKnotsWithinOneAndATenthPer
   EXPECT_NE(summary_table(rows, "html", {}).find("<td>4_1</td>"), std::string::npos);
 }
 
+TEST(AtlasSummary, AFailedRunShowsItsErrorAndNoNumbers) {
+  Row bad;
+  bad.input = bad.name = "bad.txt";
+  bad.termination = "failed";
+  bad.error = "bad.txt:2: expected a coordinate, found 'zero'";
+  const std::vector<Row> rows = {row("a", "3_1", 32.75), bad};
+  const std::string csv = summary_table(rows, "csv", {});
+  EXPECT_NE(csv.find("\nbad.txt,-,-,-,-,-,-,0.0,\"failed: bad.txt:2: expected a coordinate, found 'zero'\",-\n"),
+            std::string::npos)
+      << csv;
+  EXPECT_EQ(csv.find(",NO"), std::string::npos) << "a failed run is not a lost type: " << csv;
+  EXPECT_NE(summary_table(rows, "text", {}).find("2 runs (1 failed)"), std::string::npos);
+}
+
 TEST(AtlasSummary, PublishedCsvErrorsNameTheLine) {
   const fs::path path =
       fs::temp_directory_path() / ("taut-published-" + std::to_string(::getpid()) + ".csv");

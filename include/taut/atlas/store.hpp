@@ -38,6 +38,8 @@ class Store {
   std::optional<Row> find(const std::string& input, const std::string& settings) const;
   /// Inserts or replaces the row of (input, settings).
   void put(const Row& row);
+  /// SQLite's integrity check of the file: "ok", or what is wrong.
+  std::string integrity() const;
   /// All rows, ordered by name.
   std::vector<Row> rows() const;
 
