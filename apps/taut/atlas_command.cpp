@@ -362,16 +362,22 @@ int run_atlas(AtlasArgs& a) {
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
     int failed = 0;
-    atlas::run_pool(
-        pending, a.jobs, runner,
-        [&](const atlas::Row& r) {
-          // An interrupted run is not a result: the next atlas resumes it from its checkpoint.
-          if (r.termination == "interrupted") return;
-          store.put(r);
-          failed += !r.error.empty();
-          std::cout << row_line(r) << std::endl;
-        },
-        [] { return !g_stop.load(); });
+    try {
+      atlas::run_pool(
+          pending, a.jobs, runner,
+          [&](const atlas::Row& r) {
+            // An interrupted run is not a result: the next atlas resumes it from its checkpoint.
+            if (r.termination == "interrupted") return;
+            store.put(r);
+            failed += !r.error.empty();
+            std::cout << row_line(r) << std::endl;
+          },
+          [] { return !g_stop.load(); });
+    } catch (const std::runtime_error& e) {  // a row could not be stored (a full disk)
+      std::cerr << "taut atlas: " << e.what() << "\ntaut atlas: the rows stored before are kept; make room and "
+                   "run the same command again to go on\n";
+      return kExitRunFailed;
+    }
     if (g_stop) {
       std::cout
           << "interrupted: the runs in flight finished; run the same command again to go on\n";

@@ -59,9 +59,19 @@ int coordinate(int ranks, const std::string& db, const std::vector<std::string>&
     const std::string text = receive(MPI_ANY_SOURCE, tag, source);
     if (tag == kResult) {
       const atlas::Row row = row_from_json(nlohmann::json::parse(text));
-      store->put(row);
-      failed += !row.error.empty();
-      std::cout << describe(row) << std::endl;
+      // An interrupted run is not a result: the next atlas resumes it from its checkpoint.
+      if (row.termination != "interrupted" && code == kExitOk) {
+        try {
+          store->put(row);
+          failed += !row.error.empty();
+          std::cout << describe(row) << std::endl;
+        } catch (const std::runtime_error& e) {  // a full disk: hand out no more jobs
+          std::cerr << "taut atlas: " << e.what() << "\ntaut atlas: the rows stored before are kept; make room "
+                       "and run the same command again to go on\n";
+          code = kExitRunFailed;
+          next = pending.size();
+        }
+      }
     }
     if (next < pending.size()) {
       send(nlohmann::json{{"input", pending[next].input}, {"name", pending[next].name}}.dump(),

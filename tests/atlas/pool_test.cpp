@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <set>
 #include <stdexcept>
 
@@ -42,6 +43,27 @@ TEST(AtlasPool, RunsEveryJobOnceAndAThrowFailsOnlyItsRow) {
       },
       [](const Row&) {}, [] { return false; });
   EXPECT_EQ(started, 0);
+}
+
+TEST(AtlasPool, ASinkThatCannotStoreStopsThePoolAndTheErrorReachesTheCaller) {
+  std::vector<Job> jobs;
+  for (int i = 0; i < 40; ++i) jobs.push_back({"in" + std::to_string(i), "n" + std::to_string(i)});
+  std::atomic<int> ran{0};
+  int stored = 0;
+  auto runner = [&](const Job& j) {
+    ++ran;
+    Row r;
+    r.input = j.input;
+    r.name = j.name;
+    return r;
+  };
+  auto sink = [&](const Row&) {
+    if (stored == 5) throw std::runtime_error("a.sqlite: insert: database or disk is full");
+    ++stored;
+  };
+  EXPECT_THROW(run_pool(jobs, 3, runner, sink), std::runtime_error);
+  EXPECT_EQ(stored, 5);
+  EXPECT_LE(ran.load(), 5 + 1 + 3);  // the failing row and the runs in flight, no more
 }
 
 }  // namespace

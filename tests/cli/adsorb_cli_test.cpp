@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "support/cli.hpp"
@@ -53,6 +54,35 @@ TEST(AdsorbCli, AndInflateFailBeforeTheRunWhereTheFolderCannotBeMade) {
     EXPECT_NE(r.err.find("cannot create the run directory"), std::string::npos) << r.err;
   }
   fs::remove(file);
+}
+
+// A disk that fills up while the results are written (a small tmpfs, as root): a clear error,
+// exit code 1, and no half-written file under a final name or left as a temporary.
+TEST(AdsorbCli, AndInflateOnAFullDiskFailClearlyAndLeaveNoHalfFile) {
+  const fs::path mnt = fresh_dir("full");
+  fs::create_directories(mnt);
+  if (std::system(("mount -t tmpfs -o size=64k tmpfs '" + mnt.string() + "' 2> /dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs here (needs root)";
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"adsorb --scene equipotential --elements 40 --max-iterations 400", "adsorb"},
+      {"inflate trefoil --elements 40 --max-outer 3", "inflate"}};
+  for (const auto& [command, name] : runs) {
+    const fs::path dir = mnt / name;
+    std::ofstream(mnt / "filler") << std::string(32 * 1024, 'x');  // 32 KiB left: less than either run writes
+    const CliResult r = run_cli(command + " -o '" + dir.string() + "'", "", 300);
+    EXPECT_EQ(r.code, 1) << command << ": " << r.err;
+    EXPECT_NE(r.err.find("disk full"), std::string::npos) << command << ": " << r.err;
+    if (!fs::exists(dir)) continue;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string file = e.path().filename().string();
+      EXPECT_FALSE(file.ends_with(".tmp-taut")) << command << ": " << file;
+      if (file.ends_with(".json")) EXPECT_NO_THROW((void)nlohmann::json::parse(slurp(e.path()))) << file;
+    }
+    fs::remove_all(dir);
+    fs::remove(mnt / "filler");
+  }
+  std::system(("umount '" + mnt.string() + "'").c_str());
+  fs::remove_all(mnt);
 }
 
 TEST(AdsorbCli, GeneralFormWithAnExpressionSurface) {

@@ -16,7 +16,9 @@ using RowSink = std::function<void(const Row&)>;
 using KeepGoing = std::function<bool()>;
 
 /// Runs every job with `workers` threads (at least 1). A runner that throws fails its row
-/// (termination "failed", the message in `error`), not the pool.
+/// (termination "failed", the message in `error`), not the pool. When `on_row` throws (the store
+/// cannot be written), no further job starts, the runs in flight finish unrecorded, and the
+/// exception is rethrown once every worker has stopped.
 void run_pool(const std::vector<Job>& jobs, int workers, const Runner& runner,
               const RowSink& on_row, const KeepGoing& keep_going = {});
 

@@ -1,0 +1,65 @@
+// End-to-end tests of `taut atlas` that need no shared data (tests/atlas/atlas_cli_test.sh runs
+// the stick-knot atlas): a database on a disk that fills up.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "support/cli.hpp"
+#include "support/temp_dir.hpp"
+#include "taut/atlas/store.hpp"
+
+namespace taut::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The disk fills up while rows are stored (a small tmpfs, as root): exit code 1 with a clear
+// error, the rows stored before intact (integrity_check ok), and once there is room again the same
+// command finishes the atlas.
+TEST(AtlasCli, AFullDiskStopsTheAtlasWithItsRowsIntactAndARerunFinishesIt) {
+  const fs::path dir = fresh_dir("atlas-full");
+  fs::create_directories(dir / "in");
+  const std::vector<std::string> specs = {"trefoil:24", "trefoil:27", "trefoil:30", "figure-eight:36", "hopf",
+                                          "unknot:20",  "torus:2,5",  "trefoil:33", "figure-eight:40"};
+  for (size_t k = 0; k < specs.size(); ++k)
+    ASSERT_EQ(run_cli("make " + specs[k] + " -o '" + (dir / "in" / ("k" + std::to_string(k) + ".vect")).string() + "'").code, 0);
+  const fs::path mnt = dir / "disk";
+  fs::create_directories(mnt);
+  if (std::system(("mount -t tmpfs -o size=256k tmpfs '" + mnt.string() + "' 2> /dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs here (needs root)";
+  std::ofstream(mnt / "filler") << std::string(180 * 1024, 'x');  // room for the schema and a row or two
+  const std::string db = (mnt / "atlas.sqlite").string();
+  const std::string command = "atlas '" + (dir / "in").string() + "' --db '" + db + "' --runs '" +
+                              (dir / "runs").string() + "' --jobs 2 --max-steps-per-run 20 --coarsen 1 --resolution 0";
+  const CliResult full = run_cli(command, "", 300);
+  size_t stored = 0;
+  std::string integrity;
+  {
+    const atlas::Store store(db);
+    integrity = store.integrity();
+    stored = store.rows().size();
+  }
+  fs::remove(mnt / "filler");
+  const CliResult again = run_cli(command, "", 300);
+  size_t rows_after = 0;
+  {
+    const atlas::Store store(db);
+    rows_after = store.rows().size();
+    EXPECT_EQ(store.integrity(), "ok");
+  }
+  std::system(("umount '" + mnt.string() + "'").c_str());
+  EXPECT_EQ(full.code, 1) << full.err;
+  EXPECT_NE(full.err.find("database or disk is full"), std::string::npos) << full.err;
+  EXPECT_NE(full.err.find("run the same command again"), std::string::npos) << full.err;
+  EXPECT_EQ(full.err.find("terminate"), std::string::npos) << full.err;
+  EXPECT_EQ(integrity, "ok");
+  EXPECT_LT(stored, specs.size());
+  EXPECT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(rows_after, specs.size());
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace taut::test
