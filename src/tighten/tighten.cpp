@@ -306,6 +306,12 @@ TightenSummary tighten(geom::Link& link, const TightenOptions& options,
                        const TightenCallback& callback, const TightenStart& start) {
   options.validate();
   geom::validate_link(link);
+  for (int k = 0; k < link.component_count(); ++k)
+    if (!link.components[k].closed && link.components[k].vertex_count() < 3)
+      throw std::invalid_argument(fmt::format(
+          "component {} is a single edge (2 vertices): a straight segment has nothing to tighten (an open "
+          "component needs at least 3 vertices)",
+          k));
   std::vector<VertexConstraint> cons = parse_vertex_constraints(link);
   impose(cons, link);
   const auto copts = contact_options(options);

@@ -65,6 +65,71 @@ void match(const Identification& id, const InvariantTable& table, Identification
   }
 }
 
+// A prime factor of a composite knot: a table knot, perhaps mirrored ("3_1*").
+struct Factor {
+  const TableEntry* entry = nullptr;
+  std::string name;
+  Laurent2 homfly;
+};
+
+struct Factorization {
+  std::vector<std::string> names;
+  int crossings = 0;
+};
+
+// Every multiset of `count` factors from primes[from..] whose product with `so_far` is `target`
+// (the polynomial of a connected sum is the product of its summands'; so is the determinant,
+// which prunes the search), within `crossings_left` crossings.
+void factorizations(const Laurent2& target, std::int64_t determinant_left, int crossings_left, int count,
+                    size_t from, const Laurent2& so_far, const std::vector<Factor>& primes,
+                    Factorization& partial, std::vector<Factorization>& out) {
+  for (size_t i = from; i < primes.size(); ++i) {
+    const Factor& f = primes[i];
+    const std::int64_t d = std::llabs(f.entry->determinant);
+    if (f.entry->crossings > crossings_left || d == 0 || determinant_left % d != 0) continue;
+    const Laurent2 product = so_far * f.homfly;
+    partial.names.push_back(f.name);
+    partial.crossings += f.entry->crossings;
+    if (count == 1) {
+      if (determinant_left == d && product == target) out.push_back(partial);
+    } else {
+      factorizations(target, determinant_left / d, crossings_left - f.entry->crossings, count - 1, i, product,
+                     primes, partial, out);
+    }
+    partial.names.pop_back();
+    partial.crossings -= f.entry->crossings;
+  }
+}
+
+// A knot no table type matches may be a connected sum of two or three table knots: named by its
+// prime factors ("3_1 # 3_1*", a star marking a mirrored chiral factor) where the HOMFLY-PT
+// polynomial allows one factorization, the factorizations listed as candidates where it allows
+// several.
+void match_composite(Identification& id, const InvariantTable& table) {
+  if (id.components != 1 || !id.homfly_known || id.crossings < 6) return;
+  std::vector<Factor> primes;
+  for (const TableEntry& e : table.entries) {
+    if (e.components != 1 || e.crossings < 3 || e.crossings > id.crossings - 3) continue;
+    primes.push_back({&e, e.display_name(), e.homfly});
+    const Laurent2 mirrored = homfly_mirror(e.homfly);
+    if (mirrored != e.homfly) primes.push_back({&e, e.display_name() + "*", mirrored});
+  }
+  std::vector<Factorization> found;
+  Factorization partial;
+  for (int factors = 2; factors <= 3 && found.empty(); ++factors)
+    factorizations(id.homfly, std::llabs(id.determinant), id.crossings, factors, 0, Laurent2::monomial(1, 0, 0),
+                   primes, partial, found);
+  for (auto& f : found) {
+    std::sort(f.names.begin(), f.names.end());
+    std::string name;
+    for (const auto& part : f.names) name += (name.empty() ? "" : " # ") + part;
+    const bool seen = std::any_of(id.candidates.begin(), id.candidates.end(),
+                                  [&](const Candidate& c) { return c.name == name; });
+    if (!seen) id.candidates.push_back({name, name, f.crossings, std::nullopt});
+  }
+  if (id.candidates.size() == 1) id.type = id.candidates.front().name;
+}
+
 }  // namespace
 
 Identification identify(const Diagram& input, const IdentifyOptions& options,
@@ -86,6 +151,7 @@ Identification identify(const Diagram& input, const IdentifyOptions& options,
   id.linking_numbers = linking_numbers(d);
   id.pd = to_pd_string(d);
   match(id, table, id);
+  if (id.candidates.empty()) match_composite(id, table);
   return id;
 }
 

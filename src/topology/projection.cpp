@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <random>
 #include <stdexcept>
 
 #include "taut/geom/chain_tree.hpp"
+#include "taut/geom/segment_distance.hpp"
 #include "taut/topology/isotopy.hpp"
 
 namespace taut::topology {
@@ -171,9 +173,41 @@ std::string ProjectionOptions::to_string() const {
   return fmt::format("seed={} max_attempts={} tolerance={}", seed, max_attempts, tolerance);
 }
 
+namespace {
+
+// The distance from segment (a, b) of component `skip` to every edge of the other components.
+double distance_to_others(const geom::Link& link, int skip, const Vec3& a, const Vec3& b) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < link.component_count(); ++k) {
+    if (k == skip) continue;
+    const auto& c = link.components[k];
+    const int edges = c.closed ? c.vertex_count() : c.vertex_count() - 1;
+    for (int i = 0; i < edges; ++i)
+      best = std::min(best, geom::closest_points(a, b, c.vertex(i), c.vertex((i + 1) % c.vertex_count())).distance);
+  }
+  return best;
+}
+
+}  // namespace
+
 geom::Link direct_closure(const geom::Link& link) {
   geom::Link closed = link;
-  for (auto& c : closed.components) c.closed = true;
+  for (int k = 0; k < closed.component_count(); ++k) {
+    auto& c = closed.components[k];
+    if (!c.closed && c.vertex_count() == 2) {
+      // A single edge closes to a thin triangle: its apex is nearer the edge than anything else,
+      // so the triangle bounds a disk the rest of the link misses (a split unknot, as an arc is).
+      const Vec3 a = c.vertex(0), b = c.vertex(1), e = b - a;
+      Vec3 side = e.unitOrthogonal();
+      const double lift = std::min(0.25 * e.norm(), 0.25 * distance_to_others(link, k, a, b));
+      geom::Vertices v(3, 3);
+      v.row(0) = a;
+      v.row(1) = b;
+      v.row(2) = 0.5 * (a + b) + lift * side;
+      c.vertices = v;
+    }
+    c.closed = true;
+  }
   return closed;
 }
 

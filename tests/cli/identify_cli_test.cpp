@@ -109,3 +109,16 @@ TEST_F(IdentifyCli, HardUnknotFromAPdFile) {
 }
 
 }  // namespace
+
+// A 2-vertex open curve is a straight arc: an unknot to identify (it is no intersection), and
+// nothing to tighten (said so, not "repeats vertex 0").
+TEST_F(IdentifyCli, ASingleEdgeIsAnUnknotAndNothingToTighten) {
+  const std::string file = write("edge.vect", "VECT\n1 2 0\n2\n0\n0 0 0 1 0 0\n");
+  const Result r = run("'" + file + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("0_1"), std::string::npos) << r.out;
+  const Result t = taut::test::run_cli("tighten '" + file + "' -o '" + (dir_ / "run").string() + "'");
+  EXPECT_EQ(t.code, 2);
+  EXPECT_NE(t.err.find("single edge (2 vertices)"), std::string::npos) << t.err;
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
+}

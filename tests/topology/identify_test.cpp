@@ -65,19 +65,50 @@ TEST(Identify, KnotsTheInvariantsCannotSeparateGetAllCandidates) {
   EXPECT_TRUE(has_candidate(id, "10_56"));
 }
 
-TEST(Identify, CompositeKnotIsNotNamed) {
-  // 3_1 # 3_1 as a Gauss code: two right trefoils one after the other. Not prime: not in the table.
+// Trefoils one after the other as a Gauss code, with the signs of each one's crossings.
+Diagram trefoils(const std::vector<int>& signs) {
   Diagram d;
-  d.components = {{{0, true}, {1, false}, {2, true}, {0, false}, {1, true}, {2, false},
-                   {3, true}, {4, false}, {5, true}, {3, false}, {4, true}, {5, false}}};
-  d.signs = {1, 1, 1, 1, 1, 1};
-  const Identification composite = identify(d);
-  EXPECT_EQ(composite.crossings, 6);
-  EXPECT_FALSE(composite.type.has_value());
-  EXPECT_TRUE(composite.candidates.empty());
+  d.components.emplace_back();
+  for (size_t k = 0; k < signs.size(); ++k) {
+    const int c = 3 * static_cast<int>(k);
+    for (const auto& [crossing, over] : std::vector<std::pair<int, bool>>{
+             {c, true}, {c + 1, false}, {c + 2, true}, {c, false}, {c + 1, true}, {c + 2, false}})
+      d.components[0].push_back({crossing, over});
+    for (int i = 0; i < 3; ++i) d.signs.push_back(signs[k]);
+  }
+  return d;
+}
+
+Diagram two_trefoils(int second_sign) { return trefoils({1, second_sign}); }
+
+TEST(Identify, CompositeKnotsAreNamedByTheirPrimeFactors) {
+  const Identification granny = identify(two_trefoils(1));
+  EXPECT_EQ(granny.crossings, 6);
   const Identification trefoil = identify_pd("pd:[[1,5,2,4],[3,1,4,6],[5,3,6,2]]");
-  EXPECT_EQ(composite.homfly, trefoil.homfly * trefoil.homfly);
-  EXPECT_EQ(describe(composite), "unknown");
+  EXPECT_EQ(granny.homfly, trefoil.homfly * trefoil.homfly);
+  const Identification square = identify(two_trefoils(-1));
+  ASSERT_TRUE(granny.type.has_value()) << describe(granny);
+  ASSERT_TRUE(square.type.has_value()) << describe(square);
+  // The granny is two trefoils of one hand (which, follows the Atlas diagram's chirality), the square
+  // knot one of each.
+  EXPECT_TRUE(*granny.type == "3_1 # 3_1" || *granny.type == "3_1* # 3_1*") << *granny.type;
+  EXPECT_EQ(*square.type, "3_1 # 3_1*");
+  EXPECT_FALSE(square.mirror.has_value());
+  // The mirror image of the granny has the other hand.
+  Diagram mirror = two_trefoils(1);
+  for (int& sign : mirror.signs) sign = -sign;
+  const Identification other = identify(mirror);
+  ASSERT_TRUE(other.type.has_value());
+  EXPECT_NE(*other.type, *granny.type);
+  // Three factors.
+  const Identification triple = identify(trefoils({1, 1, -1}));
+  ASSERT_TRUE(triple.type.has_value()) << describe(triple);
+  EXPECT_TRUE(*triple.type == "3_1 # 3_1 # 3_1*" || *triple.type == "3_1 # 3_1* # 3_1*") << *triple.type;
+}
+
+TEST(Identify, APrimeKnotIsNotMistakenForAComposite) {
+  const Identification five_two = identify_pd("PD[X[1, 5, 2, 4], X[3, 9, 4, 8], X[5, 1, 6, 10], X[7, 3, 8, 2], X[9, 7, 10, 6]]");
+  EXPECT_EQ(five_two.type.value_or(""), "5_2");
 }
 
 TEST(Identify, TightCc0FilesAreTheirTypes) {

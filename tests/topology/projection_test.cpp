@@ -79,5 +79,24 @@ TEST(Projection, OpenComponentsAreClosedDirectly) {
   EXPECT_GE(project(link).diagram.crossing_count(), 3);
 }
 
+// A single edge closes to a thin triangle that the rest of the link misses: an arc threaded
+// through a ring is unlinked from it, and alone it is an unknot (not "strands that touch").
+TEST(Projection, AnOpenSingleEdgeClosesToAThinTriangle) {
+  geom::Link link = catalog::builtin_curve("circle:40");
+  geom::Component arc;
+  arc.closed = false;
+  arc.vertices.resize(2, 3);
+  arc.vertices << 0.01, 0.02, -2, -0.01, 0.0, 2;
+  link.components.push_back(arc);
+  const geom::Link closed = direct_closure(link);
+  ASSERT_EQ(closed.components[1].vertex_count(), 3);
+  EXPECT_TRUE(closed.components[1].closed);
+  const Projection p = project(link);
+  EXPECT_EQ(p.diagram.component_count(), 2);
+  geom::Link alone;
+  alone.components.push_back(arc);
+  EXPECT_NO_THROW(project(alone));
+}
+
 }  // namespace
 }  // namespace taut::topology

@@ -5,7 +5,9 @@
 // A type is named only when exactly one table type matches; when the invariants do not tell
 // several apart, all of them are candidates and the type is left unnamed. The table holds prime
 // knots up to 10 crossings, prime links up to 11 and the unlinks of 2 and 3 components; a curve
-// of another type (a composite knot, say) gets no candidates. `mirror` says whether the curve is
+// of another type gets no candidates, except that a knot whose HOMFLY-PT polynomial is the product
+// of two or three table knots' is named by those factors ("3_1 # 3_1*", a star marking a mirrored
+// chiral factor; several factorizations are candidates). `mirror` says whether the curve is
 // the mirror image of the table's diagram (Knot Atlas chirality): null when the invariants do not
 // decide it (amphichiral types, and types whose HOMFLY-PT does not see chirality).
 
