@@ -63,7 +63,7 @@ json summary_of(const fs::path& dir) {
     throw std::invalid_argument(path.string() + ": cannot be read (the run wrote no summary)");
   try {
     return json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax, or a number beyond double's range
     throw std::invalid_argument(fmt::format("{}: expected JSON ({})", path.string(), e.what()));
   }
 }

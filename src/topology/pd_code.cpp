@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cctype>
+#include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
@@ -74,6 +75,8 @@ PdCode parse_bracketed(const std::string& text, const std::string& source) {
     throw ParseError(source, 0,
                      fmt::format("expected a PD code [[a,b,c,d], ...] (byte {}: {})", e.byte,
                                  "not a bracketed list of integers"));
+  } catch (const nlohmann::json::exception&) {  // a number beyond double's range (1e999)
+    throw ParseError(source, 0, "expected a PD code [[a,b,c,d], ...] of integer edge labels, found a number out of range");
   }
   if (!j.is_array()) throw ParseError(source, 0, "expected a PD code [[a,b,c,d], ...]");
   PdCode code;
@@ -87,10 +90,11 @@ PdCode parse_bracketed(const std::string& text, const std::string& source) {
     PdCrossing c;
     c.line = 0;
     for (int s = 0; s < 4; ++s) {
-      if (!x[s].is_number_integer())
+      if (!x[s].is_number_integer() || (x[s].is_number_unsigned() && x[s].get<std::uint64_t>() > 1000000000u) ||
+          x[s].get<long>() < -1000000000L || x[s].get<long>() > 1000000000L)
         throw ParseError(source, 0,
-                         fmt::format("crossing {}: expected integer edge labels, found {}", k + 1,
-                                     x.dump()));
+                         fmt::format("crossing {}: expected integer edge labels between -1000000000 and 1000000000, found {}",
+                                     k + 1, x.dump()));
       c.labels[s] = x[s].get<long>();
     }
     if (with_hand) {
