@@ -23,6 +23,7 @@ add_library(taut
   catalog/builtin.cpp
   catalog/generators.cpp
   catalog/diagram_curve.cpp
+  catalog/curve_spec.cpp
   tighten/nnls.cpp
   tighten/rigidity.cpp
   tighten/newton.cpp

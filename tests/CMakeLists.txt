@@ -23,6 +23,7 @@ add_executable(taut_tests
   catalog/builtin_test.cpp
   catalog/generators_test.cpp
   catalog/diagram_curve_test.cpp
+  catalog/curve_spec_test.cpp
   cli/make_cli_test.cpp
   cli/mesh_cli_test.cpp
   cli/measure_cli_test.cpp

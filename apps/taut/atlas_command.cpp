@@ -85,14 +85,7 @@ std::string settings_of(const AtlasArgs& a) {
   return key;
 }
 
-geom::Link load_input(const std::string& input) {
-  if (input.rfind("builtin:", 0) != 0 && atlas::is_catalog_name(input)) {
-    geom::Link link = catalog::builtin_curve(input);
-    geom::validate_link(link);
-    return link;
-  }
-  return load_curve(input, "");
-}
+geom::Link load_input(const std::string& input) { return load_curve(input, ""); }
 
 std::string last_line(const fs::path& log) {
   std::ifstream in(log);

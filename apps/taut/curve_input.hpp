@@ -8,26 +8,19 @@
 #include <stdexcept>
 #include <string>
 
-#include "taut/catalog/builtin.hpp"
+#include "taut/catalog/curve_spec.hpp"
 #include "taut/geom/link.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
 
 namespace taut::cli {
 
-/// Throws io::ParseError for bad files and std::invalid_argument for bad names or formats;
-/// the link is validated.
+/// The curve of a command-line argument in the one grammar of catalog/curve_spec.hpp (a file, "-",
+/// a catalog name, dt:, pd:, a table name), its reading notes printed as warnings. Throws
+/// io::ParseError for bad files and std::invalid_argument for bad names or formats; the link is
+/// validated.
 inline geom::Link load_curve(const std::string& input, const std::string& format) {
-  const std::string prefix = "builtin:";
-  geom::Link link;
-  if (input.rfind(prefix, 0) == 0) {
-    link = catalog::builtin_curve(input.substr(prefix.size()));
-  } else if (format.empty()) {
-    link = io::read_curve_file(input);
-  } else {
-    link = io::read_curve_file(input, io::parse_format(format));
-  }
-  geom::validate_link(link);
+  geom::Link link = catalog::curve_of_spec(input, {format, ""});
   for (const auto& note : link.reading_notes) std::cerr << "warning: " << note << "\n";
   return link;
 }

@@ -8,11 +8,14 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <vector>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "commands.hpp"
 #include "curve_input.hpp"
+#include "taut/catalog/curve_spec.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
 #include "taut/topology/identify.hpp"
@@ -23,30 +26,37 @@ namespace taut::cli {
 namespace {
 
 struct IdentifyArgs {
-  std::string input;
+  std::vector<std::string> inputs;
   std::string format;
   bool json = false;
   topology::IdentifyOptions options;
 };
 
-// A PD code inline ("pd:..."), a file holding one, or a curve.
-topology::Identification identify_input(const IdentifyArgs& a) {
+// A diagram (pd:, dt:, a table name, a file holding a PD code) is identified as it is; a curve is
+// projected first.
+topology::Identification identify_input(const IdentifyArgs& a, const std::string& input) {
   using namespace topology;
-  if (a.input.rfind("pd:", 0) == 0 || a.input.rfind("PD[", 0) == 0) {
-    return identify(diagram_from_pd(parse_pd_code(a.input, "pd code"), "pd code"), a.options);
+  if (const auto code = catalog::diagram_of_spec(input, {a.format, ""}))
+    return identify(diagram_from_pd(*code, input), a.options);
+  return identify(load_curve(input, a.format), a.options);
+}
+
+// The identification, or the error on stderr and the exit code it means.
+std::optional<topology::Identification> identify_or_report(const IdentifyArgs& a, const std::string& input,
+                                                           int& code) {
+  try {
+    return identify_input(a, input);
+  } catch (const io::ParseError& e) {
+    std::cerr << e.what() << "\n";
+    code = std::max(code, static_cast<int>(kExitBadInput));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << input << ": " << e.what() << "\n";
+    code = std::max(code, static_cast<int>(kExitBadInput));
+  } catch (const std::exception& e) {
+    std::cerr << input << ": " << e.what() << "\n";
+    code = std::max(code, 1);
   }
-  if (a.input.rfind("builtin:", 0) != 0 && a.format.empty()) {
-    const std::string ext = std::filesystem::path(a.input).extension().string();
-    if (ext != ".vect" && ext != ".json") {
-      std::ifstream in(a.input, std::ios::binary);
-      if (!in) throw io::ParseError(a.input, 0, "cannot read the file");
-      std::stringstream ss;
-      ss << in.rdbuf();
-      if (looks_like_pd_code(ss.str()))
-        return identify(diagram_from_pd(parse_pd_code(ss.str(), a.input), a.input), a.options);
-    }
-  }
-  return identify(load_curve(a.input, a.format), a.options);
+  return std::nullopt;
 }
 
 nlohmann::json to_json(const topology::Identification& id) {
@@ -105,25 +115,31 @@ void print_table(const std::string& input, const topology::Identification& id) {
 
 int run_identify(const IdentifyArgs& a) {
   if (!options_valid_or_report("identify", a.options)) return kExitBadInput;
-  topology::Identification id;
-  try {
-    id = identify_input(a);
-  } catch (const io::ParseError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << a.input << ": " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << a.input << ": " << e.what() << "\n";
-    return 1;
+  int code = kExitOk;
+  if (a.inputs.size() == 1) {
+    const auto id = identify_or_report(a, a.inputs.front(), code);
+    if (!id) return code;
+    if (a.json)
+      std::cout << to_json(*id).dump(2) << "\n";
+    else
+      print_table(a.inputs.front(), *id);
+    return kExitOk;
   }
-  if (a.json) {
-    std::cout << to_json(id).dump(2) << "\n";
-  } else {
-    print_table(a.input, id);
+  // Several inputs: one row each, or one JSON object per line naming its input.
+  if (!a.json) fmt::print("{:<28} {:<24} {:>5} {:>9} {:>11}\n", "input", "type", "comps", "crossings", "determinant");
+  for (const auto& input : a.inputs) {
+    const auto id = identify_or_report(a, input, code);
+    if (!id) continue;
+    if (a.json) {
+      nlohmann::json j = to_json(*id);
+      j["input"] = input;
+      std::cout << j.dump() << "\n";
+    } else {
+      fmt::print("{:<28} {:<24} {:>5} {:>9} {:>11}\n", input, topology::describe(*id), id->components,
+                 id->crossings, id->determinant);
+    }
   }
-  return kExitOk;
+  return code;
 }
 
 struct TableArgs {
@@ -132,10 +148,7 @@ struct TableArgs {
   bool force = false;
 };
 
-std::string default_data_dir() {
-  if (const char* env = std::getenv("TAUT_SHARED"); env && *env) return std::string(env) + "/data";
-  return "../shared/data";
-}
+std::string default_data_dir() { return catalog::reference_data_dir(); }
 
 int run_table(const TableArgs& a) {
   const std::string data = a.data.empty() ? default_data_dir() : a.data;
@@ -178,10 +191,10 @@ std::function<int()> add_identify_command(CLI::App& app) {
       "identify",
       "Knot or link type of a curve or a PD code: Alexander, HOMFLY-PT, Jones, linking numbers, "
       "and the matching prime knots (<= 10 crossings) and links (<= 11 crossings)");
-  cmd->add_option("input", args->input,
-                  "Curve file (.vect, .tsv/.xyz/.txt, .json), builtin:NAME, a PD code "
-                  "\"pd:[[1,5,2,4],[3,1,4,6],[5,3,6,2]]\", or a file of PD codes (KnotTheory "
-                  "PD[X[...]] or one crossing per line: four labels and the handedness)")
+  cmd->add_option("inputs", args->inputs,
+                  catalog::curve_spec_help() +
+                      "; a file of PD codes (KnotTheory PD[X[...]] or one crossing per line: four labels and the "
+                      "handedness). Several: one row each (--json: one JSON object per line)")
       ->required();
   cmd->add_option("--format", args->format, "Curve format when the extension does not tell")
       ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "csv", "json"}));

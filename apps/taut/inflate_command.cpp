@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "curve_input.hpp"
+#include "taut/catalog/curve_spec.hpp"
 #include "run_dir.hpp"
 #include "type_check.hpp"
 #include "taut/report/frames.hpp"
@@ -208,7 +209,7 @@ int run_inflate(InflateArgs& a) {
 std::function<int()> add_inflate_command(CLI::App& app) {
   auto a = std::make_shared<InflateArgs>();
   CLI::App* cmd = app.add_subcommand("inflate", "Walker's knot inflation toward an ideal shape (Algorithm 3)");
-  cmd->add_option("input", a->input, "trefoil (Walker's eq. 82) or a closed curve file / builtin:NAME")->required();
+  cmd->add_option("input", a->input, "trefoil (Walker's eq. 82) or a closed curve: " + catalog::curve_spec_help())->required();
   cmd->add_option("-o,--output", a->rundir, "Run directory for the results")->required();
   cmd->add_option("--format", a->format, "Format of the curve file (default: from the extension)");
   cmd->add_option("--elements", a->elements, "Number of P2 elements (default 200)");

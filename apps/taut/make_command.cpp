@@ -7,8 +7,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "taut/catalog/builtin.hpp"
-#include "taut/catalog/diagram_curve.hpp"
+#include "taut/catalog/curve_spec.hpp"
 #include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
@@ -27,18 +26,10 @@ struct MakeArgs {
 };
 
 int run_make(const MakeArgs& a) {
-  std::string spec = a.spec.rfind("builtin:", 0) == 0 ? a.spec.substr(8) : a.spec;
+  const std::string& spec = a.spec;
   geom::Link link;
   try {
-    if (spec.rfind("pd:", 0) == 0) {
-      const topology::PdCode code = topology::parse_pd_code(spec, "pd");
-      topology::diagram_from_pd(code, "pd");  // the checks: labels, orientation, planarity
-      link = catalog::curve_from_pd(code);
-    } else if (spec.rfind("dt:", 0) == 0) {
-      link = catalog::curve_from_pd(catalog::pd_from_dt(catalog::parse_dt_code(spec.substr(3))));
-    } else {
-      link = catalog::builtin_curve(spec);
-    }
+    link = catalog::curve_of_spec(spec);
     if (a.vertices > 0)
       for (auto& c : link.components) c = geom::resample(c, a.vertices);
     if (a.per_unit_ropelength > 0) {
@@ -84,8 +75,9 @@ std::function<int()> add_make_command(CLI::App& app) {
       "make",
       "Write a start curve from the catalog: trefoil, figure-eight, unknot, hopf, "
       "borromean, torus:P,Q (torus knots and links), lissajous:NX,NY,NZ[,PX,PY,PZ], "
-      "or any knot or link from its DT code (dt:4 6 2) or PD code (pd:[[1,5,2,4],...])");
-  cmd->add_option("spec", args->spec, "Catalog name, e.g. torus:3,4 or trefoil:200 (N vertices), or dt:CODE, pd:CODE")
+      "or any knot or link from its DT code (dt:4 6 2), PD code (pd:[[1,5,2,4],...]) or name (7_4, L6a4, "
+      "6^3_2: from the Knot Atlas codes of the reference data)");
+  cmd->add_option("spec", args->spec, catalog::curve_spec_help() + "; e.g. torus:3,4 or trefoil:200 (N vertices)")
       ->required();
   cmd->add_option("-o,--output", args->output, "Curve file to write (.vect, .tsv, .json)")
       ->required();

@@ -1,17 +1,17 @@
 // `taut measure FILE`: thickness, ropelength, struts and kinks of a polygon; writes no files.
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <vector>
 
 #include "commands.hpp"
 #include "curve_input.hpp"
-#include "taut/catalog/builtin.hpp"
+#include "taut/catalog/curve_spec.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
 #include "taut/thickness/smooth_bound.hpp"
@@ -21,7 +21,7 @@ namespace taut::cli {
 namespace {
 
 struct MeasureArgs {
-  std::string input;
+  std::vector<std::string> inputs;
   std::string format;
   bool json = false;
   bool smooth = false;
@@ -109,33 +109,82 @@ void print_table(const std::string& name, const geom::Link& link,
   }
 }
 
-int run(const MeasureArgs& a) {
-  const auto loaded = load_curve_or_report(a.input, a.format);
-  if (!loaded) return kExitBadInput;
-  if (!options_valid_or_report("measure", a.thickness, a.smooth_options)) return kExitBadInput;
-  const geom::Link& link = *loaded;
+struct Measured {
+  geom::Link link;
+  thickness::ThicknessReport report;
+  std::optional<thickness::SmoothBoundReport> smooth;
+};
+
+std::optional<Measured> measure_one(const MeasureArgs& a, const std::string& input) {
+  auto loaded = load_curve_or_report(input, a.format);
+  if (!loaded) return std::nullopt;
+  Measured m{std::move(*loaded), {}, {}};
   thickness::ThicknessOptions options = a.thickness;
   options.rho_g_per_vertex = a.list;
-  const auto report = thickness::measure_thickness(link, options);
-  std::optional<thickness::SmoothBoundReport> smooth;
-  if (a.smooth && !report.self_intersection)
-    smooth = thickness::smooth_ropelength_bound(link, a.smooth_options);
-  if (a.json) {
-    nlohmann::json j = to_json(link, report, smooth);
-    if (a.list) add_lists(report, j);
-    std::cout << j.dump(2) << "\n";
-  } else {
-    print_table(a.input, link, report, smooth);
+  m.report = thickness::measure_thickness(m.link, options);
+  if (a.smooth && !m.report.self_intersection)
+    m.smooth = thickness::smooth_ropelength_bound(m.link, a.smooth_options);
+  return m;
+}
+
+// "FILE: component A edge I meets component B edge J near (x, y, z)": on stderr; true if it does.
+bool report_intersection(const std::string& input, const thickness::ThicknessReport& r) {
+  if (!r.self_intersection) return false;
+  const auto& x = *r.self_intersection;
+  std::cerr << fmt::format(
+      "{}: component {} edge {} meets component {} edge {} near ({:.6g}, {:.6g}, {:.6g}): the "
+      "curve intersects itself (thickness 0)\n",
+      input, x.comp_a, x.edge_a, x.comp_b, x.edge_b, x.point.x(), x.point.y(), x.point.z());
+  return true;
+}
+
+nlohmann::json json_of(const MeasureArgs& a, const Measured& m) {
+  nlohmann::json j = to_json(m.link, m.report, m.smooth);
+  if (a.list) add_lists(m.report, j);
+  return j;
+}
+
+int run_one(const MeasureArgs& a, const std::string& input) {
+  const auto m = measure_one(a, input);
+  if (!m) return kExitBadInput;
+  if (a.json)
+    std::cout << json_of(a, *m).dump(2) << "\n";
+  else
+    print_table(input, m->link, m->report, m->smooth);
+  return report_intersection(input, m->report) ? kExitBadInput : kExitOk;
+}
+
+// Several inputs: a table with one row each, or JSON lines (each object names its input). A bad
+// input is reported and skipped; the exit code says some were.
+int run_many(const MeasureArgs& a) {
+  bool failed = false;
+  if (!a.json)
+    fmt::print("{:<28} {:>5} {:>8} {:>14} {:>12} {:>14} {:>6} {:>6}{}\n", "curve", "comps", "vertices", "length",
+               "thickness", "Rop_p", "struts", "kinks", a.smooth ? fmt::format(" {:>14}", "smooth Rop <=") : "");
+  for (const auto& input : a.inputs) {
+    const auto m = measure_one(a, input);
+    if (!m) {
+      failed = true;
+      continue;
+    }
+    if (a.json) {
+      nlohmann::json j = json_of(a, *m);
+      j["input"] = input;
+      std::cout << j.dump() << "\n";
+    } else {
+      const auto& r = m->report;
+      fmt::print("{:<28} {:>5} {:>8} {:>14.10g} {:>12.10g} {:>14.10g} {:>6} {:>6}{}\n", input,
+                 m->link.component_count(), m->link.vertex_count(), r.length, r.thickness, r.ropelength,
+                 r.struts.size(), r.kinks.size(), m->smooth ? fmt::format(" {:>14.10g}", m->smooth->ropelength) : "");
+    }
+    failed |= report_intersection(input, m->report);
   }
-  if (report.self_intersection) {
-    const auto& x = *report.self_intersection;
-    std::cerr << fmt::format(
-        "{}: component {} edge {} meets component {} edge {} near ({:.6g}, {:.6g}, {:.6g}): the "
-        "curve intersects itself (thickness 0)\n",
-        a.input, x.comp_a, x.edge_a, x.comp_b, x.edge_b, x.point.x(), x.point.y(), x.point.z());
-    return kExitBadInput;
-  }
-  return kExitOk;
+  return failed ? kExitBadInput : kExitOk;
+}
+
+int run(const MeasureArgs& a) {
+  if (!options_valid_or_report("measure", a.thickness, a.smooth_options)) return kExitBadInput;
+  return a.inputs.size() == 1 ? run_one(a, a.inputs.front()) : run_many(a);
 }
 
 }  // namespace
@@ -145,9 +194,8 @@ std::function<int()> add_measure_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "measure",
       "Thickness, ropelength, struts and kinks of a polygonal knot or link. Writes no files.");
-  cmd->add_option("input", args->input,
-                  fmt::format("Curve file (.vect, .tsv/.xyz/.txt/.csv, .json) or builtin:NAME[:N] with NAME one of {}",
-                              fmt::join(catalog::builtin_names(), ", ")))
+  cmd->add_option("inputs", args->inputs,
+                  catalog::curve_spec_help() + "; several: one row each (--json: one JSON object per line)")
       ->required();
   cmd->add_option("--format", args->format, "Input format when the extension does not tell")
       ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "csv", "json"}));

@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "curve_input.hpp"
+#include "taut/catalog/curve_spec.hpp"
 #include "taut/geom/tube.hpp"
 #include "taut/io/mesh_file.hpp"
 #include "taut/thickness/thickness.hpp"
@@ -62,7 +63,7 @@ std::function<int()> add_mesh_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "mesh", "Write a watertight tube around each component (PLY, OBJ or STL by extension), "
               "for rendering and 3D printing");
-  cmd->add_option("input", args->input, "Curve file or builtin:NAME")->required();
+  cmd->add_option("input", args->input, catalog::curve_spec_help())->required();
   cmd->add_option("-o,--output", args->output, "Mesh file: .ply, .obj or .stl")->required();
   cmd->add_option("--format", args->format, "Input format when the extension does not tell")
       ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "csv", "json"}));

@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "curve_input.hpp"
+#include "taut/catalog/curve_spec.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/io/struts_file.hpp"
 #include "taut/report/plots.hpp"
@@ -111,7 +112,7 @@ std::function<int()> add_plot_command(CLI::App& app) {
       ->required()
       ->check(CLI::IsMember({"contacts", "curvature", "convergence", "rho", "f"}));
   cmd->add_option("input", args->input,
-                  "Curve file or builtin:NAME (contacts, curvature); RUNDIR (the others)")
+                  "contacts, curvature: " + catalog::curve_spec_help() + "; the others: RUNDIR")
       ->required();
   cmd->add_option("-o,--output", args->output, "SVG file to write")->required();
   cmd->add_option("--format", args->format, "Input format when the extension does not tell")

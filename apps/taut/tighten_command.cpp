@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "curve_input.hpp"
+#include "taut/catalog/curve_spec.hpp"
 #include "eta.hpp"
 #include "run_dir.hpp"
 #include "type_check.hpp"
@@ -175,7 +176,7 @@ std::function<int()> add_tighten_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "tighten", "Minimise ropelength by constrained gradient descent (Ashton et al. 2011).");
   cmd->add_option("input", args->input,
-                  "Curve file or builtin:NAME[:N] (as for measure); not needed with --resume");
+                  catalog::curve_spec_help() + "; not needed with --resume");
   cmd->add_option("-o,--output", args->rundir, "Run directory for the results")->required();
   cmd->add_option("--format", args->format, "Input format when the extension does not tell")
       ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "csv", "json"}));

@@ -5,6 +5,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "taut/catalog/curve_spec.hpp"
+
 namespace taut::atlas {
 namespace {
 
@@ -18,9 +20,9 @@ bool is_curve_file(const fs::path& p) {
 }  // namespace
 
 bool is_catalog_name(const std::string& input) {
-  for (const char* prefix : {"builtin:", "torus:", "lissajous:"})
+  for (const char* prefix : {"builtin:", "torus:", "lissajous:", "dt:", "pd:"})
     if (input.rfind(prefix, 0) == 0) return true;
-  return false;
+  return catalog::is_table_name(input) && !fs::exists(input);  // 7_4, L6a4, 6^3_2
 }
 
 std::vector<Job> expand_inputs(const std::vector<std::string>& inputs) {
@@ -39,6 +41,7 @@ std::vector<Job> expand_inputs(const std::vector<std::string>& inputs) {
       std::string name = input;
       std::replace(name.begin(), name.end(), ':', '_');
       std::replace(name.begin(), name.end(), ',', '-');
+      for (const char c : std::string("[] ")) name.erase(std::remove(name.begin(), name.end(), c), name.end());
       add(input, name);
       continue;
     }
@@ -53,7 +56,7 @@ std::vector<Job> expand_inputs(const std::vector<std::string>& inputs) {
       add(p.string(), p.stem().string());
     } else {
       throw std::invalid_argument(
-          input + ": no such file or folder (nor a catalog name like builtin:trefoil)");
+          input + ": no such file or folder (nor a curve name like builtin:trefoil, torus:2,5, dt:4 6 2 or 7_4)");
     }
   }
   return jobs;

@@ -35,7 +35,7 @@ TEST(MakeCli, WritesTheCurveOfItsTypeAndRefusesToOverwrite) {
   ASSERT_EQ(run("trefoil -o '" + file + "' --vertices 64 --force"), 0);
   EXPECT_EQ(taut::io::read_curve_file(file).vertex_count(), 64);
   EXPECT_EQ(run("'pd:[[1,5,2]]' -o '" + (dir / "x.vect").string() + "'", nullptr, &err), 2);
-  EXPECT_NE(err.find("pd: crossing 1: expected 4 edge labels"), std::string::npos) << err;
+  EXPECT_NE(err.find("pd code: crossing 1: expected 4 edge labels"), std::string::npos) << err;
   EXPECT_EQ(run("'dt:4 6 3' -o '" + (dir / "x.vect").string() + "'", nullptr, &err), 2);
   EXPECT_NE(err.find("permutation of the even numbers"), std::string::npos) << err;
   EXPECT_EQ(run("torus:2,4.5 -o '" + (dir / "y.vect").string() + "'", nullptr, &err), 2);

@@ -197,3 +197,37 @@ TEST_F(MeasureCli, PlotsTheContactMapOfAStrutFile) {
   EXPECT_NE(other.err.find("run/final.struts"), std::string::npos) << other.err;
   EXPECT_FALSE(fs::exists(dir_ / "work" / "other.svg"));
 }
+
+TEST_F(MeasureCli, SeveralInputsGiveOneRowOrOneJsonLineEach) {
+  const Result r = run("measure trefoil:90 torus:2,5 builtin:hopf --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::vector<nlohmann::json> rows;
+  for (std::string line; std::getline(lines, line);) rows.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0]["input"], "trefoil:90");
+  EXPECT_EQ(rows[0]["vertices"], 90);
+  EXPECT_EQ(rows[2]["components"], 2);
+  // A bad input among good ones: reported, skipped, exit code 2.
+  const Result table = run("measure trefoil:90 missing.vect torus:2,5");
+  EXPECT_EQ(table.code, 2);
+  EXPECT_NE(table.err.find("missing.vect"), std::string::npos) << table.err;
+  EXPECT_NE(table.out.find("trefoil:90"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("torus:2,5"), std::string::npos) << table.out;
+}
+
+TEST_F(MeasureCli, EveryCommandTakesTheSameCurveNames) {
+  setenv("TAUT_SHARED", taut::test::shared_dir().c_str(), 1);
+  const bool names = !taut::test::shared_data("knot_atlas_gpl/PD4Knots.m").empty();
+  std::vector<std::string> specs = {"trefoil:60", "dt:4 6 2", "pd:[[1,5,2,4],[3,1,4,6],[5,3,6,2]]"};
+  if (names) specs.push_back("7_4");
+  for (const auto& spec : specs) {
+    const std::string q = "'" + spec + "'";
+    EXPECT_EQ(run("measure " + q).code, 0) << spec;
+    EXPECT_EQ(run("identify " + q).code, 0) << spec;
+    EXPECT_EQ(run("make " + q + " -o made.vect --force").code, 0) << spec;
+    EXPECT_EQ(run("plot contacts " + q + " -o c.svg --force").code, 0) << spec;
+  }
+  const Result identified = run("identify 'dt:4 6 2' --json");
+  EXPECT_NE(identified.out.find("\"3_1\""), std::string::npos) << identified.out;
+}

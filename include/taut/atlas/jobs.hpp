@@ -13,11 +13,12 @@ struct Job {
 };
 
 /// Expands files, folders (their curve files .vect .tsv .xyz .txt .json, sorted by name, not
-/// recursive) and catalog names ("builtin:NAME[:N]", "torus:P,Q[:N]", "lissajous:...") into jobs,
+/// recursive) and curve names ("builtin:NAME[:N]", "torus:P,Q[:N]", "lissajous:...", "dt:CODE",
+/// "pd:CODE", table names "7_4", "L6a4", "6^3_2": catalog/curve_spec.hpp) into jobs,
 /// in order, without duplicates. Throws std::invalid_argument for a path that does not exist.
 std::vector<Job> expand_inputs(const std::vector<std::string>& inputs);
 
-/// Whether a string names a catalog curve rather than a file.
+/// Whether a string names a curve (catalog, code or table name) rather than a file.
 bool is_catalog_name(const std::string& input);
 
 }  // namespace taut::atlas
