@@ -352,7 +352,8 @@ std::function<int()> add_adsorb_command(CLI::App& app) {
                 "Step (2) with the penalty alone, then continued with hard self-contact (the sphere-coil scene's schedule)")
       ->excludes("--soft-contact");
   cmd->add_flag("--isotopy-check", args->isotopy_check,
-                "Accept only steps certified free of strand passages (the curve sampled at 4 points per element), "
+                "Accept only steps certified free of strand passages (the P2 curve: its 4 samples per element, "
+                "kept apart by twice the arcs' distance from their chords), "
                 "as taut inflate does; for the penalty alone (hard contacts keep strands apart already)");
   cmd->add_option("--guard-contact", args->guard_contact,
                   "With the penalty alone: hard contacts at this fraction of d keep strands from passing through "

@@ -74,6 +74,15 @@ geom::Component sample(const P2Curve& curve, int per_element) {
   return out;
 }
 
+double chord_deviation_bound(const P2Curve& curve, int per_element) {
+  double worst = 0;
+  for (int e = 0; e < curve.element_count(); ++e) {
+    const auto n = curve.element_nodes(e);
+    worst = std::max(worst, (curve.node(n[0]) - 2 * curve.node(n[1]) + curve.node(n[2])).norm());
+  }
+  return worst / (2.0 * per_element * per_element);
+}
+
 std::array<double, 3> shape(double xi) {
   return {2 * (xi - 0.5) * (xi - 1), 4 * xi * (1 - xi), 2 * xi * (xi - 0.5)};
 }

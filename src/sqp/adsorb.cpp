@@ -225,13 +225,20 @@ class StallDetector {
   std::deque<double> values_;
 };
 
-// Whether the linear motion from one curve to the other, sampled at `per_element` points per
-// element (the samples move linearly with the nodes), is certified free of strand passages.
+// Whether the linear motion from one curve to the other is certified free of strand passages:
+// the curves themselves, not only their polygons through `per_element` samples per element. The
+// samples and each element's x'' move linearly with the nodes, so along the way every arc stays
+// within eps (the larger chord_deviation_bound of the two ends) of its chord; the polygon's motion
+// keeping non-adjacent chords (and the fold distances) more than 2 eps apart keeps their arcs
+// apart.
 bool isotopic(const P2Curve& from, const P2Curve& to, int per_element) {
   geom::Link a, b;
   a.components.push_back(fem::sample(from, per_element));
   b.components.push_back(fem::sample(to, per_element));
-  return topology::certify_isotopy(a, b).certified;
+  topology::IsotopyOptions options;
+  options.margin =
+      2 * std::max(fem::chord_deviation_bound(from, per_element), fem::chord_deviation_bound(to, per_element));
+  return topology::certify_isotopy(a, b, options).certified;
 }
 
 SearchResult search(const LineSearch& ls, P2Curve& curve, State& s, TrialSolver& solver,

@@ -51,17 +51,17 @@ geom::Link midpoint(const geom::Link& a, const geom::Link& b) {
   return m;
 }
 
-bool certify(const geom::Link& a, const geom::Link& b, int depth, int max_depth,
+bool certify(const geom::Link& a, const geom::Link& b, int depth, int max_depth, double margin,
              IsotopyCertificate& cert) {
   const double m = largest_displacement(a, b);
-  if (2 * m < clearance(a)) {
+  if (2 * m + margin < clearance(a)) {
     ++cert.substeps;
     return true;
   }
   if (depth >= max_depth) return false;
   cert.depth = std::max(cert.depth, depth + 1);
   const geom::Link mid = midpoint(a, b);
-  return certify(a, mid, depth + 1, max_depth, cert) && certify(mid, b, depth + 1, max_depth, cert);
+  return certify(a, mid, depth + 1, max_depth, margin, cert) && certify(mid, b, depth + 1, max_depth, margin, cert);
 }
 
 // ---- The exact check -------------------------------------------------------------------------
@@ -245,10 +245,11 @@ bool motion_is_intersection_free(const geom::Link& before, const geom::Link& aft
 void IsotopyOptions::validate() const {
   if (max_depth < 0 || max_depth > 40)
     throw std::invalid_argument("IsotopyOptions.max_depth must be in [0, 40]");
+  if (!(margin >= 0) || !std::isfinite(margin)) throw std::invalid_argument("IsotopyOptions.margin must be >= 0");
 }
 
 std::string IsotopyOptions::to_string() const {
-  return fmt::format("max_depth={} exact_fallback={}", max_depth, exact_fallback);
+  return fmt::format("max_depth={} exact_fallback={} margin={:g}", max_depth, exact_fallback, margin);
 }
 
 double clearance(const geom::Link& link) {
@@ -284,8 +285,8 @@ IsotopyCertificate certify_isotopy(const geom::Link& before, const geom::Link& a
   IsotopyCertificate cert;
   cert.max_displacement = largest_displacement(before, after);
   cert.clearance = clearance(before);
-  cert.certified = certify(before, after, 0, options.max_depth, cert);
-  if (!cert.certified && options.exact_fallback) {
+  cert.certified = certify(before, after, 0, options.max_depth, options.margin, cert);
+  if (!cert.certified && options.exact_fallback && options.margin == 0) {
     cert.exact = true;
     cert.certified = motion_is_intersection_free(before, after);
     cert.collision = !cert.certified;

@@ -50,6 +50,11 @@ P2Curve refine(const P2Curve& curve);
 /// The curve sampled at `per_element` equal parameter steps per element, as a polygon.
 geom::Component sample(const P2Curve& curve, int per_element);
 
+/// How far the curve is from its sample polygon (sample(curve, per_element)) at most: on an
+/// element x'' = 4 (x0 - 2 xm + x1) is constant, and a quadratic strays from its chord over a
+/// parameter interval h by at most |x''| h^2 / 8, here |x0 - 2 xm + x1| / (2 per_element^2).
+double chord_deviation_bound(const P2Curve& curve, int per_element);
+
 // ---- reference element and quadrature ----
 
 /// Shape functions on the reference element [0, 1] (nodes at 0, 1/2, 1) and their derivatives.

@@ -116,9 +116,10 @@ struct AdsorbOptions {
   /// With hard_contact false: hard contacts at this fraction of the tube radius (0 < f < 1) keep
   /// strands from passing through each other while the penalty alone spaces them (0: none).
   double guard_contact = 0;
-  /// A trial step is accepted only when the linear motion of the curve sampled at
-  /// `isotopy_samples` points per element is certified free of strand passages
-  /// (topology::certify_isotopy), so the knot type cannot change whatever the penalty's weight
+  /// A trial step is accepted only when the motion of the P2 curve is certified free of strand
+  /// passages: its polygon through `isotopy_samples` points per element, by
+  /// topology::certify_isotopy with the margin of twice fem::chord_deviation_bound (every arc stays
+  /// that close to its chord all along), so the knot type cannot change whatever the penalty's weight
   /// (0: no check; the default, as hard contacts already keep strands 2d apart). The penalty
   /// alone lets strands pass where bending gains more than it costs. Both steps and relax().
   int isotopy_samples = 0;

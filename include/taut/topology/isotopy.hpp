@@ -21,6 +21,9 @@
 // cross product vanishes (quadratics) with the edges pointing the same way. Edge pairs are
 // culled with the tree over the boxes each edge sweeps. A motion passing the exact check is
 // certified; one failing it has two edges meet (to a relative 1e-12) on the way.
+//
+// With a margin (IsotopyOptions::margin) the cheap test asks 2 m + margin < delta, on the whole
+// motion or on its bisected halves, and the exact check is not used.
 
 #include <string>
 
@@ -31,8 +34,14 @@ namespace taut::topology {
 struct IsotopyOptions {
   /// Largest number of bisections of the motion in the fall-back (2^depth sub-steps at most).
   int max_depth = 12;
-  /// The exact check after the bisection.
+  /// The exact check after the bisection (used only without a margin: it decides meeting, not
+  /// keeping a distance).
   bool exact_fallback = true;
+  /// The distance the pairs counted in delta must keep throughout the motion (0: only that they
+  /// do not meet). The cheap test becomes 2 m + margin < delta. A curve within margin / 2 of the
+  /// polygon (a P2 curve and its sample polygon, fem::chord_deviation_bound) then has no two arcs
+  /// of non-adjacent chords meet.
+  double margin = 0;
   void validate() const;
   std::string to_string() const;
 };
