@@ -42,6 +42,7 @@ add_library(taut
   topology/simplify.cpp
   topology/alexander.cpp
   topology/homfly.cpp
+  topology/jones.cpp
   topology/invariant_table.cpp
   topology/identify.cpp
   topology/table_build.cpp

@@ -42,6 +42,7 @@ add_executable(taut_tests
   topology/simplify_test.cpp
   topology/alexander_test.cpp
   topology/homfly_test.cpp
+  topology/jones_test.cpp
   topology/invariant_table_test.cpp
   topology/identify_test.cpp
   cli/identify_cli_test.cpp

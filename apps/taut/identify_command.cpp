@@ -78,11 +78,12 @@ nlohmann::json to_json(const topology::Identification& id) {
   j["alexander"] = id.alexander.to_string("t");
   j["determinant"] = id.determinant;
   j["homfly"] = id.homfly_known ? nlohmann::json(id.homfly.to_string()) : nlohmann::json();
-  j["jones"] = id.homfly_known ? nlohmann::json(id.jones.to_string("t", 2)) : nlohmann::json();
+  j["jones"] = id.jones_known ? nlohmann::json(id.jones.to_string("t", 2)) : nlohmann::json();
   if (!id.homfly_known) j["homfly_error"] = id.homfly_error;
-  j["invariants_used"] = id.homfly_known
-                             ? nlohmann::json::array({"homfly", "linking_numbers"})
-                             : nlohmann::json::array({"alexander", "linking_numbers"});
+  if (!id.jones_known) j["jones_error"] = id.jones_error;
+  j["invariants_used"] = id.homfly_known  ? nlohmann::json::array({"homfly", "linking_numbers"})
+                         : id.jones_known ? nlohmann::json::array({"alexander", "jones", "linking_numbers"})
+                                          : nlohmann::json::array({"alexander", "linking_numbers"});
   j["linking_numbers"] = id.linking_numbers;
   j["pd"] = id.pd;
   j["reidemeister_moves"] = {{"I", id.moves.reidemeister_1}, {"II", id.moves.reidemeister_2}};
@@ -97,7 +98,9 @@ void print_table(const std::string& input, const topology::Identification& id) {
   for (const auto& c : id.candidates) names += (names.empty() ? "" : ", ") + c.name;
   row("input", input);
   row("type", topology::describe(id) +
-                  (id.homfly_known ? "" : "  (by the Alexander polynomial and linking numbers only)"));
+                  (id.homfly_known  ? ""
+                   : id.jones_known ? "  (by the Alexander and Jones polynomials and linking numbers)"
+                                    : "  (by the Alexander polynomial and linking numbers only)"));
   row("candidates", names.empty() ? "none in the table" : names);
   row("components", std::to_string(id.components));
   row("crossings", fmt::format("{} (projection {}; Reidemeister I x{}, II x{})", id.crossings,
@@ -106,7 +109,8 @@ void print_table(const std::string& input, const topology::Identification& id) {
   row("alexander", id.alexander.to_string("t"));
   row("determinant", std::to_string(id.determinant));
   row("homfly (v,z)", id.homfly_known ? id.homfly.to_string() : "not computed: " + id.homfly_error);
-  row("jones", id.homfly_known ? id.jones.to_string("t", 2) : "-");
+  row("jones", id.jones_known ? id.jones.to_string("t", 2) + (id.homfly_known ? "" : "  (Kauffman bracket)")
+                              : "not computed: " + id.jones_error);
   std::string lk;
   for (int x : id.linking_numbers) lk += (lk.empty() ? "" : " ") + std::to_string(x);
   row("linking", lk.empty() ? "-" : lk);
@@ -206,6 +210,9 @@ std::function<int()> add_identify_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--homfly-cpu", args->options.homfly.cpu_seconds,
                   "CPU seconds the HOMFLY-PT computation of a large diagram may take")
+      ->capture_default_str();
+  cmd->add_option("--homfly-max-crossings", args->options.homfly.max_crossings,
+                  "Diagrams with more crossings skip HOMFLY-PT (the Alexander and Jones polynomials decide)")
       ->capture_default_str();
   return [args] { return run_identify(*args); };
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "taut/fem/bending.hpp"
 #include "taut/geom/chain_tree.hpp"
@@ -14,7 +13,6 @@ namespace taut::fem {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPi = std::numbers::pi;
 // Slack of the lower bounds, so that rounding never prunes a node that holds the minimum.
 constexpr double kAngleSlack = 1e-9;
 constexpr double kBoundSlack = 1e-9;

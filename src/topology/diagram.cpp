@@ -79,7 +79,7 @@ int writhe(const Diagram& d) {
   return w;
 }
 
-std::string to_pd_string(const Diagram& d) {
+std::vector<std::array<int, 4>> pd_crossings(const Diagram& d) {
   // Edge k of a component runs from pass k to pass k+1; label edges consecutively from 1.
   struct Ends {
     int in = 0, out = 0;
@@ -98,12 +98,19 @@ std::string to_pd_string(const Diagram& d) {
     }
     label += m;
   }
+  std::vector<std::array<int, 4>> out;
+  for (int x = 0; x < d.crossing_count(); ++x)
+    out.push_back(d.signs[x] > 0 ? std::array<int, 4>{under[x].in, over[x].out, under[x].out, over[x].in}
+                                 : std::array<int, 4>{under[x].in, over[x].in, under[x].out, over[x].out});
+  return out;
+}
+
+std::string to_pd_string(const Diagram& d) {
   std::string out = "[";
-  for (int x = 0; x < d.crossing_count(); ++x) {
-    const std::array<int, 4> pd =
-        d.signs[x] > 0 ? std::array<int, 4>{under[x].in, over[x].out, under[x].out, over[x].in}
-                       : std::array<int, 4>{under[x].in, over[x].in, under[x].out, over[x].out};
-    out += fmt::format("{}[{},{},{},{}]", x ? "," : "", pd[0], pd[1], pd[2], pd[3]);
+  bool first = true;
+  for (const auto& pd : pd_crossings(d)) {
+    out += fmt::format("{}[{},{},{},{}]", first ? "" : ",", pd[0], pd[1], pd[2], pd[3]);
+    first = false;
   }
   return out + "]";
 }

@@ -142,14 +142,15 @@ Laurent2 homfly_polynomial(const Diagram& d) {
 
 void HomflyLimits::validate() const {
   if (in_process_crossings < 0) throw std::invalid_argument("HomflyLimits.in_process_crossings must be >= 0");
+  if (max_crossings < 0) throw std::invalid_argument("HomflyLimits.max_crossings must be >= 0");
   if (!(cpu_seconds > 0)) throw std::invalid_argument("HomflyLimits.cpu_seconds must be > 0");
   if (memory_bytes < (std::size_t{64} << 20))
     throw std::invalid_argument("HomflyLimits.memory_bytes must be at least 64 MiB");
 }
 
 std::string HomflyLimits::to_string() const {
-  return fmt::format("in_process_crossings={} cpu_seconds={} memory_bytes={}", in_process_crossings,
-                     cpu_seconds, memory_bytes);
+  return fmt::format("in_process_crossings={} max_crossings={} cpu_seconds={} memory_bytes={}", in_process_crossings,
+                     max_crossings, cpu_seconds, memory_bytes);
 }
 
 namespace {
@@ -191,11 +192,14 @@ std::optional<Laurent2> homfly_polynomial_limited(const Diagram& d, const Homfly
                                                   std::string* error) {
   limits.validate();
   validate_diagram(d);
-  if (d.crossing_count() <= limits.in_process_crossings) return homfly_polynomial(d);
   auto fail = [&](const std::string& why) -> std::optional<Laurent2> {
     if (error) *error = why;
     return std::nullopt;
   };
+  if (d.crossing_count() > limits.max_crossings)
+    return fail(fmt::format("not attempted on a {}-crossing diagram (more than {})", d.crossing_count(),
+                            limits.max_crossings));
+  if (d.crossing_count() <= limits.in_process_crossings) return homfly_polynomial(d);
   int fds[2];
   if (pipe(fds) != 0) return fail("cannot create a pipe for the HOMFLY-PT child process");
   const pid_t pid = fork();

@@ -8,6 +8,7 @@
 
 #include "taut/topology/alexander.hpp"
 #include "taut/topology/homfly.hpp"
+#include "taut/topology/jones.hpp"
 
 namespace taut::topology {
 namespace {
@@ -41,6 +42,11 @@ void match(const Identification& id, const InvariantTable& table, Identification
     if (id.homfly_known) {
       as_is = e.homfly == id.homfly && elk == lk;
       mirrored = e.homfly == mirror_p && elk == lk_mirror;
+    } else if (e.alexander == id.alexander && id.jones_known) {
+      // Alexander and Jones (the bracket's): Jones sees chirality, V(t^-1) for the mirror.
+      const Laurent v = jones_from_homfly(e.homfly);
+      as_is = v == id.jones && (elk == lk || elk == lk_mirror);
+      mirrored = v.inverted() == id.jones && (elk == lk || elk == lk_mirror);
     } else if (e.alexander == id.alexander) {
       // The Alexander polynomial does not see chirality: both, so the mirror stays unknown.
       as_is = elk == lk || elk == lk_mirror;
@@ -147,6 +153,10 @@ Identification identify(const Diagram& input, const IdentifyOptions& options,
     id.jones = jones_from_homfly(id.homfly);
   } else {
     id.homfly_known = false;
+    if (auto v = jones_polynomial(d, 200'000, &id.jones_error))
+      id.jones = *v;
+    else
+      id.jones_known = false;
   }
   id.linking_numbers = linking_numbers(d);
   id.pd = to_pd_string(d);

@@ -106,6 +106,23 @@ TEST(Identify, CompositeKnotsAreNamedByTheirPrimeFactors) {
   EXPECT_TRUE(*triple.type == "3_1 # 3_1 # 3_1*" || *triple.type == "3_1 # 3_1* # 3_1*") << *triple.type;
 }
 
+// Without HOMFLY-PT (a diagram beyond its limits) the Jones polynomial comes from the Kauffman
+// bracket, and with the Alexander polynomial it names the type and its chirality.
+TEST(Identify, WithoutHomflyTheBracketsJonesDecides) {
+  IdentifyOptions no_homfly;
+  no_homfly.homfly.max_crossings = 0;
+  for (const char* code : {"pd:[[1,5,2,4],[3,1,4,6],[5,3,6,2]]", "pd:[[1,4,2,5],[3,6,4,1],[5,2,6,3]]"}) {
+    const Identification with = identify_pd(code);
+    const Identification without = identify(diagram_from_pd(parse_pd_code(code, "t"), "t"), no_homfly);
+    EXPECT_FALSE(without.homfly_known);
+    ASSERT_TRUE(without.jones_known) << without.jones_error;
+    EXPECT_EQ(without.jones, with.jones);
+    EXPECT_EQ(without.type, with.type);
+    ASSERT_TRUE(without.mirror.has_value()) << code;  // Jones sees the hand, Alexander does not
+    EXPECT_EQ(without.mirror, with.mirror);
+  }
+}
+
 TEST(Identify, APrimeKnotIsNotMistakenForAComposite) {
   const Identification five_two = identify_pd("PD[X[1, 5, 2, 4], X[3, 9, 4, 8], X[5, 1, 6, 10], X[7, 3, 8, 2], X[9, 7, 10, 6]]");
   EXPECT_EQ(five_two.type.value_or(""), "5_2");

@@ -6,6 +6,7 @@
 // Sign convention: a crossing is positive (right-handed, +1) when the over strand, turned
 // counter-clockwise by less than pi, points along the under strand (both seen from the viewer).
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -55,5 +56,7 @@ int writhe(const Diagram& d);
 /// "[[1,5,2,4],[3,1,4,6],[5,3,6,2]]". Components without crossings have no edges in a PD code
 /// and are not written.
 std::string to_pd_string(const Diagram& d);
+/// The crossings of to_pd_string, as numbers.
+std::vector<std::array<int, 4>> pd_crossings(const Diagram& d);
 
 }  // namespace taut::topology

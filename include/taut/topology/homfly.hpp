@@ -23,6 +23,9 @@ struct HomflyLimits {
   /// Diagrams with at most this many crossings are computed in this process (Jenkins' bound
   /// on the intermediate links, ceil(sqrt(n))!, keeps them cheap).
   int in_process_crossings = 60;
+  /// Diagrams with more crossings are not attempted (identification then uses the Alexander and
+  /// Jones polynomials).
+  int max_crossings = 100000;
   /// Larger ones run in a child process with these limits and are abandoned beyond them.
   double cpu_seconds = 10;
   std::size_t memory_bytes = std::size_t{1} << 30;

@@ -62,6 +62,9 @@ struct Identification {
   std::string homfly_error;
   Laurent2 homfly;           ///< zero when unknown
   Laurent jones;             ///< doubled exponents of t; zero when unknown
+  /// From HOMFLY-PT, or where that exceeded its limits from the Kauffman bracket (jones.hpp).
+  bool jones_known = true;
+  std::string jones_error;  ///< why neither gave it
   std::vector<int> linking_numbers;
   std::string pd;  ///< PD code of the simplified diagram
   Diagram diagram;
