@@ -152,8 +152,12 @@ geom::Link stick_start(const geom::Link& stick) {
   } catch (const std::exception&) {
   }
   geom::Link rounded = stick;
-  for (auto& c : rounded.components)
-    if (c.closed && c.vertex_count() < kStickVertices) c = geom::round_corners(c, 0.4, 3, false);
+  try {
+    for (auto& c : rounded.components)
+      if (c.closed && c.vertex_count() < kStickVertices) c = geom::round_corners(c, 0.4, 3, false);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument("the polygon meets itself (its strands intersect or touch): it is not a knot or link");
+  }
   return rounded;
 }
 

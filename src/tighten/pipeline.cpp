@@ -142,7 +142,10 @@ bool skip_polish(const PipelineState& st) {
   if (stage.kind != StageKind::polish || st.attempts.empty()) return false;
   const auto& best = st.attempts[static_cast<size_t>(std::max(st.best_attempt, 0))];
   const geom::Link& link = st.best_attempt >= 0 ? st.best_link : st.link;
-  return link.vertex_count() >= 0.95 * stage.value * best.ropelength;
+  // A result far too thin for the resolution (a mistyped --resolution, a curve that barely
+  // tightened) keeps its own counts rather than failing after the run.
+  return link.vertex_count() >= 0.95 * stage.value * best.ropelength ||
+         !(stage.value * best.ropelength <= kMaxResampledVertices);
 }
 
 // A start tightened to its end: recorded, and kept if it is the best so far with the type kept.

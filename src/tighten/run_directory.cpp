@@ -323,6 +323,7 @@ RunOutcome tighten_in_directory(const RunRequest& request, const PipelineCallbac
   }
   // Before any work: a folder that cannot be made or written fails now, not after the run.
   std::error_code ec;
+  const bool made_dir = !fs::exists(dir, ec);
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(request.dir + ": cannot create the run directory (" + ec.message() + ")");
   try {
@@ -332,7 +333,17 @@ RunOutcome tighten_in_directory(const RunRequest& request, const PipelineCallbac
   }
   CheckpointSink sink{out.state.checkpoint_every,
                       [&](const PipelineState& st) { write_checkpoint(request.dir, st); }};
-  out.result = run_pipeline(out.state, progress, sink);
+  try {
+    out.result = run_pipeline(out.state, progress, sink);
+  } catch (const std::invalid_argument&) {
+    // Refused before its first step (a stage's curve could not be made): a fresh run leaves
+    // nothing behind, as a refused input does.
+    if (!request.resume && out.state.start.steps == 0) {
+      for (const auto& f : run_directory_files()) fs::remove(dir / f, ec);
+      if (made_dir) fs::remove(dir, ec);
+    }
+    throw;
+  }
   out.summary = summary_json(out.state, out.result);
   write_results(dir, out.state, out.result, out.summary);
   scale_link(out.state.link, kOutputRadius);

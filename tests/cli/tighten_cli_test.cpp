@@ -418,3 +418,21 @@ TEST_F(TightenCli, RopeWithFixedEndsStraightensAndKeepsItsConstraintLines) {
 
 }  // namespace
 }  // namespace taut::cli
+
+// A run refused before its first step (a stage's curve cannot be made) leaves no run directory;
+// a result far too thin for the default resolution keeps its counts instead of failing after
+// the run (a fuzzed 5-vertex curve of Rop_p 6.8e6 would need 2.7e7 vertices).
+TEST_F(TightenCli, RefusalsLeaveNothingAndAnImpossiblePolishIsSkipped) {
+  std::string err;
+  const fs::path refused = dir_ / "refused";
+  EXPECT_EQ(run("tighten builtin:trefoil:60 -o '" + refused.string() + "' --refine 1e6", &err), 2);
+  EXPECT_NE(err.find("at most 1000000"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(refused));
+  const fs::path input = dir_ / "thin.vect";
+  std::ofstream(input) << "VECT 1 5 0\n-5\n0\n0 20 9001  1 1 0  0 1 5  0 0 1  1 1 5\n";
+  const fs::path thin = dir_ / "thin";
+  ASSERT_EQ(run("tighten '" + input.string() + "' -o '" + thin.string() + "' --max-steps 2", &err), 0) << err;
+  const auto summary = nlohmann::json::parse(taut::test::slurp(thin / "summary.json"));
+  EXPECT_EQ(summary["vertices"], 5);
+  for (const auto& stage : summary["stages"]) EXPECT_NE(stage["kind"], "polish");
+}
