@@ -206,13 +206,19 @@ atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas:
     row.error = why;
     return row;
   };
+  // An input that is not a curve (a bad file, an unknown name) is refused, not failed.
+  auto refused = [&](const std::string& why) {
+    failed(why);
+    row.termination = "refused";
+    return row;
+  };
   geom::Link raw;
   try {
     raw = load_input(job.input);
   } catch (const io::ParseError& e) {
-    return failed(e.what());
+    return refused(e.what());
   } catch (const std::exception& e) {
-    return failed(job.input + ": " + e.what());
+    return refused(job.input + ": " + e.what());
   }
   std::optional<topology::Identification> type;
   try {
@@ -226,7 +232,7 @@ atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas:
                     [](const geom::Component& c) { return c.vertex_count() < kStickVertices; }))
       curve = stick_start(raw);
   } catch (const std::exception& e) {  // a stick polygon that meets itself
-    return failed(job.input + ": " + e.what());
+    return refused(job.input + ": " + e.what());
   }
   fs::create_directories(runs);
   // The pipeline of `taut tighten`, in this process (already a child of the atlas): resumed from
@@ -270,7 +276,7 @@ atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas:
 }
 
 std::string row_line(const atlas::Row& r) {
-  if (!r.error.empty()) return fmt::format("{:<12} failed: {}", r.name, r.error);
+  if (!r.error.empty()) return fmt::format("{:<12} {}: {}", r.name, r.termination == "refused" ? "refused" : "failed", r.error);
   return fmt::format(
       "{:<12} {:<10} Rop_p {:>10.4f}  residual {:.2e}  {:>6} steps  {:>6.1f} CPU s  {}{}", r.name,
       r.knot_type, r.ropelength, r.residual, r.steps, r.cpu_seconds, r.termination,
@@ -358,7 +364,7 @@ int run_atlas(AtlasArgs& a) {
                              a.runs);
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
-    int failed = 0;
+    int failed = 0, refusals = 0;
     try {
       atlas::run_pool(
           pending, a.jobs, runner,
@@ -367,6 +373,8 @@ int run_atlas(AtlasArgs& a) {
             if (r.termination == "interrupted") return;
             store.put(r);
             failed += !r.error.empty();
+            refusals += r.termination == "refused";
+            if (r.termination == "refused") std::cerr << r.error << "\n";
             std::cout << row_line(r) << std::endl;
           },
           [] { return !g_stop.load(); });
@@ -383,7 +391,9 @@ int run_atlas(AtlasArgs& a) {
     std::cout << fmt::format(
         "done: {} rows in {}{}\n", store.rows().size(), a.db,
         failed ? fmt::format(", {} failed (see their error column)", failed) : "");
-    return failed ? kExitRunFailed : kExitOk;
+    // Exit 2 when some input was not a curve (as every command does for bad input), 1 when a
+    // run failed.
+    return refusals ? kExitBadInput : failed ? kExitRunFailed : kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "taut atlas: " << e.what() << "\n";
     return kExitBadInput;

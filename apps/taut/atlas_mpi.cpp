@@ -53,7 +53,7 @@ int coordinate(int ranks, const std::string& db, const std::vector<std::string>&
     code = kExitBadInput;
   }
   size_t next = 0;
-  int failed = 0;
+  int failed = 0, refusals = 0;
   for (int working = ranks - 1; working > 0;) {
     int tag = 0, source = 0;
     const std::string text = receive(MPI_ANY_SOURCE, tag, source);
@@ -64,6 +64,8 @@ int coordinate(int ranks, const std::string& db, const std::vector<std::string>&
         try {
           store->put(row);
           failed += !row.error.empty();
+          refusals += row.termination == "refused";
+          if (row.termination == "refused") std::cerr << row.error << "\n";
           std::cout << describe(row) << std::endl;
         } catch (const std::runtime_error& e) {  // a full disk: hand out no more jobs
           std::cerr << "taut atlas: " << e.what() << "\ntaut atlas: the rows stored before are kept; make room "
@@ -83,7 +85,7 @@ int coordinate(int ranks, const std::string& db, const std::vector<std::string>&
     }
   }
   if (store) std::cout << fmt::format("done: {} rows in {}\n", store->rows().size(), db);
-  return code != kExitOk ? code : failed ? kExitRunFailed : kExitOk;
+  return code != kExitOk ? code : refusals ? kExitBadInput : failed ? kExitRunFailed : kExitOk;
 }
 
 void work(const std::function<atlas::Row(const atlas::Job&)>& runner) {

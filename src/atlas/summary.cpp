@@ -53,7 +53,8 @@ std::string summary_table(const std::vector<Row>& rows, const std::string& forma
                                       number(fmt::format("{:.2e}", r.residual)),
                                       number(std::to_string(r.steps)),
                                       fmt::format("{:.1f}", r.cpu_seconds),
-                                      failed ? "failed: " + r.error : r.termination,
+                                      failed ? (r.termination == "refused" ? "refused: " : "failed: ") + r.error
+                                             : r.termination,
                                       failed ? "-" : r.type_preserved ? "yes" : "NO"};
     failures += failed;
     if (against) {

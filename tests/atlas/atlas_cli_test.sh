@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end test of `taut atlas` (issue 8): 20 minimal stick knots and one malformed file,
-#  1. with a local pool (--jobs 2): 20 rows whose type is preserved, the bad file's row failed
-#     with its FILE:LINE message, exit code 1;
+#  1. with a local pool (--jobs 2): 20 rows whose type is preserved, the bad file's row refused
+#     with its FILE:LINE message, exit code 2;
 #  2. the same under `mpirun -np 3 ... --mpi`: identical rows up to the timing column;
 #  3. kill -9 in the middle of a longer atlas, then the same command again: it completes, with
 #     exactly one row per input;
@@ -30,7 +30,7 @@ stable() { rows "$1" | cut -d, -f1-7,9- | sort; }
 "$taut" atlas "$work/in" --db "$work/local.sqlite" --jobs 2 --max-steps-per-run 300 --coarsen 1 --resolution 0 > "$work/local.out" 2>&1
 code=$?
 cat "$work/local.out"
-check "local pool exits 1 (one row failed)" "[ $code -eq 1 ]"
+check "local pool exits 2 (one input refused)" "[ $code -eq 2 ]"
 check "21 rows" "[ \$(rows $work/local.sqlite | wc -l) -eq 21 ]"
 check "20 rows with the type preserved" "[ \$(rows $work/local.sqlite | grep -c ',yes$') -eq 20 ]"
 check "the bad file's row names FILE:LINE" "rows $work/local.sqlite | grep -q 'bad.txt:2'"
@@ -74,8 +74,8 @@ cp "$sticks/3_1.txt" "$work/in2/"
 printf '0 0 0\n1 1 0\n1 0 0\n0 1 0\n' > "$work/in2/bowtie.txt"
 "$taut" atlas "$work/in2" --db "$work/two.sqlite" --max-steps-per-run 100 --coarsen 1 --resolution 0 > "$work/two1.out" 2>&1
 code=$?
-check "a self-intersecting stick fails its row, exit 1" "[ $code -eq 1 ] && grep -q 'bowtie.*failed' $work/two1.out"
-check "and the other input is tightened" "grep -q '^3_1 ' $work/two1.out && ! grep -q '^3_1 .*failed' $work/two1.out"
+check "a self-intersecting stick is refused in its row, exit 2" "[ $code -eq 2 ] && grep -q 'bowtie.*refused' $work/two1.out"
+check "and the other input is tightened" "grep -q '^3_1 ' $work/two1.out && ! grep -q '^3_1 .*\(failed\|refused\)' $work/two1.out"
 "$taut" atlas "$work/in2" --db "$work/two.sqlite" --max-steps-per-run 200 --coarsen 1 --resolution 0 > "$work/two2.out" 2>&1
 steps1=$(grep '^3_1 ' "$work/two1.out" | grep -o '[0-9]* steps')
 steps2=$(grep '^3_1 ' "$work/two2.out" | grep -o '[0-9]* steps')

@@ -20,7 +20,9 @@ struct Row {
   double residual = 0;
   long steps = 0;
   double cpu_seconds = 0;
-  std::string termination;      ///< the tightener's, or "failed" with `error` set
+  /// The tightener's, or "failed" (the run failed) or "refused" (the input is not a curve: a bad
+  /// file, an unknown name), with `error` set.
+  std::string termination;
   bool type_preserved = false;  ///< the final curve has the input's invariants
   std::string rundir;
   std::string error;  ///< why the run failed ("" when it did not)
