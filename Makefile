@@ -32,7 +32,7 @@ check: build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
 check-asan: deps
-	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DTAUT_SANITIZE=ON > /dev/null
+	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DTAUT_SANITIZE=ON -DTAUT_PYTHON=OFF > /dev/null
 	@cmake --build $(ASAN_BUILD) -j$(JOBS)
 	@# Left out: the slow-labelled tests, the rounded-cube and genus2 scenes (18 min for the cube under ASan; 4-5 s each in make check)
 	@# and the two 430-iteration sphere-coil runs of the isotopy-check test (15 min under ASan; 3 s in make check),

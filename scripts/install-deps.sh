@@ -19,6 +19,7 @@ packages=(
   admesh               # the test that a standard tool reads taut's STL meshes
   libopenmpi-dev openmpi-bin  # cluster runs of taut atlas --mpi (and its test under mpirun)
   clang libclang-rt-14-dev    # make fuzz: the parsers under libFuzzer with ASan and UBSan
+  python3-dev pybind11-dev python3-numpy python3-pytest  # the Python module and its tests
 )
 # Node.js and npm bundle three.js into the report viewer at build time. A machine may already
 # have them from elsewhere (NodeSource's nodejs includes npm and conflicts with Debian's npm).

@@ -70,6 +70,7 @@ add_library(taut
   report/plots.cpp
   report/frames.cpp
   report/report.cpp
+  report/figures_json.cpp
   ${VIEWER_CPP}
 )
 add_library(taut::taut ALIAS taut)

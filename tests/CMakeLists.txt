@@ -89,7 +89,8 @@ gtest_discover_tests(taut_tests DISCOVERY_TIMEOUT 60)
 # A consumer project builds against the installed tree through find_package(taut).
 add_test(NAME install.find_package_consumer
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
-          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test -DPYTHON=${TAUT_PYTHON_EXECUTABLE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
 set_tests_properties(install.find_package_consumer PROPERTIES LABELS slow)
 
 # The HTML report in a real browser (issue 7): Debian's chromium, headless, through playwright-core
@@ -124,3 +125,12 @@ add_test(NAME atlas.stick_knots_local_mpi_kill
 # Labelled slow: make check-asan (-LE slow) leaves it out (20 tightenings under ASan take > 10 min).
 set_tests_properties(atlas.stick_knots_local_mpi_kill PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE LABELS slow)
 add_subdirectory(fuzz)
+
+# The Python module's tests (pytest), on the module in build/python.
+if(TAUT_PYTHON)
+  add_test(NAME python.pytest
+           COMMAND ${TAUT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TAUT_CLI=$<TARGET_FILE:taut_cli>;TAUT_DEFAULT_SHARED=${PROJECT_SOURCE_DIR}/../shared"
+    TIMEOUT 600)
+endif()

@@ -18,6 +18,7 @@
 #include "taut/catalog/curve_spec.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
+#include "taut/report/figures_json.hpp"
 #include "taut/topology/identify.hpp"
 #include "taut/topology/pd_code.hpp"
 #include "taut/topology/table_build.hpp"
@@ -59,37 +60,6 @@ std::optional<topology::Identification> identify_or_report(const IdentifyArgs& a
   return std::nullopt;
 }
 
-nlohmann::json to_json(const topology::Identification& id) {
-  nlohmann::json j;
-  j["components"] = id.components;
-  j["crossings"] = id.crossings;
-  j["projected_crossings"] = id.projected_crossings;
-  j["type"] = id.type ? nlohmann::json(*id.type) : nlohmann::json();
-  nlohmann::json names = nlohmann::json::array(), details = nlohmann::json::array();
-  for (const auto& c : id.candidates) {
-    names.push_back(c.name);
-    details.push_back({{"name", c.name},
-                       {"table_name", c.table_name},
-                       {"mirror", c.mirror ? nlohmann::json(*c.mirror) : nlohmann::json()}});
-  }
-  j["candidates"] = names;
-  j["candidate_details"] = details;
-  j["mirror"] = id.mirror ? nlohmann::json(*id.mirror) : nlohmann::json();
-  j["alexander"] = id.alexander.to_string("t");
-  j["determinant"] = id.determinant;
-  j["homfly"] = id.homfly_known ? nlohmann::json(id.homfly.to_string()) : nlohmann::json();
-  j["jones"] = id.jones_known ? nlohmann::json(id.jones.to_string("t", 2)) : nlohmann::json();
-  if (!id.homfly_known) j["homfly_error"] = id.homfly_error;
-  if (!id.jones_known) j["jones_error"] = id.jones_error;
-  j["invariants_used"] = id.homfly_known  ? nlohmann::json::array({"homfly", "linking_numbers"})
-                         : id.jones_known ? nlohmann::json::array({"alexander", "jones", "linking_numbers"})
-                                          : nlohmann::json::array({"alexander", "linking_numbers"});
-  j["linking_numbers"] = id.linking_numbers;
-  j["pd"] = id.pd;
-  j["reidemeister_moves"] = {{"I", id.moves.reidemeister_1}, {"II", id.moves.reidemeister_2}};
-  return j;
-}
-
 void print_table(const std::string& input, const topology::Identification& id) {
   auto row = [](const std::string& key, const std::string& value) {
     fmt::print("{:<16}{}\n", key, value);
@@ -124,7 +94,7 @@ int run_identify(const IdentifyArgs& a) {
     const auto id = identify_or_report(a, a.inputs.front(), code);
     if (!id) return code;
     if (a.json)
-      std::cout << to_json(*id).dump(2) << "\n";
+      std::cout << report::identification_json(*id).dump(2) << "\n";
     else
       print_table(a.inputs.front(), *id);
     return kExitOk;
@@ -135,7 +105,7 @@ int run_identify(const IdentifyArgs& a) {
     const auto id = identify_or_report(a, input, code);
     if (!id) continue;
     if (a.json) {
-      nlohmann::json j = to_json(*id);
+      nlohmann::json j = report::identification_json(*id);
       j["input"] = input;
       std::cout << j.dump() << "\n";
     } else {

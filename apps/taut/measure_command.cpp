@@ -14,6 +14,7 @@
 #include "taut/catalog/curve_spec.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
+#include "taut/report/figures_json.hpp"
 #include "taut/thickness/smooth_bound.hpp"
 #include "taut/thickness/thickness.hpp"
 
@@ -29,57 +30,6 @@ struct MeasureArgs {
   thickness::ThicknessOptions thickness;
   thickness::SmoothBoundOptions smooth_options;
 };
-
-// JSON has no infinity: unbounded values are null.
-nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
-
-// The strut and kink sets and rho_G per vertex, for contact maps and curvature plots.
-void add_lists(const thickness::ThicknessReport& r, nlohmann::json& j) {
-  nlohmann::json struts = nlohmann::json::array();
-  for (const auto& c : r.struts) {
-    struts.push_back({{"components", {c.comp_a, c.comp_b}},
-                      {"edges", {c.edge_a, c.edge_b}},
-                      {"positions", {c.s, c.t}},
-                      {"length", c.distance}});
-  }
-  nlohmann::json kinks = nlohmann::json::array();
-  for (const auto& k : r.kinks) {
-    kinks.push_back(
-        {{"component", k.component}, {"vertex", k.vertex}, {"side", k.side}, {"minrad", k.minrad}});
-  }
-  j["strut_list"] = std::move(struts);
-  j["kink_list"] = std::move(kinks);
-  j["rho_g"] = r.rho_g;
-}
-
-nlohmann::json to_json(const geom::Link& link, const thickness::ThicknessReport& r,
-                       const std::optional<thickness::SmoothBoundReport>& s) {
-  nlohmann::json j;
-  j["components"] = link.component_count();
-  j["vertices"] = link.vertex_count();
-  j["edges"] = link.edge_count();
-  j["length"] = r.length;
-  j["thickness"] = r.thickness;
-  j["ropelength"] = number(r.ropelength);
-  j["minrad_min"] = number(r.minrad_min);
-  j["strut_min_half"] = number(r.strut_min_half);
-  j["struts"] = r.struts.size();
-  j["kinks"] = r.kinks.size();
-  j["rho_g_min"] = number(r.rho_g_min);
-  j["constraint_thickness"] = r.constraint_thickness;
-  j["tau"] = r.tau;
-  j["vb_gap"] = r.vb_gap;
-  j["edge_length_max"] = r.longest_edge;
-  j["edge_length_min"] = r.shortest_edge;
-  j["self_intersecting"] = r.self_intersection.has_value();
-  if (s) {
-    j["smooth_thickness"] = s->thickness;
-    j["smooth_ropelength"] = number(s->ropelength);
-    j["smooth_length"] = s->length;
-    j["smooth_converged"] = s->converged;
-  }
-  return j;
-}
 
 void print_table(const std::string& name, const geom::Link& link,
                  const thickness::ThicknessReport& r,
@@ -139,8 +89,8 @@ bool report_intersection(const std::string& input, const thickness::ThicknessRep
 }
 
 nlohmann::json json_of(const MeasureArgs& a, const Measured& m) {
-  nlohmann::json j = to_json(m.link, m.report, m.smooth);
-  if (a.list) add_lists(m.report, j);
+  nlohmann::json j = report::measure_json(m.link, m.report, m.smooth);
+  if (a.list) report::add_contact_lists(m.report, j);
   return j;
 }
 

@@ -20,9 +20,7 @@ bool is_curve_file(const fs::path& p) {
 }  // namespace
 
 bool is_catalog_name(const std::string& input) {
-  for (const char* prefix : {"builtin:", "torus:", "lissajous:", "dt:", "pd:"})
-    if (input.rfind(prefix, 0) == 0) return true;
-  return catalog::is_table_name(input) && !fs::exists(input);  // 7_4, L6a4, 6^3_2
+  return catalog::is_curve_name(input) && !fs::exists(input);  // an existing file wins, as everywhere
 }
 
 std::vector<Job> expand_inputs(const std::vector<std::string>& inputs) {

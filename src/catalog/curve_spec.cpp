@@ -90,6 +90,11 @@ bool is_table_name(const std::string& spec) {
   return std::regex_match(spec, name);
 }
 
+bool is_curve_name(const std::string& spec) {
+  return starts_with(spec, "builtin:") || starts_with(spec, "dt:") || starts_with(spec, "pd:") ||
+         starts_with(spec, "PD[") || is_catalog_name(spec) || is_table_name(spec);
+}
+
 std::optional<topology::PdCode> diagram_of_spec(const std::string& spec, const CurveSpecOptions& options) {
   std::error_code ec;
   if (spec != "-" && fs::is_regular_file(spec, ec)) {

@@ -37,6 +37,10 @@ std::string reference_data_dir(const CurveSpecOptions& options = {});
 /// True for a table name: "7_4", "10_132", "L6a4", "L11n459", "6^3_2", "0^2_1".
 bool is_table_name(const std::string& spec);
 
+/// True for a spec that names a curve rather than a file: builtin:, a catalog name, dt:, pd:,
+/// PD[...], a table name.
+bool is_curve_name(const std::string& spec);
+
 /// The diagram a spec gives, when it gives one (pd:, PD[...], dt:, a table name, a file holding a
 /// PD code); nullopt for curves. Throws io::ParseError ("FILE:LINE: ...") or std::invalid_argument.
 std::optional<topology::PdCode> diagram_of_spec(const std::string& spec, const CurveSpecOptions& options = {});
