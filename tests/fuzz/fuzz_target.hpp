@@ -8,7 +8,11 @@
 #include <cstdlib>
 #include <string>
 
+#include <stdexcept>
+
 #include "taut/geom/link.hpp"
+#include "taut/io/curve_file.hpp"
+#include "taut/io/parse_error.hpp"
 
 namespace taut::fuzz {
 
@@ -25,6 +29,21 @@ void check_round_trip(const geom::Link& link, Write write, Read read) {
     if (again.components[k].closed != link.components[k].closed ||
         again.components[k].vertices != link.components[k].vertices)
       std::abort();
+}
+
+/// A curve reader's target: parse in `format`, validate, and round-trip through the format's
+/// writer and reader.
+inline int curve_reader_target(const uint8_t* data, size_t size, io::CurveFormat format) {
+  try {
+    const geom::Link link = io::parse_curve(as_text(data, size), format, "fuzz");
+    geom::validate_link(link);
+    check_round_trip(
+        link, [&](const geom::Link& l) { return io::format_curve(l, format); },
+        [&](const std::string& t) { return io::parse_curve(t, format, "again"); });
+  } catch (const io::ParseError&) {
+  } catch (const std::invalid_argument&) {  // validate_link
+  }
+  return 0;
 }
 
 }  // namespace taut::fuzz

@@ -1,18 +1,6 @@
 // libFuzzer target: the VECT reader (io::read_vect), then validation and a round trip.
-#include <stdexcept>
-
 #include "fuzz_target.hpp"
-#include "taut/io/curve_file.hpp"
-#include "taut/io/parse_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  using namespace taut;
-  try {
-    const geom::Link link = io::parse_curve(fuzz::as_text(data, size), io::CurveFormat::vect, "fuzz.vect");
-    geom::validate_link(link);
-    fuzz::check_round_trip(link, io::write_vect, [](const std::string& t) { return io::read_vect(t, "again"); });
-  } catch (const io::ParseError&) {
-  } catch (const std::invalid_argument&) {  // validate_link
-  }
-  return 0;
+  return taut::fuzz::curve_reader_target(data, size, taut::io::CurveFormat::vect);
 }
