@@ -11,7 +11,8 @@ set(TAUT_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/taut)
 pybind11_add_module(taut_python_core MODULE NO_EXTRAS
   src/module.cpp
   src/bind_link.cpp
-  src/bind_runs.cpp)
+  src/bind_runs.cpp
+  src/bind_fem.cpp)
 set_target_properties(taut_python_core PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${TAUT_PYTHON_DIR})
 target_link_libraries(taut_python_core PRIVATE taut nlohmann_json::nlohmann_json)
 target_compile_definitions(taut_python_core PRIVATE TAUT_VERSION="${PROJECT_VERSION}")

@@ -14,5 +14,6 @@ py::object to_python(const nlohmann::json& j);
 
 void bind_link(py::module_& m);  ///< Link, read, make, measure
 void bind_runs(py::module_& m);  ///< tighten, identify, the atlas database
+void bind_fem(py::module_& m);   ///< mesh, adsorb, inflate
 
 }  // namespace taut::python

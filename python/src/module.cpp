@@ -29,4 +29,5 @@ PYBIND11_MODULE(_core, m) {
   });
   taut::python::bind_link(m);
   taut::python::bind_runs(m);
+  taut::python::bind_fem(m);
 }

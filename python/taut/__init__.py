@@ -7,10 +7,11 @@ write (curve files). Bad input raises ValueError with the library's "FILE:LINE: 
 See docs/python.md.
 """
 
-from ._core import Link, __version__, atlas_rows, identify, make, read
+from ._core import Link, __version__, adsorb, atlas_rows, identify, inflate, make, mesh, read
 from ._core import _tighten
 
-__all__ = ["Link", "TightenResult", "atlas_rows", "identify", "make", "measure", "read", "tighten", "__version__"]
+__all__ = ["Link", "TightenResult", "adsorb", "atlas_rows", "identify", "inflate", "make", "measure", "mesh", "read",
+           "tighten", "__version__"]
 
 
 def measure(link, tau=1.0, smooth=False, rho_g_per_vertex=False):

@@ -129,3 +129,18 @@ def test_atlas_rows():
         assert len(rows) == 1 and rows[0]["type"] == "3_1" and rows[0]["steps"] == 20
         with pytest.raises(ValueError):
             taut.atlas_rows(os.path.join(d, "missing.sqlite"))
+
+
+def test_mesh_adsorb_and_inflate():
+    knot = taut.make("trefoil:200")
+    m = taut.mesh(knot, radius=0.1, sides=24)
+    assert m["triangles"].shape == (2 * 200 * 24, 3) and m["vertices"].shape == (200 * 24, 3)
+    assert m["volume"] == pytest.approx(np.pi * 0.1**2 * knot.length(), rel=0.03)  # a thin tube: pi r^2 L
+    a = taut.adsorb(scene="tennis-ball", elements=40, max_iterations=50)
+    assert a["iterations_step2"] == 50 and a["nodes"].shape == (80, 3)
+    assert a["B_inf"] < 1e-10 and a["C_inf"] < 1e-10  # on the surface, lengths kept
+    inflated = taut.inflate("trefoil", elements=40, max_outer=2)
+    assert inflated["outer_iterations"] == 2 and inflated["ropelength"] < inflated["ropelength_initial"]
+    assert taut.identify(inflated["link"])["type"] == "3_1"
+    with pytest.raises(ValueError):
+        taut.adsorb(scene="no-such-scene")
