@@ -157,7 +157,8 @@ py::tuple run_tighten(const geom::Link& input, const py::object& progress, const
   nlohmann::json summary = tighten::summary_json(state, result);
   geom::Link final_link = state.link;
   tighten::scale_link(final_link, tighten::kOutputRadius);  // as final.vect: tube radius 1/2
-  return py::make_tuple(py::cast(std::move(final_link)), to_python(summary), log.columns());
+  // The log's arrays are made when asked for: importing numpy costs 0.1 CPU s, 5 % of trefoil150.
+  return py::make_tuple(py::cast(std::move(final_link)), to_python(summary), py::cast(std::move(log)));
 }
 
 py::object identify_any(const py::object& what, int directions) {
@@ -209,6 +210,7 @@ py::list atlas_rows(const std::string& db) {
 }  // namespace
 
 void bind_runs(py::module_& m) {
+  py::class_<StepLog>(m, "_StepLog").def("columns", &StepLog::columns, "The per-step log as numpy arrays.");
   m.def("_tighten", &run_tighten, py::arg("link"), py::arg("progress") = py::none(),
         "The tightening pipeline (see taut.tighten): (final link, summary dict, step log columns).");
   m.def("identify", &identify_any, py::arg("what"), py::arg("directions") = 6,

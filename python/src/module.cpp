@@ -1,5 +1,6 @@
 // taut._core: the library's entry points for Python (the package taut re-exports them).
 
+#include <malloc.h>
 #include <pybind11/pybind11.h>
 
 #include "bindings.hpp"
@@ -27,6 +28,11 @@ PYBIND11_MODULE(_core, m) {
       PyErr_SetString(PyExc_ValueError, e.what());
     }
   });
+  // The tightener allocates and frees large temporaries every step; in the interpreter's heap
+  // glibc then gives the top of the heap back and takes it again each time (900 brk calls and
+  // page faults: trefoil150 took 2.7 CPU s from Python, 1.8 in the CLI). A 64 MiB top pad keeps
+  // it (docs/benchmarks.md, "Python").
+  mallopt(M_TOP_PAD, 64 << 20);
   taut::python::bind_link(m);
   taut::python::bind_runs(m);
   taut::python::bind_fem(m);

@@ -27,7 +27,15 @@ class TightenResult:
     def __init__(self, link, summary, log):
         self.link = link
         self.summary = summary
-        self.log = log
+        self._log = log
+        self._columns = None
+
+    @property
+    def log(self):
+        """The per-step log: a dict of numpy arrays (made on first use)."""
+        if self._columns is None:
+            self._columns = self._log.columns()
+        return self._columns
 
     ropelength = property(lambda self: self.summary["ropelength"], doc="Rop_p of the final polygon")
     residual = property(lambda self: self.summary["residual"], doc="the first-order residual at the end")
