@@ -48,6 +48,8 @@ add_library(taut
   topology/table_build.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/invariant_table_data.cpp
   tighten/tighten.cpp
+  relax/tangent_point.cpp
+  relax/flow.cpp
   surface/surface.cpp
   surface/triangulate.cpp
   fem/p2_curve.cpp

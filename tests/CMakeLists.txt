@@ -48,6 +48,8 @@ add_executable(taut_tests
   cli/identify_cli_test.cpp
   cli/eta_test.cpp
   tighten/tighten_test.cpp
+  relax/tangent_point_test.cpp
+  relax/flow_test.cpp
   tighten/run_directory_test.cpp
   tighten/pipeline_test.cpp
   cli/tighten_cli_test.cpp

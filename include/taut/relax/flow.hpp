@@ -1,0 +1,44 @@
+#pragma once
+// A descent of the tangent-point energy (tangent_point.hpp) with the total length and the
+// barycentre fixed, every step certified an isotopy: the L2 gradient flow that the fractional
+// Sobolev flow of issue 31 is measured against (its preconditioner is still to come).
+
+#include <functional>
+#include <string>
+
+#include "taut/geom/link.hpp"
+#include "taut/relax/tangent_point.hpp"
+
+namespace taut::relax {
+
+struct FlowOptions {
+  TangentPointOptions energy;
+  int max_steps = 200;
+  /// Stop when a step lowers the energy by less than this fraction of it.
+  double tolerance = 1e-6;
+  /// The first trial step: the largest vertex move, as a fraction of the mean edge length.
+  double first_move = 0.1;
+  void validate() const;
+  std::string to_string() const;
+};
+
+enum class FlowTermination { converged, max_steps, no_descent, interrupted };
+const char* termination_name(FlowTermination t);
+
+struct FlowSummary {
+  FlowTermination termination = FlowTermination::max_steps;
+  int steps = 0;
+  long refused_trials = 0;  ///< trial steps the energy or the isotopy certificate refused
+  double energy_initial = 0, energy = 0;
+};
+
+/// Called after every accepted step with the step number and the energy; false stops the flow.
+using FlowCallback = std::function<bool(int step, double energy)>;
+
+/// Moves `link` down the energy (in place): the L2 gradient with its translation and the first
+/// variation of the total length removed, a backtracking line search on the energy, the curve
+/// rescaled to its length after each step, every accepted step certified free of strand
+/// passages. Throws std::invalid_argument for a curve that meets itself or bad options.
+FlowSummary l2_flow(geom::Link& link, const FlowOptions& options = {}, const FlowCallback& callback = {});
+
+}  // namespace taut::relax
