@@ -50,6 +50,7 @@ add_library(taut
   tighten/tighten.cpp
   relax/tangent_point.cpp
   relax/flow.cpp
+  relax/sobolev.cpp
   surface/surface.cpp
   surface/triangulate.cpp
   fem/p2_curve.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "taut/relax/sobolev.hpp"
 #include "taut/topology/isotopy.hpp"
 
 namespace taut::relax {
@@ -43,9 +44,9 @@ Eigen::VectorXd length_gradient(const geom::Link& link) {
   return g;
 }
 
-// The direction: minus the gradient without its mean (translation) and without its component
+// The L2 direction: minus the gradient without its mean (translation) and without its component
 // along the length's gradient.
-Eigen::VectorXd descent(const Eigen::VectorXd& g, const geom::Link& link) {
+Eigen::VectorXd l2_descent(const Eigen::VectorXd& g, const geom::Link& link) {
   Eigen::VectorXd d = -g;
   const long n = d.size() / 3;
   for (int a = 0; a < 3; ++a) {
@@ -57,6 +58,11 @@ Eigen::VectorXd descent(const Eigen::VectorXd& g, const geom::Link& link) {
   const Eigen::VectorXd l = length_gradient(link);
   if (l.squaredNorm() > 0) d -= (d.dot(l) / l.squaredNorm()) * l;
   return d;
+}
+
+Eigen::VectorXd descent(const Eigen::VectorXd& g, const geom::Link& link, const FlowOptions& options) {
+  if (options.metric == Metric::l2) return l2_descent(g, link);
+  return -sobolev_gradient(sobolev_matrix(link, options.energy), g, length_gradient(link));
 }
 
 double largest_move(const Eigen::VectorXd& d) {
@@ -75,8 +81,8 @@ void FlowOptions::validate() const {
 }
 
 std::string FlowOptions::to_string() const {
-  return fmt::format("{} max_steps={} tolerance={:g} first_move={:g}", energy.to_string(), max_steps, tolerance,
-                     first_move);
+  return fmt::format("{} metric={} max_steps={} tolerance={:g} first_move={:g}", energy.to_string(),
+                     metric == Metric::sobolev ? "sobolev" : "l2", max_steps, tolerance, first_move);
 }
 
 const char* termination_name(FlowTermination t) {
@@ -93,7 +99,7 @@ const char* termination_name(FlowTermination t) {
   return "?";
 }
 
-FlowSummary l2_flow(geom::Link& link, const FlowOptions& options, const FlowCallback& callback) {
+FlowSummary flow(geom::Link& link, const FlowOptions& options, const FlowCallback& callback) {
   options.validate();
   geom::validate_link(link);
   // The discrete energy samples edge ends only: strands crossing inside edges must be refused here.
@@ -110,14 +116,15 @@ FlowSummary l2_flow(geom::Link& link, const FlowOptions& options, const FlowCall
   const double mean_edge = length / std::max(1, link.edge_count());
   double step = -1;  // the step length along the direction, carried from step to step
   while (s.steps < options.max_steps) {
-    const Eigen::VectorXd d = descent(g, link);
+    const Eigen::VectorXd d = descent(g, link, options);
     const double move = largest_move(d);
     if (!(move > 0)) {
       s.termination = FlowTermination::converged;
       break;
     }
-    if (step < 0) step = options.first_move * mean_edge / move;
-    step = std::min(2 * step, options.first_move * mean_edge / move * 4);  // try larger after a success
+    // The first trial moves a vertex by first_move mean edges; later ones start from twice the last
+    // accepted step (the Sobolev direction takes large steps where L2 cannot).
+    step = step < 0 ? options.first_move * mean_edge / move : 2 * step;
     const Eigen::VectorXd x = stacked(link);
     bool accepted = false;
     geom::Link trial = link;

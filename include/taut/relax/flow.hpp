@@ -1,7 +1,7 @@
 #pragma once
 // A descent of the tangent-point energy (tangent_point.hpp) with the total length and the
-// barycentre fixed, every step certified an isotopy: the L2 gradient flow that the fractional
-// Sobolev flow of issue 31 is measured against (its preconditioner is still to come).
+// barycentre fixed, every step certified an isotopy: along the fractional Sobolev gradient
+// (sobolev.hpp) by default, or the plain L2 gradient it is measured against.
 
 #include <functional>
 #include <string>
@@ -11,8 +11,12 @@
 
 namespace taut::relax {
 
+enum class Metric { sobolev, l2 };
+
 struct FlowOptions {
   TangentPointOptions energy;
+  /// The inner product the gradient is taken in.
+  Metric metric = Metric::sobolev;
   int max_steps = 200;
   /// Stop when a step lowers the energy by less than this fraction of it.
   double tolerance = 1e-6;
@@ -35,10 +39,11 @@ struct FlowSummary {
 /// Called after every accepted step with the step number and the energy; false stops the flow.
 using FlowCallback = std::function<bool(int step, double energy)>;
 
-/// Moves `link` down the energy (in place): the L2 gradient with its translation and the first
-/// variation of the total length removed, a backtracking line search on the energy, the curve
-/// rescaled to its length after each step, every accepted step certified free of strand
-/// passages. Throws std::invalid_argument for a curve that meets itself or bad options.
-FlowSummary l2_flow(geom::Link& link, const FlowOptions& options = {}, const FlowCallback& callback = {});
+/// Moves `link` down the energy (in place): the gradient in the chosen metric with the
+/// barycentre and (to first order) the total length held, a backtracking line search on the
+/// energy, the curve rescaled about its barycentre to its length after each step, every accepted
+/// step certified free of strand passages. Throws std::invalid_argument for a curve that meets
+/// itself or bad options.
+FlowSummary flow(geom::Link& link, const FlowOptions& options = {}, const FlowCallback& callback = {});
 
 }  // namespace taut::relax

@@ -1,0 +1,32 @@
+#pragma once
+// The fractional Sobolev inner product that preconditions the tangent-point energy's gradient
+// (Yu, Schumacher, Crane 2021, §5): for the energy's order s = (beta - 1) / alpha and
+// sigma = s - 1, on scalar vertex values u,
+//
+//   <u, u>_A = sum over edges I, J sharing no vertex of
+//                w_IJ |D_I u - D_J u|^2  +  w_IJ k(x_I, x_J, T_I) |u_I - u_J|^2,
+//   w_IJ = l_I l_J / |x_I - x_J|^(2 sigma + 1),   k = |T_I x (x_I - x_J)|^2 / |x_I - x_J|^4,
+//
+// with D_I u the derivative of u along edge I, u_I its mean on I and x_I the edge's midpoint:
+// the W^(sigma,2) seminorm of the derivative (the high-order term) and a low-order term that
+// makes A definite on everything but the constants. A vector field is preconditioned coordinate
+// by coordinate with the same A. Dense: O(E^2) to assemble, O(V^3) to factor.
+
+#include <Eigen/Core>
+
+#include "taut/geom/link.hpp"
+#include "taut/relax/tangent_point.hpp"
+
+namespace taut::relax {
+
+/// A (V x V, vertices stacked component after component), symmetric positive semidefinite with
+/// the constants as its kernel.
+Eigen::MatrixXd sobolev_matrix(const geom::Link& link, const TangentPointOptions& options = {});
+
+/// The Sobolev gradient: the field g (3V, stacked as the energy's gradient) with
+/// <g, v>_A = <differential, v> for every v that keeps the barycentre and, to first order, the
+/// total length, and that itself keeps them. `length_gradient` is the total length's gradient.
+Eigen::VectorXd sobolev_gradient(const Eigen::MatrixXd& a, const Eigen::VectorXd& differential,
+                                 const Eigen::VectorXd& length_gradient);
+
+}  // namespace taut::relax
