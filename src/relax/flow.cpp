@@ -3,7 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <functional>
 #include <stdexcept>
+#include <vector>
+
+#include <Eigen/Dense>
 
 #include "taut/relax/sobolev.hpp"
 #include "taut/topology/isotopy.hpp"
@@ -27,42 +31,95 @@ void unstack(const Eigen::VectorXd& x, geom::Link& link) {
       for (int d = 0; d < 3; ++d) c.vertices(i, d) = x[k++];
 }
 
-// The gradient of the total length (each edge pulls its ends together).
-Eigen::VectorXd length_gradient(const geom::Link& link) {
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(3 * link.vertex_count());
+// A length constraint's gradient: +t at the edge's end, -t at its start (3V, stacked).
+struct LengthRow {
+  long a = 0, b = 0;
+  geom::Vec3 t;
+  Eigen::VectorXd dense(long size) const {
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(size);
+    r.segment<3>(3 * b) += t;
+    r.segment<3>(3 * a) -= t;
+    return r;
+  }
+};
+
+std::vector<LengthRow> edge_rows(const geom::Link& link) {
+  std::vector<LengthRow> rows;
   long first = 0;
   for (const auto& c : link.components) {
-    const int n = c.vertex_count();
-    for (int e = 0; e < c.edge_count(); ++e) {
-      const int a = e, b = c.edge_end(e);
-      const geom::Vec3 t = (c.vertex(b) - c.vertex(a)).normalized();
-      g.segment<3>(3 * (first + b)) += t;
-      g.segment<3>(3 * (first + a)) -= t;
-    }
-    first += n;
+    for (int e = 0; e < c.edge_count(); ++e)
+      rows.push_back({first + e, first + c.edge_end(e), (c.vertex(c.edge_end(e)) - c.vertex(e)).normalized()});
+    first += c.vertex_count();
   }
-  return g;
+  return rows;
 }
 
-// The L2 direction: minus the gradient without its mean (translation) and without its component
-// along the length's gradient.
-Eigen::VectorXd l2_descent(const Eigen::VectorXd& g, const geom::Link& link) {
-  Eigen::VectorXd d = -g;
-  const long n = d.size() / 3;
+Eigen::VectorXd edge_lengths_of(const geom::Link& link) {
+  Eigen::VectorXd l(link.edge_count());
+  long k = 0;
+  for (const auto& c : link.components)
+    for (int e = 0; e < c.edge_count(); ++e) l[k++] = (c.vertex(c.edge_end(e)) - c.vertex(e)).norm();
+  return l;
+}
+
+Eigen::VectorXd mean_free(Eigen::VectorXd v) {
+  const long n = v.size() / 3;
   for (int a = 0; a < 3; ++a) {
     double mean = 0;
-    for (long i = 0; i < n; ++i) mean += d[3 * i + a];
+    for (long i = 0; i < n; ++i) mean += v[3 * i + a];
     mean /= static_cast<double>(n);
-    for (long i = 0; i < n; ++i) d[3 * i + a] -= mean;
+    for (long i = 0; i < n; ++i) v[3 * i + a] -= mean;
   }
-  const Eigen::VectorXd l = length_gradient(link);
-  if (l.squaredNorm() > 0) d -= (d.dot(l) / l.squaredNorm()) * l;
-  return d;
+  return v;
 }
 
+// The steepest descent in the metric M (L2, or A coordinate by coordinate) among the fields that
+// keep the barycentre and, to first order, the lengths of `rows` (one row: the total length):
+// d = d0 - Y lambda with d0 = -M^-1 g, Y = M^-1 C^t, (C Y) lambda = C d0 (M^-1 mean-free).
 Eigen::VectorXd descent(const Eigen::VectorXd& g, const geom::Link& link, const FlowOptions& options) {
-  if (options.metric == Metric::l2) return l2_descent(g, link);
-  return -sobolev_gradient(sobolev_matrix(link, options.energy), g, length_gradient(link));
+  const long size = g.size();
+  std::function<Eigen::VectorXd(const Eigen::VectorXd&)> solve = mean_free;
+  Eigen::MatrixXd a;
+  if (options.metric == Metric::sobolev) {
+    a = sobolev_matrix(link, options.energy);
+    solve = sobolev_solver(a);
+  }
+  std::vector<Eigen::VectorXd> rows;
+  if (options.edge_lengths) {
+    for (const auto& r : edge_rows(link)) rows.push_back(r.dense(size));
+  } else {
+    Eigen::VectorXd total = Eigen::VectorXd::Zero(size);
+    for (const auto& r : edge_rows(link)) total += r.dense(size);
+    rows.push_back(total);
+  }
+  const Eigen::VectorXd d0 = solve(-g);
+  const long m = static_cast<long>(rows.size());
+  Eigen::MatrixXd y(size, m), s(m, m);
+  Eigen::VectorXd c_d0(m);
+  for (long j = 0; j < m; ++j) y.col(j) = solve(rows[static_cast<size_t>(j)]);
+  for (long i = 0; i < m; ++i) {
+    c_d0[i] = rows[static_cast<size_t>(i)].dot(d0);
+    for (long j = 0; j < m; ++j) s(i, j) = rows[static_cast<size_t>(i)].dot(y.col(j));
+  }
+  // Redundant rows (a closed equilateral polygon's lengths are not independent of the
+  // barycentre's) make S singular: the least-squares multipliers.
+  const Eigen::VectorXd lambda = s.completeOrthogonalDecomposition().solve(c_d0);
+  return d0 - y * lambda;
+}
+
+// Newton on the edge lengths with minimum-norm corrections: back onto the constraint set.
+bool restore_edge_lengths(geom::Link& link, const Eigen::VectorXd& wanted) {
+  for (int iteration = 0; iteration < 10; ++iteration) {
+    const Eigen::VectorXd r = edge_lengths_of(link) - wanted;
+    if (r.cwiseAbs().maxCoeff() <= 1e-12 * wanted.maxCoeff()) return true;
+    const auto rows = edge_rows(link);
+    const long size = 3 * link.vertex_count(), m = static_cast<long>(rows.size());
+    Eigen::MatrixXd c(m, size);
+    for (long i = 0; i < m; ++i) c.row(i) = rows[static_cast<size_t>(i)].dense(size).transpose();
+    const Eigen::VectorXd mu = (c * c.transpose()).ldlt().solve(r);
+    unstack(stacked(link) - c.transpose() * mu, link);
+  }
+  return (edge_lengths_of(link) - wanted).cwiseAbs().maxCoeff() <= 1e-9 * wanted.maxCoeff();
 }
 
 double largest_move(const Eigen::VectorXd& d) {
@@ -110,6 +167,7 @@ FlowSummary flow(geom::Link& link, const FlowOptions& options, const FlowCallbac
   if (!std::isfinite(energy)) throw std::invalid_argument("the curve meets itself: its tangent-point energy is infinite");
   s.energy_initial = s.energy = energy;
   const double length = link.length();
+  const Eigen::VectorXd lengths = edge_lengths_of(link);
   geom::Vec3 centre = geom::Vec3::Zero();
   for (const auto& c : link.components)
     for (int i = 0; i < c.vertex_count(); ++i) centre += c.vertex(i) / link.vertex_count();
@@ -117,6 +175,7 @@ FlowSummary flow(geom::Link& link, const FlowOptions& options, const FlowCallbac
   double step = -1;  // the step length along the direction, carried from step to step
   while (s.steps < options.max_steps) {
     const Eigen::VectorXd d = descent(g, link, options);
+    const double slope = -g.dot(d);  // the energy's fall per unit step, to first order
     const double move = largest_move(d);
     if (!(move > 0)) {
       s.termination = FlowTermination::converged;
@@ -131,13 +190,20 @@ FlowSummary flow(geom::Link& link, const FlowOptions& options, const FlowCallbac
     double trial_energy = energy;
     for (int halving = 0; halving < 40 && !accepted; ++halving, step *= 0.5) {
       unstack(x + step * d, trial);
-      // Back to the length (the flow keeps it to first order), about the barycentre.
-      const double scale = length / trial.length();
-      for (auto& c : trial.components)
-        for (int i = 0; i < c.vertex_count(); ++i)
-          c.vertices.row(i) = (centre + scale * (c.vertex(i) - centre)).transpose();
+      // Back onto the lengths (the direction keeps them to first order).
+      if (options.edge_lengths) {
+        if (!restore_edge_lengths(trial, lengths)) {
+          ++s.refused_trials;
+          continue;
+        }
+      } else {
+        const double scale = length / trial.length();  // about the barycentre
+        for (auto& c : trial.components)
+          for (int i = 0; i < c.vertex_count(); ++i)
+            c.vertices.row(i) = (centre + scale * (c.vertex(i) - centre)).transpose();
+      }
       trial_energy = tangent_point_energy(trial, options.energy);
-      const bool lower = trial_energy < energy - 1e-4 * step * d.squaredNorm();  // Armijo
+      const bool lower = trial_energy < energy - 1e-4 * step * slope;  // Armijo
       if (lower && topology::certify_isotopy(link, trial).certified) {
         accepted = true;
         break;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace taut::relax {
@@ -68,21 +69,24 @@ Eigen::MatrixXd sobolev_matrix(const geom::Link& link, const TangentPointOptions
   return a;
 }
 
-Eigen::VectorXd sobolev_gradient(const Eigen::MatrixXd& a, const Eigen::VectorXd& differential,
-                                 const Eigen::VectorXd& length_gradient) {
+std::function<Eigen::VectorXd(const Eigen::VectorXd&)> sobolev_solver(const Eigen::MatrixXd& a) {
   const long n = a.rows();
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(with_mean_row(a));
-  // Solve coordinate by coordinate: A g = f - m 1 with sum g = 0 (the barycentre).
-  auto solve = [&](const Eigen::VectorXd& f) {
+  auto lu = std::make_shared<Eigen::PartialPivLU<Eigen::MatrixXd>>(with_mean_row(a));
+  return [lu, n](const Eigen::VectorXd& f) {
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n + 1, 3);
+    for (long i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) rhs(i, c) = f[3 * i + c];
+    const Eigen::MatrixXd x = lu->solve(rhs);
     Eigen::VectorXd g(3 * n);
-    for (int c = 0; c < 3; ++c) {
-      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + 1);
-      for (long i = 0; i < n; ++i) rhs[i] = f[3 * i + c];
-      const Eigen::VectorXd x = lu.solve(rhs);
-      for (long i = 0; i < n; ++i) g[3 * i + c] = x[i];
-    }
+    for (long i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) g[3 * i + c] = x(i, c);
     return g;
   };
+}
+
+Eigen::VectorXd sobolev_gradient(const Eigen::MatrixXd& a, const Eigen::VectorXd& differential,
+                                 const Eigen::VectorXd& length_gradient) {
+  const auto solve = sobolev_solver(a);
   Eigen::VectorXd g = solve(differential);
   // The length held too: the A-orthogonal projection along h = A^-1 (length gradient).
   if (length_gradient.squaredNorm() > 0) {

@@ -17,6 +17,9 @@ struct FlowOptions {
   TangentPointOptions energy;
   /// The inner product the gradient is taken in.
   Metric metric = Metric::sobolev;
+  /// Hold every edge's length (the default: the vertices cannot bunch up, as the energy alone
+  /// lets them), or only the total length.
+  bool edge_lengths = true;
   int max_steps = 200;
   /// Stop when a step lowers the energy by less than this fraction of it.
   double tolerance = 1e-6;
@@ -40,9 +43,9 @@ struct FlowSummary {
 using FlowCallback = std::function<bool(int step, double energy)>;
 
 /// Moves `link` down the energy (in place): the gradient in the chosen metric with the
-/// barycentre and (to first order) the total length held, a backtracking line search on the
-/// energy, the curve rescaled about its barycentre to its length after each step, every accepted
-/// step certified free of strand passages. Throws std::invalid_argument for a curve that meets
+/// barycentre and (to first order) the edge lengths or the total length held, a backtracking
+/// line search on the energy, the lengths restored after each step (Newton on the edge lengths,
+/// or a rescaling about the barycentre), every accepted step certified free of strand passages. Throws std::invalid_argument for a curve that meets
 /// itself or bad options.
 FlowSummary flow(geom::Link& link, const FlowOptions& options = {}, const FlowCallback& callback = {});
 

@@ -13,6 +13,7 @@
 // by coordinate with the same A. Dense: O(E^2) to assemble, O(V^3) to factor.
 
 #include <Eigen/Core>
+#include <functional>
 
 #include "taut/geom/link.hpp"
 #include "taut/relax/tangent_point.hpp"
@@ -22,6 +23,10 @@ namespace taut::relax {
 /// A (V x V, vertices stacked component after component), symmetric positive semidefinite with
 /// the constants as its kernel.
 Eigen::MatrixXd sobolev_matrix(const geom::Link& link, const TangentPointOptions& options = {});
+
+/// f -> the field g with A g = f coordinate by coordinate and sum g = 0 (the barycentre held):
+/// one LU of [A 1; 1^t 0], reused by every call.
+std::function<Eigen::VectorXd(const Eigen::VectorXd&)> sobolev_solver(const Eigen::MatrixXd& a);
 
 /// The Sobolev gradient: the field g (3V, stacked as the energy's gradient) with
 /// <g, v>_A = <differential, v> for every v that keeps the barycentre and, to first order, the
