@@ -55,6 +55,7 @@ add_executable(taut_tests
   tighten/pipeline_test.cpp
   cli/tighten_cli_test.cpp
   cli/atlas_cli_test.cpp
+  cli/relax_cli_test.cpp
   surface/surface_test.cpp
   surface/triangulate_test.cpp
   fem/p2_curve_test.cpp

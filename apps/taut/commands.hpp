@@ -34,6 +34,8 @@ std::function<int()> add_report_command(CLI::App& app);
 /// The HTML report of RUNDIR written to output ("": RUNDIR/report.html); prints its path and size.
 /// Returns an exit code (kExitBadInput when the run directory cannot be read).
 int write_report_file(const std::string& rundir, const std::string& output, bool overwrite);
+/// Adds `relax`.
+std::function<int()> add_relax_command(CLI::App& app);
 /// Adds `tighten`.
 std::function<int()> add_tighten_command(CLI::App& app);
 

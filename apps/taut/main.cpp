@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const auto run_measure = taut::cli::add_measure_command(app);
   const auto run_tighten = taut::cli::add_tighten_command(app);
+  const auto run_relax = taut::cli::add_relax_command(app);
   const auto run_adsorb = taut::cli::add_adsorb_command(app);
   const auto run_inflate = taut::cli::add_inflate_command(app);
   const auto run_identify = taut::cli::add_identify_command(app);
@@ -96,6 +97,7 @@ int main(int argc, char** argv) {
   try {
     return run_command(app, {{"measure", run_measure},
                              {"tighten", run_tighten},
+                             {"relax", run_relax},
                              {"adsorb", run_adsorb},
                              {"inflate", run_inflate},
                              {"identify", run_identify},

@@ -10,6 +10,7 @@
 #include "bindings.hpp"
 #include "taut/fem/p2_curve.hpp"
 #include "taut/geom/tube.hpp"
+#include "taut/relax/flow.hpp"
 #include "taut/sqp/adsorb.hpp"
 #include "taut/sqp/inflate.hpp"
 #include "taut/sqp/scenes.hpp"
@@ -129,9 +130,38 @@ py::dict inflate_knot(const py::object& knot, int elements, int max_outer) {
   return out;
 }
 
+py::tuple relax_link(const geom::Link& input, int steps, const std::string& metric, bool edge_lengths,
+                     double tolerance) {
+  relax::FlowOptions o;
+  o.max_steps = steps;
+  o.tolerance = tolerance;
+  o.edge_lengths = edge_lengths;
+  if (metric == "l2") o.metric = relax::Metric::l2;
+  else if (metric != "sobolev") throw py::value_error("metric: expected 'sobolev' or 'l2', found '" + metric + "'");
+  geom::Link link = input;
+  SignalWatch watch;
+  relax::FlowSummary s;
+  {
+    py::gil_scoped_release release;
+    s = relax::flow(link, o, [&](int, double) { return watch.keep_going(); });
+  }
+  watch.rethrow();
+  py::dict summary;
+  summary["termination"] = relax::termination_name(s.termination);
+  summary["steps"] = s.steps;
+  summary["refused_trials"] = s.refused_trials;
+  summary["energy_initial"] = s.energy_initial;
+  summary["energy"] = s.energy;
+  return py::make_tuple(py::cast(std::move(link)), summary);
+}
+
 }  // namespace
 
 void bind_fem(py::module_& m) {
+  m.def("relax", &relax_link, py::arg("link"), py::arg("steps") = 200, py::arg("metric") = "sobolev",
+        py::arg("edge_lengths") = true, py::arg("tolerance") = 1e-6,
+        "Descends the tangent-point energy (docs/relax.md): (the relaxed link, a summary dict). The input is "
+        "not changed.");
   m.def("mesh", &mesh, py::arg("link"), py::arg("radius") = 0.5, py::arg("sides") = 16,
         "The tube around a link as a closed triangle mesh: vertices (V, 3), triangles (T, 3), volume.");
   m.def("adsorb", &adsorb_scene, py::kw_only(), py::arg("scene"), py::arg("elements") = 0,

@@ -30,8 +30,8 @@ PYBIND11_MODULE(_core, m) {
   });
   // The tightener allocates and frees large temporaries every step; in the interpreter's heap
   // glibc then gives the top of the heap back and takes it again each time (900 brk calls and
-  // page faults: trefoil150 took 2.7 CPU s from Python, 1.8 in the CLI). A 64 MiB top pad keeps
-  // it (docs/benchmarks.md, "Python").
+  // page faults: trefoil150 took 2.7 CPU s from Python, 1.8 in the CLI, whose main() sets its
+  // malloc thresholds for the same reason). A 64 MiB top pad keeps it (docs/benchmarks.md).
   mallopt(M_TOP_PAD, 64 << 20);
   taut::python::bind_link(m);
   taut::python::bind_runs(m);

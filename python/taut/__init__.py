@@ -7,11 +7,11 @@ write (curve files). Bad input raises ValueError with the library's "FILE:LINE: 
 See docs/python.md.
 """
 
-from ._core import Link, __version__, adsorb, atlas_rows, identify, inflate, make, mesh, read
+from ._core import Link, __version__, adsorb, atlas_rows, identify, inflate, make, mesh, read, relax
 from ._core import _tighten
 
 __all__ = ["Link", "TightenResult", "adsorb", "atlas_rows", "identify", "inflate", "make", "measure", "mesh", "read",
-           "tighten", "__version__"]
+           "relax", "tighten", "__version__"]
 
 
 def measure(link, tau=1.0, smooth=False, rho_g_per_vertex=False):

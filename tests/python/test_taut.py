@@ -144,3 +144,13 @@ def test_mesh_adsorb_and_inflate():
     assert taut.identify(inflated["link"])["type"] == "3_1"
     with pytest.raises(ValueError):
         taut.adsorb(scene="no-such-scene")
+
+
+def test_relax_lowers_the_energy_and_keeps_the_type():
+    start = taut.make("dt:4 10 14 12 2 8 6")
+    relaxed, summary = taut.relax(start, steps=10)
+    assert summary["steps"] == 10 and summary["energy"] < 0.8 * summary["energy_initial"]
+    assert relaxed.length() == pytest.approx(start.length(), rel=1e-6)
+    assert taut.identify(relaxed)["type"] == "7_2"
+    with pytest.raises(ValueError):
+        taut.relax(start, metric="h1")
