@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -15,6 +16,7 @@
 #include "taut/report/frames.hpp"
 #include "taut/surface/triangulate.hpp"
 #include "taut/thickness/minrad.hpp"
+#include "taut/thickness/smooth_bound.hpp"
 
 namespace taut::report {
 
@@ -103,6 +105,45 @@ std::string summary_table(const json& summary) {
   };
   for (const auto& [k, v] : summary.items()) add(k, v);
   return "<table class=\"summary\">\n" + rows + "</table>\n" + tables;
+}
+
+// What the run found, at the top of the page: the figures of summary.json a reader looks for
+// first (those the run has), each as <dd data-field="KEY"> so that tests can compare them.
+std::string headline_html(const json& summary, RunKind kind, const std::optional<double>& smooth_ropelength) {
+  struct Item {
+    const char* key;
+    const char* label;
+  };
+  static const std::vector<Item> tighten = {{"ropelength", "Rop_p"},     {"residual", "residual"},
+                                            {"termination", "end"},      {"vertices", "vertices"},
+                                            {"steps", "steps"},          {"cpu_seconds", "CPU s"}};
+  static const std::vector<Item> adsorb = {{"termination", "end"},         {"bending_energy", "bending energy"},
+                                           {"B_inf", "|B|∞"},              {"C_inf", "|C|∞"},
+                                           {"min_self_distance", "closest approach"}, {"wall_seconds", "wall s"}};
+  static const std::vector<Item> inflate = {{"termination", "end"},        {"ropelength", "rope-length |Σ| / min ρ_G"},
+                                            {"rho_g_min", "min ρ_G"},      {"outer_iterations", "outer iterations"},
+                                            {"wall_seconds", "wall s"}};
+  const auto& items = kind == RunKind::tighten ? tighten : kind == RunKind::adsorb ? adsorb : inflate;
+  std::string out = "<dl class=\"headline\">\n";
+  auto add = [&](const std::string& key, const std::string& label, const std::string& value) {
+    out += fmt::format("<div><dt>{}</dt><dd data-field=\"{}\">{}</dd></div>\n", escape_html(label), escape_html(key),
+                       escape_html(value));
+  };
+  if (summary.contains("type_final") && summary["type_final"].is_string()) {
+    const bool kept = summary.value("type_preserved", false);
+    add("type_final", "type", summary["type_final"].get<std::string>() + (kept ? " (preserved)" : " (CHANGED)"));
+  }
+  for (const auto& item : items) {
+    if (!summary.contains(item.key)) continue;
+    const json& v = summary[item.key];
+    std::string text = scalar_text(v);
+    if (v.is_number_float()) text = fmt::format("{:.6g}", v.get<double>());
+    if (std::string(item.key) == "termination" && summary.contains("stop_test") && summary["stop_test"].is_string())
+      text += " — " + summary["stop_test"].get<std::string>();
+    add(item.key, item.label, text);
+  }
+  if (smooth_ropelength) add("smooth_ropelength", "smooth Rop ≤", fmt::format("{:.6g}", *smooth_ropelength));
+  return out + "</dl>\n";
 }
 
 // radius / MinRad per vertex: the curvature of the polygon at the scale of the tube; averaged over
@@ -223,6 +264,9 @@ figure { display: inline-block; margin: 6px; } figure svg { max-width: 100%; hei
 table { border-collapse: collapse; font-size: 0.9em; } th, td { border: 1px solid #ddd; padding: 3px 8px; text-align: left; }
 table.summary th { background: #f3f3f0; font-weight: normal; white-space: nowrap; } code { font-size: 0.85em; word-break: break-all; }
 .notes { color: #8a5a00; }
+dl.headline { display: flex; flex-wrap: wrap; gap: 6px 22px; margin: 10px 0 14px; padding: 10px 14px; background: #f3f3f0; border: 1px solid #ddd; }
+dl.headline div { display: flex; flex-direction: column; } dl.headline dt { font-size: 0.8em; color: #666; } dl.headline dd { margin: 0; font-size: 1.1em; font-weight: 600; }
+details.all-fields { margin-top: 18px; } details.all-fields summary { cursor: pointer; font-size: 1.05em; }
 )";
 
 }  // namespace
@@ -243,6 +287,7 @@ Report build_report(const std::string& rundir, const ReportOptions& options) {
   json data;
   data["kind"] = run_kind_name(report.kind);
   std::string plots;
+  std::optional<double> smooth_ropelength;  // the certified bound of the final polygon (tighten runs)
   if (report.kind == RunKind::tighten) {
     const auto r = thickness::measure_thickness(curve);
     if (!(r.thickness > 0))
@@ -253,6 +298,7 @@ Report build_report(const std::string& rundir, const ReportOptions& options) {
     report.kinked_regions = kinked_regions(curve, r);
     plots += figure(contact_map_plot("final curve", curve, r)) +
              figure(curvature_plot("final curve", curve, r));
+    smooth_ropelength = thickness::smooth_ropelength_bound(curve).ropelength;
   } else {
     data["radius"] = summary.value("thickness", 0.0);
     if (!(data["radius"].get<double>() > 0))
@@ -293,6 +339,7 @@ Report build_report(const std::string& rundir, const ReportOptions& options) {
       "to "
       "pan.</p>\n",
       escape_html(title), escape_html(rundir));
+  h += headline_html(summary, report.kind, smooth_ropelength);
   h += "<div id=\"taut-view\"></div>\n<div class=\"controls\">\n"
        "<label><input type=\"checkbox\" id=\"taut-struts\" checked> struts</label>\n"
        "<label><input type=\"checkbox\" id=\"taut-see-through\"> see-through tube</label>\n"
@@ -303,7 +350,14 @@ Report build_report(const std::string& rundir, const ReportOptions& options) {
        "<input type=\"range\" id=\"taut-frame\" min=\"0\" max=\"0\" step=\"1\" value=\"0\">\n"
        "<span id=\"taut-frame-label\"></span>\n</div>\n";
   if (!notes.empty()) h += "<ul class=\"notes\">" + notes + "</ul>\n";
-  h += "<h2>Summary</h2>\n" + summary_table(summary);
+  if (summary.contains("stages") && summary["stages"].is_array() && !summary["stages"].empty() &&
+      summary["stages"].front().is_object()) {
+    json stages_only;
+    stages_only["stages"] = summary["stages"];
+    h += "<h2>Stages</h2>\n" + summary_table(stages_only);
+  }
+  h += "<details class=\"all-fields\"><summary>All fields of summary.json</summary>\n" + summary_table(summary) +
+       "</details>\n";
   h += "<h2>Plots</h2>\n" + plots;
   h += "<script id=\"taut-data\" type=\"application/json\">" + inside_script(data.dump()) +
        "</script>\n";

@@ -1,5 +1,6 @@
 #include "taut/report/report.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,10 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include "support/cli.hpp"
 #include "support/temp_dir.hpp"
 #include "taut/catalog/builtin.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/report/frames.hpp"
+#include "taut/tighten/run_directory.hpp"
 
 namespace taut::report {
 namespace {
@@ -136,6 +139,36 @@ TEST(Report, MissingOrMalformedFilesAreNamed) {
 TEST(Report, OptionsAreValidated) {
   EXPECT_THROW(ReportOptions{.surface_cells = 2}.validate(), std::invalid_argument);
   EXPECT_NO_THROW(ReportOptions{}.validate());
+}
+
+// The headline says what the run found, with summary.json's own figures; the stages come next
+// and every field is folded away below.
+TEST(Report, TheHeadlineHasTheRunsFiguresFromItsSummary) {
+  const fs::path dir = test::fresh_dir("report-headline");
+  tighten::RunRequest request;
+  request.input = catalog::builtin_curve("trefoil:60");
+  request.input_name = "trefoil:60";
+  request.dir = dir.string();
+  tighten::tighten_in_directory(request);
+  const nlohmann::json summary = nlohmann::json::parse(test::slurp(dir / "summary.json"));
+  const Report r = build_report(dir.string());
+  auto field = [&](const std::string& key) {
+    const std::string open = "<dd data-field=\"" + key + "\">";
+    const size_t at = r.html.find(open);
+    if (at == std::string::npos) return std::string("(missing)");
+    return r.html.substr(at + open.size(), r.html.find("</dd>", at) - at - open.size());
+  };
+  EXPECT_EQ(field("type_final"), "3_1 (preserved)");
+  EXPECT_EQ(field("ropelength"), fmt::format("{:.6g}", summary["ropelength"].get<double>()));
+  EXPECT_EQ(field("residual"), fmt::format("{:.6g}", summary["residual"].get<double>()));
+  EXPECT_EQ(field("vertices"), std::to_string(summary["vertices"].get<int>()));
+  EXPECT_EQ(field("termination").rfind(summary["termination"].get<std::string>(), 0), 0u) << field("termination");
+  const double smooth = std::stod(field("smooth_ropelength"));
+  EXPECT_LT(smooth, summary["ropelength"].get<double>());  // the rounded curve is shorter per thickness
+  EXPECT_GT(smooth, 0.98 * summary["ropelength"].get<double>());
+  EXPECT_LT(r.html.find("dl class=\"headline\""), r.html.find("<h2>Stages</h2>"));
+  EXPECT_LT(r.html.find("<h2>Stages</h2>"), r.html.find("All fields of summary.json"));
+  fs::remove_all(dir);
 }
 
 }  // namespace
