@@ -10,26 +10,11 @@
 #include <Eigen/Dense>
 
 #include "taut/relax/sobolev.hpp"
+#include "taut/tighten/rigidity.hpp"
 #include "taut/topology/isotopy.hpp"
 
 namespace taut::relax {
 namespace {
-
-Eigen::VectorXd stacked(const geom::Link& link) {
-  Eigen::VectorXd x(3 * link.vertex_count());
-  long k = 0;
-  for (const auto& c : link.components)
-    for (int i = 0; i < c.vertex_count(); ++i)
-      for (int d = 0; d < 3; ++d) x[k++] = c.vertices(i, d);
-  return x;
-}
-
-void unstack(const Eigen::VectorXd& x, geom::Link& link) {
-  long k = 0;
-  for (auto& c : link.components)
-    for (int i = 0; i < c.vertex_count(); ++i)
-      for (int d = 0; d < 3; ++d) c.vertices(i, d) = x[k++];
-}
 
 // A length constraint's gradient: +t at the edge's end, -t at its start (3V, stacked).
 struct LengthRow {
@@ -117,7 +102,7 @@ bool restore_edge_lengths(geom::Link& link, const Eigen::VectorXd& wanted) {
     Eigen::MatrixXd c(m, size);
     for (long i = 0; i < m; ++i) c.row(i) = rows[static_cast<size_t>(i)].dense(size).transpose();
     const Eigen::VectorXd mu = (c * c.transpose()).ldlt().solve(r);
-    unstack(stacked(link) - c.transpose() * mu, link);
+    tighten::unflatten(tighten::flatten(link) - c.transpose() * mu, link);
   }
   return (edge_lengths_of(link) - wanted).cwiseAbs().maxCoeff() <= 1e-9 * wanted.maxCoeff();
 }
@@ -184,12 +169,12 @@ FlowSummary flow(geom::Link& link, const FlowOptions& options, const FlowCallbac
     // The first trial moves a vertex by first_move mean edges; later ones start from twice the last
     // accepted step (the Sobolev direction takes large steps where L2 cannot).
     step = step < 0 ? options.first_move * mean_edge / move : 2 * step;
-    const Eigen::VectorXd x = stacked(link);
+    const Eigen::VectorXd x = tighten::flatten(link);
     bool accepted = false;
     geom::Link trial = link;
     double trial_energy = energy;
     for (int halving = 0; halving < 40 && !accepted; ++halving, step *= 0.5) {
-      unstack(x + step * d, trial);
+      tighten::unflatten(x + step * d, trial);
       // Back onto the lengths (the direction keeps them to first order).
       if (options.edge_lengths) {
         if (!restore_edge_lengths(trial, lengths)) {

@@ -7,26 +7,10 @@
 
 #include "support/finite_difference.hpp"
 #include "taut/catalog/builtin.hpp"
+#include "taut/tighten/rigidity.hpp"
 
 namespace taut::relax {
 namespace {
-
-Eigen::VectorXd stacked(const geom::Link& link) {
-  Eigen::VectorXd x(3 * link.vertex_count());
-  long k = 0;
-  for (const auto& c : link.components)
-    for (int i = 0; i < c.vertex_count(); ++i)
-      for (int d = 0; d < 3; ++d) x[k++] = c.vertices(i, d);
-  return x;
-}
-
-geom::Link unstacked(geom::Link link, const Eigen::VectorXd& x) {
-  long k = 0;
-  for (auto& c : link.components)
-    for (int i = 0; i < c.vertex_count(); ++i)
-      for (int d = 0; d < 3; ++d) c.vertices(i, d) = x[k++];
-  return link;
-}
 
 // A trefoil, its vertices jittered so that no symmetry hides a wrong term.
 geom::Link jittered(geom::Link link, double amount, unsigned seed) {
@@ -42,8 +26,12 @@ void expect_exact_gradient(const geom::Link& link, const TangentPointOptions& o)
   Eigen::VectorXd g;
   const double e = tangent_point_energy(link, g, o);
   EXPECT_NEAR(e, tangent_point_energy(link, o), 1e-12 * e);
-  const auto f = [&](const Eigen::VectorXd& x) { return tangent_point_energy(unstacked(link, x), o); };
-  const auto r = test::check_gradient(f, stacked(link), g, 1e-6);
+  const auto f = [&](const Eigen::VectorXd& x) {
+    geom::Link moved = link;
+    tighten::unflatten(x, moved);
+    return tangent_point_energy(moved, o);
+  };
+  const auto r = test::check_gradient(f, tighten::flatten(link), g, 1e-6);
   EXPECT_EQ(r.compared, 3 * link.vertex_count());
   EXPECT_LT(r.max_error, 1e-6) << o.to_string();
 }
