@@ -29,7 +29,18 @@ std::vector<bool> closure_flags(const py::object& closed, size_t components) {
   return flags;
 }
 
-geom::Link link_from_arrays(const py::object& points, const py::object& closed) {
+geom::Link link_from_arrays(const py::object& points, const py::object& closed_flags, const py::object& open) {
+  // open= is the other spelling: open=True (or one flag per component) is closed=False.
+  py::object closed = closed_flags;
+  if (!open.is_none()) {
+    if (py::isinstance<py::bool_>(open)) {
+      closed = py::bool_(!open.cast<bool>());
+    } else {
+      py::list flipped;
+      for (const auto& flag : open) flipped.append(!flag.cast<bool>());
+      closed = flipped;
+    }
+  }
   std::vector<Array> arrays;
   // One (N, 3) array is a knot; a sequence of them a link.
   if (py::isinstance<py::array>(points) && py::array(points.cast<py::array>()).ndim() == 2)
@@ -119,8 +130,8 @@ py::dict measure(const geom::Link& link, double tau, bool smooth, bool rho_g_per
 
 void bind_link(py::module_& m) {
   py::class_<geom::Link>(m, "Link", "A polygonal knot or link: one (N, 3) array of vertices per component.")
-      .def(py::init(&link_from_arrays), py::arg("points"), py::arg("closed") = true,
-           "From an (N, 3) array (a knot) or a sequence of them (a link); closed: one flag or one per "
+      .def(py::init(&link_from_arrays), py::arg("points"), py::arg("closed") = true, py::arg("open") = py::none(),
+           "From an (N, 3) array (a knot) or a sequence of them (a link); closed (or open): one flag or one per "
            "component. Raises ValueError for a component that is not a curve.")
       .def_property_readonly(
           "points",

@@ -6,7 +6,8 @@ import numpy.typing as npt
 __version__: str
 
 class Link:
-    def __init__(self, points: Union[npt.ArrayLike, Sequence[npt.ArrayLike]], closed: Union[bool, Sequence[bool]] = ...) -> None: ...
+    def __init__(self, points: Union[npt.ArrayLike, Sequence[npt.ArrayLike]], closed: Union[bool, Sequence[bool]] = ...,
+                 open: Optional[Union[bool, Sequence[bool]]] = ...) -> None: ...
     @property
     def points(self) -> list[np.ndarray]: ...
     @property

@@ -31,6 +31,8 @@ def test_arrays_round_trip_and_share_memory():
     assert link.points[0][0, 0] == pts[0, 0] + 1.0
     two = taut.Link([pts, pts + 10.0], closed=[True, False])
     assert two.closed == [True, False] and len(two) == 2
+    assert taut.Link([pts, pts + 10.0], open=[False, True]).closed == [True, False]
+    assert taut.Link(pts, open=True).closed == [False]
     with tempfile.TemporaryDirectory() as d:
         for ext in ("vect", "tsv", "json"):
             path = os.path.join(d, "k." + ext)
