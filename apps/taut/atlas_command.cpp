@@ -85,8 +85,6 @@ std::string settings_of(const AtlasArgs& a) {
   return key;
 }
 
-geom::Link load_input(const std::string& input) { return load_curve(input, ""); }
-
 std::string last_line(const fs::path& log) {
   std::ifstream in(log);
   std::string line, last;
@@ -214,7 +212,7 @@ atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas:
   };
   geom::Link raw;
   try {
-    raw = load_input(job.input);
+    raw = load_curve(job.input, "");
   } catch (const io::ParseError& e) {
     return refused(e.what());
   } catch (const std::exception& e) {

@@ -32,19 +32,6 @@ void add_curve(py::dict& out, const fem::P2Curve& curve) {
   out["link"] = py::cast(std::move(link));
 }
 
-// Ctrl-C between iterations: the GIL is taken for the signal check only.
-struct SignalWatch {
-  std::optional<py::error_already_set> raised;
-  bool keep_going() {
-    py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) raised.emplace();
-    return !raised;
-  }
-  void rethrow() {
-    if (raised) throw std::move(*raised);
-  }
-};
-
 py::dict mesh(const geom::Link& link, double radius, int sides) {
   geom::TubeOptions o;
   o.radius = radius;
@@ -70,7 +57,7 @@ py::dict mesh(const geom::Link& link, double radius, int sides) {
 py::dict adsorb_scene(const std::string& name, int elements, std::optional<int> max_iterations) {
   sqp::AdsorbScene scene = sqp::adsorb_scene(name, elements);
   if (max_iterations) scene.options.max_iterations = *max_iterations;
-  SignalWatch watch;
+  Interruptions watch;
   sqp::AdsorbSummary s;
   {
     py::gil_scoped_release release;
@@ -108,7 +95,7 @@ py::dict inflate_knot(const py::object& knot, int elements, int max_outer) {
   }
   sqp::InflateOptions o;
   o.max_outer_iterations = max_outer;
-  SignalWatch watch;
+  Interruptions watch;
   sqp::InflateSummary s;
   {
     py::gil_scoped_release release;
@@ -139,7 +126,7 @@ py::tuple relax_link(const geom::Link& input, int steps, const std::string& metr
   if (metric == "l2") o.metric = relax::Metric::l2;
   else if (metric != "sobolev") throw py::value_error("metric: expected 'sobolev' or 'l2', found '" + metric + "'");
   geom::Link link = input;
-  SignalWatch watch;
+  Interruptions watch;
   relax::FlowSummary s;
   {
     py::gil_scoped_release release;

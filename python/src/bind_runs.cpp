@@ -128,8 +128,7 @@ py::dict step_info(const tighten::TightenProgress& p, int stage) {
 py::tuple run_tighten(const geom::Link& input, const py::object& progress, const py::kwargs& kw) {
   const PipelineOptions options = pipeline_options(kw);
   StepLog log;
-  std::optional<py::error_already_set> raised;
-  bool stopped = false;
+  Interruptions interruptions;
   tighten::PipelineState state;
   tighten::PipelineResult result;
   {
@@ -139,21 +138,15 @@ py::tuple run_tighten(const geom::Link& input, const py::object& progress, const
     state.input_name = "python";
     const auto callback = [&](const tighten::TightenProgress& p, int stage) {
       log.add(p, stage);
-      py::gil_scoped_acquire gil;
-      try {
-        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-        if (!progress.is_none()) {
-          const py::object go_on = progress(step_info(p, stage));
-          if (!go_on.is_none() && !go_on.cast<bool>()) stopped = true;
-        }
-      } catch (py::error_already_set& e) {
-        raised.emplace(std::move(e));
-      }
-      return !raised && !stopped;
+      return interruptions.keep_going([&] {
+        if (progress.is_none()) return true;
+        const py::object go_on = progress(step_info(p, stage));
+        return go_on.is_none() || go_on.cast<bool>();
+      });
     };
     result = tighten::run_pipeline(state, callback);
   }
-  if (raised) throw std::move(*raised);  // KeyboardInterrupt, or what the callable raised
+  interruptions.rethrow();  // KeyboardInterrupt, or what the callable raised
   nlohmann::json summary = tighten::summary_json(state, result);
   geom::Link final_link = state.link;
   tighten::scale_link(final_link, tighten::kOutputRadius);  // as final.vect: tube radius 1/2

@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include "edges.hpp"
 #include "taut/relax/sobolev.hpp"
 #include "taut/tighten/rigidity.hpp"
 #include "taut/topology/isotopy.hpp"
@@ -16,34 +17,10 @@
 namespace taut::relax {
 namespace {
 
-// A length constraint's gradient: +t at the edge's end, -t at its start (3V, stacked).
-struct LengthRow {
-  long a = 0, b = 0;
-  geom::Vec3 t;
-  Eigen::VectorXd dense(long size) const {
-    Eigen::VectorXd r = Eigen::VectorXd::Zero(size);
-    r.segment<3>(3 * b) += t;
-    r.segment<3>(3 * a) -= t;
-    return r;
-  }
-};
-
-std::vector<LengthRow> edge_rows(const geom::Link& link) {
-  std::vector<LengthRow> rows;
-  long first = 0;
-  for (const auto& c : link.components) {
-    for (int e = 0; e < c.edge_count(); ++e)
-      rows.push_back({first + e, first + c.edge_end(e), (c.vertex(c.edge_end(e)) - c.vertex(e)).normalized()});
-    first += c.vertex_count();
-  }
-  return rows;
-}
-
 Eigen::VectorXd edge_lengths_of(const geom::Link& link) {
-  Eigen::VectorXd l(link.edge_count());
-  long k = 0;
-  for (const auto& c : link.components)
-    for (int e = 0; e < c.edge_count(); ++e) l[k++] = (c.vertex(c.edge_end(e)) - c.vertex(e)).norm();
+  const auto edges = detail::edges_of(link);
+  Eigen::VectorXd l(static_cast<long>(edges.size()));
+  for (size_t k = 0; k < edges.size(); ++k) l[static_cast<long>(k)] = edges[k].length;
   return l;
 }
 
@@ -59,37 +36,19 @@ Eigen::VectorXd mean_free(Eigen::VectorXd v) {
 }
 
 // The steepest descent in the metric M (L2, or A coordinate by coordinate) among the fields that
-// keep the barycentre and, to first order, the lengths of `rows` (one row: the total length):
-// d = d0 - Y lambda with d0 = -M^-1 g, Y = M^-1 C^t, (C Y) lambda = C d0 (M^-1 mean-free).
+// keep the barycentre (M^-1 is mean-free) and, to first order, the edge lengths or the total length.
 Eigen::VectorXd descent(const Eigen::VectorXd& g, const geom::Link& link, const FlowOptions& options) {
   const long size = g.size();
   std::function<Eigen::VectorXd(const Eigen::VectorXd&)> solve = mean_free;
-  Eigen::MatrixXd a;
-  if (options.metric == Metric::sobolev) {
-    a = sobolev_matrix(link, options.energy);
-    solve = sobolev_solver(a);
-  }
+  if (options.metric == Metric::sobolev) solve = sobolev_solver(sobolev_matrix(link, options.energy));
   std::vector<Eigen::VectorXd> rows;
-  if (options.edge_lengths) {
-    for (const auto& r : edge_rows(link)) rows.push_back(r.dense(size));
-  } else {
+  for (const auto& e : detail::edges_of(link)) rows.push_back(e.length_gradient(size));
+  if (!options.edge_lengths) {
     Eigen::VectorXd total = Eigen::VectorXd::Zero(size);
-    for (const auto& r : edge_rows(link)) total += r.dense(size);
-    rows.push_back(total);
+    for (const auto& r : rows) total += r;
+    rows = {total};
   }
-  const Eigen::VectorXd d0 = solve(-g);
-  const long m = static_cast<long>(rows.size());
-  Eigen::MatrixXd y(size, m), s(m, m);
-  Eigen::VectorXd c_d0(m);
-  for (long j = 0; j < m; ++j) y.col(j) = solve(rows[static_cast<size_t>(j)]);
-  for (long i = 0; i < m; ++i) {
-    c_d0[i] = rows[static_cast<size_t>(i)].dot(d0);
-    for (long j = 0; j < m; ++j) s(i, j) = rows[static_cast<size_t>(i)].dot(y.col(j));
-  }
-  // Redundant rows (a closed equilateral polygon's lengths are not independent of the
-  // barycentre's) make S singular: the least-squares multipliers.
-  const Eigen::VectorXd lambda = s.completeOrthogonalDecomposition().solve(c_d0);
-  return d0 - y * lambda;
+  return constrained_solve(solve, -g, rows);
 }
 
 // Newton on the edge lengths with minimum-norm corrections: back onto the constraint set.
@@ -97,10 +56,10 @@ bool restore_edge_lengths(geom::Link& link, const Eigen::VectorXd& wanted) {
   for (int iteration = 0; iteration < 10; ++iteration) {
     const Eigen::VectorXd r = edge_lengths_of(link) - wanted;
     if (r.cwiseAbs().maxCoeff() <= 1e-12 * wanted.maxCoeff()) return true;
-    const auto rows = edge_rows(link);
-    const long size = 3 * link.vertex_count(), m = static_cast<long>(rows.size());
+    const auto edges = detail::edges_of(link);
+    const long size = 3 * link.vertex_count(), m = static_cast<long>(edges.size());
     Eigen::MatrixXd c(m, size);
-    for (long i = 0; i < m; ++i) c.row(i) = rows[static_cast<size_t>(i)].dense(size).transpose();
+    for (long i = 0; i < m; ++i) c.row(i) = edges[static_cast<size_t>(i)].length_gradient(size).transpose();
     const Eigen::VectorXd mu = (c * c.transpose()).ldlt().solve(r);
     tighten::unflatten(tighten::flatten(link) - c.transpose() * mu, link);
   }

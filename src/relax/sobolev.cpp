@@ -5,35 +5,13 @@
 #include <memory>
 #include <vector>
 
+#include "edges.hpp"
+
 namespace taut::relax {
 namespace {
 
 using geom::Vec3;
-
-struct Edge {
-  int a = 0, b = 0;
-  Vec3 mid, t;
-  double length = 0;
-};
-
-std::vector<Edge> edges_of(const geom::Link& link) {
-  std::vector<Edge> out;
-  int first = 0;
-  for (const auto& c : link.components) {
-    for (int e = 0; e < c.edge_count(); ++e) {
-      const Vec3 p = c.vertex(e), q = c.vertex(c.edge_end(e));
-      Edge edge;
-      edge.a = first + e;
-      edge.b = first + c.edge_end(e);
-      edge.mid = 0.5 * (p + q);
-      edge.length = (q - p).norm();
-      edge.t = (q - p) / edge.length;
-      out.push_back(edge);
-    }
-    first += c.vertex_count();
-  }
-  return out;
-}
+using detail::Edge;
 
 // The per-coordinate solve with the barycentre held: [A 1; 1^t 0] [g; m] = [f; 0].
 Eigen::MatrixXd with_mean_row(const Eigen::MatrixXd& a) {
@@ -50,11 +28,11 @@ Eigen::MatrixXd with_mean_row(const Eigen::MatrixXd& a) {
 Eigen::MatrixXd sobolev_matrix(const geom::Link& link, const TangentPointOptions& options) {
   options.validate();
   const double sigma = (options.beta - 1) / options.alpha - 1;
-  const auto edges = edges_of(link);
+  const auto edges = detail::edges_of(link);
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(link.vertex_count(), link.vertex_count());
   for (const Edge& p : edges)
     for (const Edge& q : edges) {
-      if (&p == &q || p.a == q.a || p.a == q.b || p.b == q.a || p.b == q.b) continue;
+      if (&p == &q || p.shares_a_vertex_with(q)) continue;
       const Vec3 d = p.mid - q.mid;
       const double r2 = d.squaredNorm();
       const double w = p.length * q.length / std::pow(r2, sigma + 0.5);
@@ -84,17 +62,25 @@ std::function<Eigen::VectorXd(const Eigen::VectorXd&)> sobolev_solver(const Eige
   };
 }
 
+Eigen::VectorXd constrained_solve(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& solve,
+                                  const Eigen::VectorXd& f, const std::vector<Eigen::VectorXd>& rows) {
+  const Eigen::VectorXd d0 = solve(f);
+  const long m = static_cast<long>(rows.size());
+  if (m == 0) return d0;
+  Eigen::MatrixXd y(f.size(), m), s(m, m);
+  Eigen::VectorXd c_d0(m);
+  for (long j = 0; j < m; ++j) y.col(j) = solve(rows[static_cast<size_t>(j)]);
+  for (long i = 0; i < m; ++i) {
+    c_d0[i] = rows[static_cast<size_t>(i)].dot(d0);
+    for (long j = 0; j < m; ++j) s(i, j) = rows[static_cast<size_t>(i)].dot(y.col(j));
+  }
+  // Redundant rows (the lengths of a closed polygon against its barycentre) make S singular.
+  return d0 - y * s.completeOrthogonalDecomposition().solve(c_d0);
+}
+
 Eigen::VectorXd sobolev_gradient(const Eigen::MatrixXd& a, const Eigen::VectorXd& differential,
                                  const Eigen::VectorXd& length_gradient) {
-  const auto solve = sobolev_solver(a);
-  Eigen::VectorXd g = solve(differential);
-  // The length held too: the A-orthogonal projection along h = A^-1 (length gradient).
-  if (length_gradient.squaredNorm() > 0) {
-    const Eigen::VectorXd h = solve(length_gradient);
-    const double hh = length_gradient.dot(h);
-    if (hh > 0) g -= (length_gradient.dot(g) / hh) * h;
-  }
-  return g;
+  return constrained_solve(sobolev_solver(a), differential, {length_gradient});
 }
 
 }  // namespace taut::relax

@@ -7,41 +7,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include "edges.hpp"
+
 namespace taut::relax {
 namespace {
 
 using geom::Vec3;
-
-struct Edge {
-  int a = 0, b = 0;  ///< global vertex indices of the ends
-  Vec3 e, t;         ///< x_b - x_a and its direction
-  double length = 0;
-};
-
-// Edges of every component with global vertex indices (component offsets in order).
-std::vector<Edge> edges_of(const geom::Link& link, std::vector<Vec3>& x) {
-  std::vector<Edge> out;
-  for (const auto& c : link.components) {
-    const int first = static_cast<int>(x.size());
-    for (int i = 0; i < c.vertex_count(); ++i) x.push_back(c.vertex(i));
-    const int n = c.vertex_count();
-    const int edges = c.closed ? n : n - 1;
-    for (int i = 0; i < edges; ++i) {
-      Edge e;
-      e.a = first + i;
-      e.b = first + (i + 1) % n;
-      out.push_back(e);
-    }
-  }
-  for (auto& e : out) {
-    e.e = x[static_cast<size_t>(e.b)] - x[static_cast<size_t>(e.a)];
-    e.length = e.e.norm();
-    e.t = e.e / e.length;
-  }
-  return out;
-}
-
-bool share_vertex(const Edge& p, const Edge& q) { return p.a == q.a || p.a == q.b || p.b == q.a || p.b == q.b; }
+using detail::Edge;
 
 // k(x, y, T) = N^(alpha/2) D^(-beta/2) with d = x - y, c = T.d, N = |d|^2 - c^2, D = |d|^2; and
 // with gradients its derivatives by d and by T (T held as a free vector).
@@ -76,13 +48,13 @@ std::string TangentPointOptions::to_string() const { return fmt::format("alpha={
 
 double tangent_point_energy(const geom::Link& link, const TangentPointOptions& options) {
   options.validate();
-  std::vector<Vec3> x;
-  const auto edges = edges_of(link, x);
+  const std::vector<Vec3> x = detail::vertices_of(link);
+  const auto edges = detail::edges_of(link);
   const Kernel k{options.alpha, options.beta};
   double energy = 0;
   for (const Edge& p : edges)
     for (const Edge& q : edges) {
-      if (&p == &q || share_vertex(p, q)) continue;
+      if (&p == &q || p.shares_a_vertex_with(q)) continue;
       double sum = 0;
       for (const int i : {p.a, p.b})
         for (const int j : {q.a, q.b}) sum += k.value(x[static_cast<size_t>(i)] - x[static_cast<size_t>(j)], p.t);
@@ -93,14 +65,14 @@ double tangent_point_energy(const geom::Link& link, const TangentPointOptions& o
 
 double tangent_point_energy(const geom::Link& link, Eigen::VectorXd& gradient, const TangentPointOptions& options) {
   options.validate();
-  std::vector<Vec3> x;
-  const auto edges = edges_of(link, x);
+  const std::vector<Vec3> x = detail::vertices_of(link);
+  const auto edges = detail::edges_of(link);
   const Kernel k{options.alpha, options.beta};
   std::vector<Vec3> g(x.size(), Vec3::Zero());
   double energy = 0;
   for (const Edge& p : edges)
     for (const Edge& q : edges) {
-      if (&p == &q || share_vertex(p, q)) continue;
+      if (&p == &q || p.shares_a_vertex_with(q)) continue;
       const double w = 0.25 * p.length * q.length;
       double sum = 0;
       Vec3 by_t = Vec3::Zero();

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <vector>
 
 #include "taut/geom/link.hpp"
 #include "taut/relax/tangent_point.hpp"
@@ -27,6 +28,12 @@ Eigen::MatrixXd sobolev_matrix(const geom::Link& link, const TangentPointOptions
 /// f -> the field g with A g = f coordinate by coordinate and sum g = 0 (the barycentre held):
 /// one LU of [A 1; 1^t 0], reused by every call.
 std::function<Eigen::VectorXd(const Eigen::VectorXd&)> sobolev_solver(const Eigen::MatrixXd& a);
+
+/// M^-1 f made tangent to the constraints whose gradients are `rows` (C d = 0), M-orthogonally:
+/// d = M^-1 f - Y lambda with Y = M^-1 C^t and (C Y) lambda = C M^-1 f (least squares where the
+/// rows are dependent). `solve` applies M^-1.
+Eigen::VectorXd constrained_solve(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& solve,
+                                  const Eigen::VectorXd& f, const std::vector<Eigen::VectorXd>& rows);
 
 /// The Sobolev gradient: the field g (3V, stacked as the energy's gradient) with
 /// <g, v>_A = <differential, v> for every v that keeps the barycentre and, to first order, the
