@@ -11,17 +11,22 @@ namespace {
 
 using namespace taut;
 
+// Ten steps from the start (the setup - clearance, first energy - and the line search's growth
+// included); the time is per step.
 void BM_FlowStep(benchmark::State& state, relax::Metric metric) {
   const geom::Link start = catalog::builtin_curve("trefoil:" + std::to_string(state.range(0)));
   relax::FlowOptions o;
   o.metric = metric;
-  o.max_steps = 1;
+  o.max_steps = 10;
   o.tolerance = 0;
+  long steps = 0;
   for (auto _ : state) {
     geom::Link link = start;
-    benchmark::DoNotOptimize(relax::flow(link, o).energy);
+    steps += relax::flow(link, o).steps;
   }
   state.counters["vertices"] = static_cast<double>(state.range(0));
+  state.counters["steps"] = static_cast<double>(steps);
+  state.SetItemsProcessed(steps);
 }
 
 void BM_EnergyAndGradient(benchmark::State& state) {
@@ -32,6 +37,7 @@ void BM_EnergyAndGradient(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_FlowStep, sobolev, taut::relax::Metric::sobolev)->Arg(100)->Arg(264)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FlowStep, l2, taut::relax::Metric::l2)->Arg(100)->Arg(264)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_EnergyAndGradient)->Arg(100)->Arg(264)->Arg(1000)->Unit(benchmark::kMillisecond);
+// items_per_second is steps per second: 1000 / it is the time per step in ms.
+BENCHMARK_CAPTURE(BM_FlowStep, sobolev, taut::relax::Metric::sobolev)->Arg(100)->Arg(264)->Arg(1184)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FlowStep, l2, taut::relax::Metric::l2)->Arg(100)->Arg(264)->Arg(1184)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EnergyAndGradient)->Arg(100)->Arg(264)->Arg(1184)->Unit(benchmark::kMillisecond);

@@ -51,6 +51,7 @@ add_executable(taut_tests
   relax/tangent_point_test.cpp
   relax/flow_test.cpp
   relax/sobolev_test.cpp
+  relax/power_test.cpp
   tighten/run_directory_test.cpp
   tighten/pipeline_test.cpp
   cli/tighten_cli_test.cpp

@@ -87,6 +87,10 @@ std::function<int()> add_relax_command(CLI::App& app) {
   cmd->add_flag("--total-length", args->total_length, "Hold only the total length, not every edge's");
   cmd->add_option("--tolerance", args->options.tolerance, "Stop when a step lowers the energy by less than this fraction")
       ->capture_default_str();
+  cmd->add_option("--alpha", args->options.energy.alpha, "The tangent-point energy's exponent of |T x (x - y)|")
+      ->capture_default_str();
+  cmd->add_option("--beta", args->options.energy.beta, "The tangent-point energy's exponent of |x - y| (beta > alpha + 1)")
+      ->capture_default_str();
   cmd->add_flag("--force", args->force, "Replace an existing file");
   return [args] { return run_relax(*args); };
 }

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 
 #include "edges.hpp"
 #include "taut/relax/sobolev.hpp"
@@ -38,29 +40,46 @@ Eigen::VectorXd mean_free(Eigen::VectorXd v) {
 // The steepest descent in the metric M (L2, or A coordinate by coordinate) among the fields that
 // keep the barycentre (M^-1 is mean-free) and, to first order, the edge lengths or the total length.
 Eigen::VectorXd descent(const Eigen::VectorXd& g, const geom::Link& link, const FlowOptions& options) {
-  const long size = g.size();
-  std::function<Eigen::VectorXd(const Eigen::VectorXd&)> solve = mean_free;
-  if (options.metric == Metric::sobolev) solve = sobolev_solver(sobolev_matrix(link, options.energy));
-  std::vector<Eigen::VectorXd> rows;
-  for (const auto& e : detail::edges_of(link)) rows.push_back(e.length_gradient(size));
-  if (!options.edge_lengths) {
-    Eigen::VectorXd total = Eigen::VectorXd::Zero(size);
-    for (const auto& r : rows) total += r;
-    rows = {total};
-  }
-  return constrained_solve(solve, -g, rows);
+  const long n = link.vertex_count();
+  const Eigen::VectorXd f = mean_free(-g);  // translation invariance makes it so, up to rounding
+  const Eigen::MatrixXd inverse = options.metric == Metric::sobolev
+                                      ? sobolev_inverse(sobolev_matrix(link, options.energy))
+                                      : Eigen::MatrixXd::Identity(n, n);
+  if (options.edge_lengths) return solve_keeping_edge_lengths(inverse, link, f);
+  using Field = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+  const auto solve = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    const Field u = inverse * Eigen::Map<const Field>(v.data(), n, 3);
+    return Eigen::Map<const Eigen::VectorXd>(u.data(), 3 * n);
+  };
+  Eigen::VectorXd total = Eigen::VectorXd::Zero(3 * n);
+  for (const auto& e : detail::edges_of(link)) total += e.length_gradient(3 * n);
+  return constrained_solve(solve, f, {total});
 }
 
-// Newton on the edge lengths with minimum-norm corrections: back onto the constraint set.
+// Newton on the edge lengths with minimum-norm corrections: back onto the constraint set. C C^t
+// is sparse (edges meet only their neighbours).
 bool restore_edge_lengths(geom::Link& link, const Eigen::VectorXd& wanted) {
   for (int iteration = 0; iteration < 10; ++iteration) {
     const Eigen::VectorXd r = edge_lengths_of(link) - wanted;
     if (r.cwiseAbs().maxCoeff() <= 1e-12 * wanted.maxCoeff()) return true;
     const auto edges = detail::edges_of(link);
     const long size = 3 * link.vertex_count(), m = static_cast<long>(edges.size());
-    Eigen::MatrixXd c(m, size);
-    for (long i = 0; i < m; ++i) c.row(i) = edges[static_cast<size_t>(i)].length_gradient(size).transpose();
-    const Eigen::VectorXd mu = (c * c.transpose()).ldlt().solve(r);
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(6 * edges.size());
+    for (long i = 0; i < m; ++i) {
+      const auto& e = edges[static_cast<size_t>(i)];
+      for (int k = 0; k < 3; ++k) {
+        entries.emplace_back(i, 3L * e.b + k, e.t[k]);
+        entries.emplace_back(i, 3L * e.a + k, -e.t[k]);
+      }
+    }
+    Eigen::SparseMatrix<double> c(m, size);
+    c.setFromTriplets(entries.begin(), entries.end());
+    const Eigen::SparseMatrix<double> cct = c * c.transpose();
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(cct);
+    if (ldlt.info() != Eigen::Success) return false;
+    const Eigen::VectorXd mu = ldlt.solve(r);
+    if (!mu.allFinite()) return false;
     tighten::unflatten(tighten::flatten(link) - c.transpose() * mu, link);
   }
   return (edge_lengths_of(link) - wanted).cwiseAbs().maxCoeff() <= 1e-9 * wanted.maxCoeff();
@@ -79,11 +98,14 @@ void FlowOptions::validate() const {
   if (max_steps < 0) throw std::invalid_argument("FlowOptions.max_steps must be >= 0");
   if (!(tolerance >= 0)) throw std::invalid_argument("FlowOptions.tolerance must be >= 0");
   if (!(first_move > 0) || !std::isfinite(first_move)) throw std::invalid_argument("FlowOptions.first_move must be > 0");
+  if (!(clearance_floor >= 0) || !std::isfinite(clearance_floor))
+    throw std::invalid_argument("FlowOptions.clearance_floor must be >= 0");
 }
 
 std::string FlowOptions::to_string() const {
-  return fmt::format("{} metric={} max_steps={} tolerance={:g} first_move={:g}", energy.to_string(),
-                     metric == Metric::sobolev ? "sobolev" : "l2", max_steps, tolerance, first_move);
+  return fmt::format("{} metric={} max_steps={} tolerance={:g} first_move={:g} clearance_floor={:g}",
+                     energy.to_string(), metric == Metric::sobolev ? "sobolev" : "l2", max_steps, tolerance,
+                     first_move, clearance_floor);
 }
 
 const char* termination_name(FlowTermination t) {
@@ -117,6 +139,7 @@ FlowSummary flow(geom::Link& link, const FlowOptions& options, const FlowCallbac
     for (int i = 0; i < c.vertex_count(); ++i) centre += c.vertex(i) / link.vertex_count();
   const double mean_edge = length / std::max(1, link.edge_count());
   double step = -1;  // the step length along the direction, carried from step to step
+  bool grow = false;  // whether the last step was taken at its first trial
   while (s.steps < options.max_steps) {
     const Eigen::VectorXd d = descent(g, link, options);
     const double slope = -g.dot(d);  // the energy's fall per unit step, to first order
@@ -125,14 +148,20 @@ FlowSummary flow(geom::Link& link, const FlowOptions& options, const FlowCallbac
       s.termination = FlowTermination::converged;
       break;
     }
-    // The first trial moves a vertex by first_move mean edges; later ones start from twice the last
-    // accepted step (the Sobolev direction takes large steps where L2 cannot).
-    step = step < 0 ? options.first_move * mean_edge / move : 2 * step;
+    // The first trial moves a vertex by first_move mean edges; later ones start from the last
+    // accepted step, doubled when that was taken at once (the Sobolev direction takes large steps
+    // where L2 cannot; doubling after a refusal would cost a refused trial on most steps).
+    step = step < 0 ? options.first_move * mean_edge / move : (grow ? 2 * step : step);
+    grow = true;
     const Eigen::VectorXd x = tighten::flatten(link);
+    // The energy samples edge ends: strands closer than about an edge are out of its sight, so
+    // there no step may bring them closer.
+    const double clearance_floor = std::min(topology::clearance(link), options.clearance_floor * mean_edge);
     bool accepted = false;
     geom::Link trial = link;
     double trial_energy = energy;
-    for (int halving = 0; halving < 40 && !accepted; ++halving, step *= 0.5) {
+    Eigen::VectorXd trial_gradient;
+    for (int halving = 0; halving < 40 && !accepted; ++halving, step *= 0.5, grow = false) {
       tighten::unflatten(x + step * d, trial);
       // Back onto the lengths (the direction keeps them to first order).
       if (options.edge_lengths) {
@@ -146,9 +175,9 @@ FlowSummary flow(geom::Link& link, const FlowOptions& options, const FlowCallbac
           for (int i = 0; i < c.vertex_count(); ++i)
             c.vertices.row(i) = (centre + scale * (c.vertex(i) - centre)).transpose();
       }
-      trial_energy = tangent_point_energy(trial, options.energy);
+      trial_energy = tangent_point_energy(trial, trial_gradient, options.energy);
       const bool lower = trial_energy < energy - 1e-4 * step * slope;  // Armijo
-      if (lower && topology::certify_isotopy(link, trial).certified) {
+      if (lower && topology::clearance(trial) >= clearance_floor && topology::certify_isotopy(link, trial).certified) {
         accepted = true;
         break;
       }
@@ -160,7 +189,8 @@ FlowSummary flow(geom::Link& link, const FlowOptions& options, const FlowCallbac
     }
     const double fall = energy - trial_energy;
     link = trial;
-    energy = tangent_point_energy(link, g, options.energy);
+    energy = trial_energy;
+    g = trial_gradient;
     ++s.steps;
     s.energy = energy;
     if (callback && !callback(s.steps, energy)) {

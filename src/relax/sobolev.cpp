@@ -1,11 +1,13 @@
 #include "taut/relax/sobolev.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
 
 #include "edges.hpp"
+#include "power.hpp"
 
 namespace taut::relax {
 namespace {
@@ -28,23 +30,72 @@ Eigen::MatrixXd with_mean_row(const Eigen::MatrixXd& a) {
 Eigen::MatrixXd sobolev_matrix(const geom::Link& link, const TangentPointOptions& options) {
   options.validate();
   const double sigma = (options.beta - 1) / options.alpha - 1;
+  const detail::Power weight(-(sigma + 0.5));
   const auto edges = detail::edges_of(link);
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(link.vertex_count(), link.vertex_count());
-  for (const Edge& p : edges)
-    for (const Edge& q : edges) {
-      if (&p == &q || p.shares_a_vertex_with(q)) continue;
+  // Each unordered pair once: the ordered sum's two high-order terms are equal, its low-order
+  // terms differ only in the tangent (T_I, then T_J).
+  for (size_t e = 0; e < edges.size(); ++e)
+    for (size_t f = e + 1; f < edges.size(); ++f) {
+      const Edge &p = edges[e], &q = edges[f];
+      if (p.shares_a_vertex_with(q)) continue;
       const Vec3 d = p.mid - q.mid;
       const double r2 = d.squaredNorm();
-      const double w = p.length * q.length / std::pow(r2, sigma + 0.5);
-      const double w0 = w * p.t.cross(d).squaredNorm() / (r2 * r2);
-      // High order: (D_I u - D_J u)^2 with D_I u = (u_b - u_a) / l_I.
+      const double w = p.length * q.length * weight(r2);
+      const double high = 2 * w;
+      const double low = w * (p.t.cross(d).squaredNorm() + q.t.cross(d).squaredNorm()) / (r2 * r2);
+      // High order: (D_I u - D_J u)^2 with D_I u = (u_b - u_a) / l_I; low order: u_I - u_J.
       const int idx[4] = {p.a, p.b, q.a, q.b};
       const double hi[4] = {-1 / p.length, 1 / p.length, 1 / q.length, -1 / q.length};
-      const double lo[4] = {0.5, 0.5, -0.5, -0.5};  // u_I - u_J
+      const double lo[4] = {0.5, 0.5, -0.5, -0.5};
       for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) a(idx[i], idx[j]) += w * hi[i] * hi[j] + w0 * lo[i] * lo[j];
+        for (int j = 0; j < 4; ++j) a(idx[i], idx[j]) += high * hi[i] * hi[j] + low * lo[i] * lo[j];
     }
   return a;
+}
+
+Eigen::MatrixXd sobolev_inverse(const Eigen::MatrixXd& a) {
+  const long n = a.rows();
+  // Any c > 0 gives the same G on mean-free fields; one of A's size keeps the factor well scaled.
+  const double c = std::max(a.trace(), 1e-300) / static_cast<double>(n * n);
+  const Eigen::LLT<Eigen::MatrixXd> llt(a + Eigen::MatrixXd::Constant(n, n, c));
+  if (llt.info() == Eigen::Success) return llt.solve(Eigen::MatrixXd::Identity(n, n));
+  // Rounding can make A + c 1 1^t look indefinite on a nearly degenerate curve: the bordered LU.
+  const Eigen::MatrixXd bordered = with_mean_row(a);
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n + 1, n);
+  rhs.topRows(n).setIdentity();
+  return bordered.partialPivLu().solve(rhs).topRows(n);
+}
+
+Eigen::VectorXd solve_keeping_edge_lengths(const Eigen::MatrixXd& inverse, const geom::Link& link,
+                                           const Eigen::VectorXd& f) {
+  const auto edges = detail::edges_of(link);
+  const long n = inverse.rows(), m = static_cast<long>(edges.size());
+  using Field = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+  const Field d0 = inverse * Eigen::Map<const Field>(f.data(), n, 3);
+  Eigen::MatrixXd s(m, m);
+  Eigen::VectorXd c_d0(m);
+  for (long i = 0; i < m; ++i) {
+    const Edge& p = edges[static_cast<size_t>(i)];
+    c_d0[i] = p.t.dot((d0.row(p.b) - d0.row(p.a)).transpose());
+    for (long j = 0; j <= i; ++j) {
+      const Edge& q = edges[static_cast<size_t>(j)];
+      const double h = inverse(p.b, q.b) - inverse(p.b, q.a) - inverse(p.a, q.b) + inverse(p.a, q.a);
+      s(i, j) = s(j, i) = h * p.t.dot(q.t);
+    }
+  }
+  Eigen::VectorXd lambda = s.ldlt().solve(c_d0);
+  // Dependent rows (a planar or degenerate polygon) leave S singular: least squares then.
+  if (!lambda.allFinite() || (s * lambda - c_d0).norm() > 1e-8 * (1 + c_d0.norm()))
+    lambda = s.completeOrthogonalDecomposition().solve(c_d0);
+  Field ct = Field::Zero(n, 3);  // C^t lambda
+  for (long i = 0; i < m; ++i) {
+    const Edge& p = edges[static_cast<size_t>(i)];
+    ct.row(p.b) += lambda[i] * p.t.transpose();
+    ct.row(p.a) -= lambda[i] * p.t.transpose();
+  }
+  const Field d = d0 - inverse * ct;
+  return Eigen::Map<const Eigen::VectorXd>(d.data(), 3 * n);
 }
 
 std::function<Eigen::VectorXd(const Eigen::VectorXd&)> sobolev_solver(const Eigen::MatrixXd& a) {

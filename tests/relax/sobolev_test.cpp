@@ -65,5 +65,62 @@ TEST(Sobolev, GradientRepresentsTheDifferentialOnTheConstraintSpace) {
   EXPECT_EQ(compared, 5);
 }
 
+// The Schur-complement shortcut (C G C^t as (Delta G Delta^t) o (t_I . t_J)) equals the generic
+// constrained solve with every edge's row, on a link (two components: the rows couple nothing
+// across them) and with the Sobolev inverse and the identity (L2).
+TEST(Sobolev, TheEdgeLengthSolveEqualsTheGenericConstrainedSolve) {
+  const geom::Link link = catalog::builtin_curve("hopf");
+  const long n = link.vertex_count();
+  const Eigen::MatrixXd a = sobolev_matrix(link);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> z;
+  Eigen::VectorXd f(3 * n);
+  for (long i = 0; i < 3 * n; ++i) f[i] = z(rng);
+  for (int c = 0; c < 3; ++c) {
+    double m = 0;
+    for (long i = 0; i < n; ++i) m += f[3 * i + c] / static_cast<double>(n);
+    for (long i = 0; i < n; ++i) f[3 * i + c] -= m;
+  }
+  std::vector<Eigen::VectorXd> rows;
+  int first = 0;
+  for (const auto& c : link.components) {
+    for (int e = 0; e < c.edge_count(); ++e) {
+      const int p = first + e, q = first + c.edge_end(e);
+      const geom::Vec3 t = (c.vertex(c.edge_end(e)) - c.vertex(e)).normalized();
+      Eigen::VectorXd r = Eigen::VectorXd::Zero(3 * n);
+      r.segment<3>(3L * q) += t;
+      r.segment<3>(3L * p) -= t;
+      rows.push_back(r);
+    }
+    first += c.vertex_count();
+  }
+  const Eigen::MatrixXd g = sobolev_inverse(a);
+  // G inverts A on mean-free fields.
+  Eigen::VectorXd u = Eigen::VectorXd::Random(n);
+  u.array() -= u.mean();
+  EXPECT_LT((a * (g * u) - u).norm(), 1e-8 * u.norm());
+  EXPECT_LT(std::abs((g * u).mean()), 1e-10 * (g * u).norm());
+  int compared = 0;
+  for (const Eigen::MatrixXd& inverse : {g, Eigen::MatrixXd(Eigen::MatrixXd::Identity(n, n))}) {
+    const auto apply = [&](const Eigen::VectorXd& v) {
+      Eigen::VectorXd out(3 * n);
+      for (int c = 0; c < 3; ++c) {
+        Eigen::VectorXd vc(n);
+        for (long i = 0; i < n; ++i) vc[i] = v[3 * i + c];
+        const Eigen::VectorXd w = inverse * vc;
+        for (long i = 0; i < n; ++i) out[3 * i + c] = w[i];
+      }
+      return out;
+    };
+    const Eigen::VectorXd generic = constrained_solve(apply, f, rows);
+    const Eigen::VectorXd fast = solve_keeping_edge_lengths(inverse, link, f);
+    ASSERT_GT(generic.norm(), 0);
+    EXPECT_LT((fast - generic).norm(), 1e-8 * generic.norm());
+    for (const auto& r : rows) EXPECT_NEAR(r.dot(fast), 0, 1e-9 * fast.norm());
+    ++compared;
+  }
+  EXPECT_EQ(compared, 2);
+}
+
 }  // namespace
 }  // namespace taut::relax

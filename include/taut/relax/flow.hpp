@@ -25,6 +25,11 @@ struct FlowOptions {
   double tolerance = 1e-6;
   /// The first trial step: the largest vertex move, as a fraction of the mean edge length.
   double first_move = 0.1;
+  /// No step may bring the polygon's clearance (topology::clearance) below the smaller of its
+  /// value and this many mean edge lengths: the discrete energy samples edge ends, so strands
+  /// closer than about an edge can pass close through edges' interiors unseen (a 100-vertex 10_25
+  /// ended with two edges 1e-8 apart without it).
+  double clearance_floor = 0.5;
   void validate() const;
   std::string to_string() const;
 };

@@ -35,6 +35,19 @@ std::function<Eigen::VectorXd(const Eigen::VectorXd&)> sobolev_solver(const Eige
 Eigen::VectorXd constrained_solve(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& solve,
                                   const Eigen::VectorXd& f, const std::vector<Eigen::VectorXd>& rows);
 
+/// The inverse G of A on mean-free fields (V x V): G f is the mean-free u with A u = f, for
+/// every mean-free f. One Cholesky factorization of A + c 1 1^t (definite: A's kernel is the
+/// constants) and its inverse; O(V^3).
+Eigen::MatrixXd sobolev_inverse(const Eigen::MatrixXd& a);
+
+/// constrained_solve for the rows of every edge's length, with M^-1 a dense V x V matrix G applied
+/// coordinate by coordinate (sobolev_inverse, or the identity for L2 on mean-free fields):
+/// the rows' Schur complement C G C^t is (Delta G Delta^t) o (t_I . t_J), Delta the edges'
+/// incidence matrix, so it costs O(E^2) lookups in G and one O(E^3) factorization, not E solves.
+/// `f` must be mean-free in each coordinate.
+Eigen::VectorXd solve_keeping_edge_lengths(const Eigen::MatrixXd& inverse, const geom::Link& link,
+                                           const Eigen::VectorXd& f);
+
 /// The Sobolev gradient: the field g (3V, stacked as the energy's gradient) with
 /// <g, v>_A = <differential, v> for every v that keeps the barycentre and, to first order, the
 /// total length, and that itself keeps them. `length_gradient` is the total length's gradient.
