@@ -51,6 +51,7 @@ add_library(taut
   relax/tangent_point.cpp
   relax/flow.cpp
   relax/sobolev.cpp
+  relax/relax.cpp
   surface/surface.cpp
   surface/triangulate.cpp
   fem/p2_curve.cpp

@@ -52,6 +52,7 @@ add_executable(taut_tests
   relax/flow_test.cpp
   relax/sobolev_test.cpp
   relax/power_test.cpp
+  relax/relax_test.cpp
   tighten/run_directory_test.cpp
   tighten/pipeline_test.cpp
   cli/tighten_cli_test.cpp

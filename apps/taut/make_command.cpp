@@ -10,6 +10,7 @@
 #include "taut/catalog/curve_spec.hpp"
 #include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
+#include "taut/relax/relax.hpp"
 #include "taut/io/parse_error.hpp"
 #include "taut/thickness/thickness.hpp"
 #include "taut/topology/identify.hpp"
@@ -22,7 +23,7 @@ struct MakeArgs {
   std::string spec, output, format;
   int vertices = 0;
   double per_unit_ropelength = 0;
-  bool force = false;
+  bool force = false, relax = false;
 };
 
 int run_make(const MakeArgs& a) {
@@ -30,8 +31,13 @@ int run_make(const MakeArgs& a) {
   geom::Link link;
   try {
     link = catalog::curve_of_spec(spec);
-    if (a.vertices > 0)
+    if (a.relax) {  // the relaxation resamples (after opening close strands at the drawn resolution)
+      relax::RelaxOptions o;
+      o.vertices = a.vertices * link.component_count();
+      relax::relax_curve(link, o);
+    } else if (a.vertices > 0) {
       for (auto& c : link.components) c = geom::resample(c, a.vertices);
+    }
     if (a.per_unit_ropelength > 0) {
       const auto r = thickness::measure_thickness(link);
       if (!(r.thickness > 0)) throw std::invalid_argument("the curve meets itself");
@@ -88,6 +94,9 @@ std::function<int()> add_make_command(CLI::App& app) {
   cmd->add_option("--per-unit-ropelength", args->per_unit_ropelength,
                   "Resample to this many vertices per unit ropelength")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--relax", args->relax,
+                "Relax the curve (as taut relax does: the tangent-point flow, every step certified an isotopy); "
+                "with --vertices it ends with that many per component");
   cmd->add_flag("--force", args->force, "Replace an existing file");
   return [args] { return run_make(*args); };
 }

@@ -40,7 +40,7 @@ struct TightenArgs {
   bool force = false, resume = false, report = false;
   long checkpoint_every = 1000;
   double progress_every = 5;  ///< seconds between progress lines without a terminal
-  std::string method, coarsen;  ///< "" or "auto": the pipeline chooses
+  std::string method, coarsen, relax;  ///< "" or "auto": the pipeline chooses
   tighten::PipelineOptions pipeline;
 };
 
@@ -80,6 +80,8 @@ std::string set_strategy_choices(TightenArgs& a) {
   if (a.method == "gradient") a.pipeline.method = tighten::Method::gradient;
   else if (a.method == "newton") a.pipeline.method = tighten::Method::newton;
   else if (!a.method.empty() && a.method != "auto") return "--method expects gradient, newton or auto";
+  if (a.relax == "yes") a.pipeline.relax = true;
+  else if (a.relax == "no") a.pipeline.relax = false;
   if (!a.coarsen.empty() && a.coarsen != "auto") {
     try {
       size_t used = 0;
@@ -270,6 +272,12 @@ std::function<int()> add_tighten_command(CLI::App& app) {
                   "polygon escapes stalls of fine ones and converges much faster. auto (default): K aimed at "
                   "0.6 vertices per unit of the start's ropelength where the start is far from critical "
                   "(trefoil150: 5, fig8_180: 4), 1 otherwise")
+      ->default_str("auto");
+  cmd->add_option("--relax", args->relax,
+                  "Relax the start first (the tangent-point flow of taut relax, at the input's resolution): auto "
+                  "(default) where the start is rough - Rop_p above 4 x (16 + 7.3 x its crossing number), as "
+                  "a crumpled drawing is - yes or no")
+      ->check(CLI::IsMember({"auto", "yes", "no"}))
       ->default_str("auto");
   cmd->add_option("--progress-every", args->progress_every,
                   "Without a terminal (batch logs), a progress line on stderr this often, in wall seconds "

@@ -10,7 +10,7 @@
 #include "bindings.hpp"
 #include "taut/fem/p2_curve.hpp"
 #include "taut/geom/tube.hpp"
-#include "taut/relax/flow.hpp"
+#include "taut/relax/relax.hpp"
 #include "taut/sqp/adsorb.hpp"
 #include "taut/sqp/inflate.hpp"
 #include "taut/sqp/scenes.hpp"
@@ -117,38 +117,47 @@ py::dict inflate_knot(const py::object& knot, int elements, int max_outer) {
   return out;
 }
 
-py::tuple relax_link(const geom::Link& input, int steps, const std::string& metric, bool edge_lengths,
-                     double tolerance) {
-  relax::FlowOptions o;
-  o.max_steps = steps;
-  o.tolerance = tolerance;
-  o.edge_lengths = edge_lengths;
-  if (metric == "l2") o.metric = relax::Metric::l2;
+py::tuple relax_link(const geom::Link& input, int steps, int vertices, const std::string& metric, bool edge_lengths,
+                     double tolerance, double alpha, double beta) {
+  relax::RelaxOptions o;
+  o.vertices = vertices;
+  o.flow.max_steps = steps;
+  o.flow.tolerance = tolerance;
+  o.flow.edge_lengths = edge_lengths;
+  o.flow.energy.alpha = alpha;
+  o.flow.energy.beta = beta;
+  if (metric == "l2") o.flow.metric = relax::Metric::l2;
   else if (metric != "sobolev") throw py::value_error("metric: expected 'sobolev' or 'l2', found '" + metric + "'");
   geom::Link link = input;
   Interruptions watch;
-  relax::FlowSummary s;
+  relax::RelaxSummary s;
   {
     py::gil_scoped_release release;
-    s = relax::flow(link, o, [&](int, double) { return watch.keep_going(); });
+    s = relax::relax_curve(link, o, [&](int, int, double) { return watch.keep_going(); });
   }
   watch.rethrow();
   py::dict summary;
-  summary["termination"] = relax::termination_name(s.termination);
+  summary["termination"] = relax::termination_name(s.flow.termination);
   summary["steps"] = s.steps;
-  summary["refused_trials"] = s.refused_trials;
+  summary["gap_steps"] = s.gap_phase.steps;
+  summary["refused_trials"] = s.gap_phase.refused_trials + s.flow.refused_trials;
   summary["energy_initial"] = s.energy_initial;
   summary["energy"] = s.energy;
+  summary["ropelength_initial"] = s.ropelength_initial;
+  summary["ropelength"] = s.ropelength;
+  summary["vertices"] = s.vertices;
   return py::make_tuple(py::cast(std::move(link)), summary);
 }
 
 }  // namespace
 
 void bind_fem(py::module_& m) {
-  m.def("relax", &relax_link, py::arg("link"), py::arg("steps") = 200, py::arg("metric") = "sobolev",
-        py::arg("edge_lengths") = true, py::arg("tolerance") = 1e-6,
-        "Descends the tangent-point energy (docs/relax.md): (the relaxed link, a summary dict). The input is "
-        "not changed.");
+  const relax::RelaxOptions d;
+  m.def("relax", &relax_link, py::arg("link"), py::arg("steps") = d.flow.max_steps, py::arg("vertices") = 0,
+        py::arg("metric") = "sobolev", py::arg("edge_lengths") = true, py::arg("tolerance") = d.flow.tolerance,
+        py::arg("alpha") = d.flow.energy.alpha, py::arg("beta") = d.flow.energy.beta,
+        "Relaxes a start curve as taut relax does (docs/relax.md): (the relaxed link, a summary dict). The "
+        "input is not changed.");
   m.def("mesh", &mesh, py::arg("link"), py::arg("radius") = 0.5, py::arg("sides") = 16,
         "The tube around a link as a closed triangle mesh: vertices (V, 3), triangles (T, 3), volume.");
   m.def("adsorb", &adsorb_scene, py::kw_only(), py::arg("scene"), py::arg("elements") = 0,

@@ -47,6 +47,11 @@ PipelineOptions pipeline_options(const py::kwargs& kw) {
          o.coarsen = v.cast<int>();
        }},
       {"resolution", [&](py::handle v) { if (!v.is_none()) o.resolution = v.cast<double>(); }},
+      {"relax",  // None or "auto": where the start is rough
+       [&](py::handle v) {
+         if (v.is_none() || (py::isinstance<py::str>(v) && v.cast<std::string>() == "auto")) return;
+         o.relax = v.cast<bool>();
+       }},
       {"refine", [&](py::handle v) { o.refine = v.cast<std::vector<double>>(); }},
       {"stage_time_limit", [&](py::handle v) { o.stage_time_limit = v.cast<double>(); }},
       {"tau", [&](py::handle v) { t.tau = v.cast<double>(); }},
@@ -134,7 +139,7 @@ py::tuple run_tighten(const geom::Link& input, const py::object& progress, const
   {
     py::gil_scoped_release release;
     const auto type = topology::identify_quietly(input);
-    state = tighten::start_pipeline(input, tighten::make_plan(input, options, type));
+    state = tighten::begin_pipeline(input, options, type);
     state.input_name = "python";
     const auto callback = [&](const tighten::TightenProgress& p, int stage) {
       log.add(p, stage);

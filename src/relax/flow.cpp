@@ -138,6 +138,9 @@ FlowSummary flow(geom::Link& link, const FlowOptions& options, const FlowCallbac
   for (const auto& c : link.components)
     for (int i = 0; i < c.vertex_count(); ++i) centre += c.vertex(i) / link.vertex_count();
   const double mean_edge = length / std::max(1, link.edge_count());
+  // The energy samples edge ends: strands closer than about an edge are out of its sight and may
+  // close in through edges' interiors, so the clearance may not fall far below its start there.
+  const double clearance_floor = 0.5 * std::min(topology::clearance(link), options.clearance_floor * mean_edge);
   double step = -1;  // the step length along the direction, carried from step to step
   bool grow = false;  // whether the last step was taken at its first trial
   while (s.steps < options.max_steps) {
@@ -154,9 +157,6 @@ FlowSummary flow(geom::Link& link, const FlowOptions& options, const FlowCallbac
     step = step < 0 ? options.first_move * mean_edge / move : (grow ? 2 * step : step);
     grow = true;
     const Eigen::VectorXd x = tighten::flatten(link);
-    // The energy samples edge ends: strands closer than about an edge are out of its sight, so
-    // there no step may bring them closer.
-    const double clearance_floor = std::min(topology::clearance(link), options.clearance_floor * mean_edge);
     bool accepted = false;
     geom::Link trial = link;
     double trial_energy = energy;

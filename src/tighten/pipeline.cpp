@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 
+#include "taut/relax/relax.hpp"
 #include "taut/tighten/stage_curves.hpp"
 #include "taut/topology/type_check.hpp"
 
@@ -215,11 +217,14 @@ void PipelineOptions::validate() const {
 
 std::string PipelineOptions::to_string() const {
   std::string rates;
-  for (const double r : refine) rates += (rates.empty() ? "" : ",") + fmt::format("{:g}", r);
-  return fmt::format("method={} coarsen={} refine={} stage_time_limit={} resolution={} tighten=({})",
+  for (const double r : refine) {
+    if (!rates.empty()) rates.push_back(',');
+    rates.append(fmt::format("{:g}", r));
+  }
+  return fmt::format("method={} coarsen={} refine={} stage_time_limit={} resolution={} relax={} tighten=({})",
                      method ? method_name(*method) : "auto", coarsen ? std::to_string(*coarsen) : "auto",
                      rates, stage_time_limit, resolution ? fmt::format("{:g}", *resolution) : "auto",
-                     tighten.to_string());
+                     relax ? (*relax ? "yes" : "no") : "auto", tighten.to_string());
 }
 
 std::vector<int> coarse_start_candidates(int k) { return {k, k + 1, k + 2, 2 * k + 2}; }
@@ -304,6 +309,33 @@ PipelineState start_pipeline(const geom::Link& input, Plan plan) {
   // The run starts from the input, whatever polygon its first stage works on.
   st.start.ropelength_initial = measure_start(input, plan.tighten).ropelength_initial;
   st.plan = std::move(plan);
+  return st;
+}
+
+PipelineState begin_pipeline(const geom::Link& input, const PipelineOptions& options,
+                             const std::optional<topology::Identification>& type) {
+  options.validate();
+  const double rop_input = measure_start(input, options.tighten).ropelength_initial;
+  const int crossings = crossing_number(type);
+  const bool constrained = !input.constraint_lines.empty();
+  const bool rough = crossings > 0 && rop_input > kRoughStart * tight_ropelength_guess(crossings);
+  geom::Link start = input;
+  RelaxRecord record;
+  if (!constrained && options.relax.value_or(rough)) {
+    const double cpu0 = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+    const relax::RelaxSummary r = relax::relax_curve(start);
+    record = {true, r.steps, r.ropelength_initial, r.ropelength,
+              static_cast<double>(std::clock()) / CLOCKS_PER_SEC - cpu0};
+  }
+  Plan plan = make_plan(start, options, type);
+  if (record.done)
+    plan.strategy = fmt::format("relaxed first{} (Rop_p {:.4g} -> {:.4g} in {} steps); {}",
+                                options.relax ? " (as given)" : fmt::format(" (rough: Rop_p above {:g} x {:.3g})", kRoughStart, tight_ropelength_guess(crossings)),
+                                record.ropelength_before, record.ropelength_after, record.steps, plan.strategy);
+  plan.relax = record;
+  PipelineState st = start_pipeline(start, std::move(plan));
+  st.start.ropelength_initial = rop_input;  // the run starts from the input
+  st.start.cpu_seconds = record.cpu_seconds;
   return st;
 }
 

@@ -44,8 +44,10 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(TightenOptions, tau, stop_residu
                                                 newton_switch_residual, newton_inequality_ratio,
                                                 newton_inequality_switch_residual, nnls, isotopy)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Stage, kind, value, attempt, coarsen)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(RelaxRecord, done, steps, ropelength_before, ropelength_after,
+                                                cpu_seconds)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Plan, stages, tighten, coarsen, input_counts, stage_time_limit,
-                                                strategy)
+                                                strategy, relax)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(TightenStart, steps, certified_steps, isotopy_refusals, rejected_trials,
                                                 failed_solves, failed_corrections, step_size, cpu_seconds,
                                                 wall_seconds, ropelength_initial, previous_positions,
@@ -278,6 +280,11 @@ nlohmann::json summary_json(const PipelineState& st, const PipelineResult& r) {
   j["termination"] = termination_name(s.termination);
   j["stop_test"] = s.stop_test;
   j["strategy"] = st.plan.strategy;
+  if (st.plan.relax.done)
+    j["relax"] = {{"steps", st.plan.relax.steps},
+                  {"ropelength_before", st.plan.relax.ropelength_before},
+                  {"ropelength_after", st.plan.relax.ropelength_after},
+                  {"cpu_seconds", st.plan.relax.cpu_seconds}};
   j["coarsen"] = st.attempts.empty() ? st.plan.coarsen : st.attempts[static_cast<size_t>(chosen)].coarsen;
   j["ropelength_initial"] = s.ropelength_initial;
   j["ropelength"] = s.ropelength;
@@ -317,7 +324,7 @@ RunOutcome tighten_in_directory(const RunRequest& request, const PipelineCallbac
   } else {
     request.options.validate();
     const auto type = topology::identify_quietly(request.input);
-    out.state = start_pipeline(request.input, make_plan(request.input, request.options, type));
+    out.state = begin_pipeline(request.input, request.options, type);
     out.state.input_name = request.input_name;
     out.state.checkpoint_every = request.checkpoint_every;
   }

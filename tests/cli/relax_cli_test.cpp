@@ -3,11 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "support/cli.hpp"
 #include "support/temp_dir.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/relax/tangent_point.hpp"
+#include "taut/thickness/thickness.hpp"
 #include "taut/topology/identify.hpp"
 
 namespace taut::test {
@@ -32,6 +36,31 @@ TEST(RelaxCli, RelaxesADiagramDrawingKeepingItsTypeAndEdgeLengths) {
   // An existing output is refused; bad input is exit 2.
   EXPECT_EQ(run_cli("relax trefoil -o '" + out + "'").code, 2);
   EXPECT_EQ(run_cli("relax no-such.vect -o '" + (dir / "x.vect").string() + "'").code, 2);
+  fs::remove_all(dir);
+}
+
+// `make --relax --vertices N` ends relaxed at N vertices; `tighten --relax yes` records the
+// relaxation in summary.json and its strategy (a short run: the record, not the tight curve).
+TEST(RelaxCli, MakeRelaxesToItsVertexCountAndTightenRecordsTheRelaxation) {
+  const fs::path dir = fresh_dir("relax-cli-make");
+  fs::create_directories(dir);
+  const std::string made = (dir / "m.vect").string();
+  const CliResult r = run_cli("make 'dt:4 10 14 12 2 8 6' --relax --vertices 84 -o '" + made + "'", "", 120);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const geom::Link relaxed = io::read_curve_file(made);
+  EXPECT_EQ(relaxed.vertex_count(), 84);
+  EXPECT_EQ(topology::identify(relaxed).type.value_or(""), "7_2");
+  EXPECT_LT(thickness::measure_thickness(relaxed).ropelength, 2 * 63.8684);  // Ashton et al. Table 3
+
+  const std::string run = (dir / "run").string();
+  const CliResult t = run_cli("tighten 'dt:4 6 2' --relax yes --max-steps 20 --resolution 0 -o '" + run + "'", "", 120);
+  ASSERT_EQ(t.code, 0) << t.err;
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "run" / "summary.json"));
+  ASSERT_TRUE(summary.contains("relax")) << summary.dump();
+  EXPECT_GT(summary["relax"]["steps"].get<int>(), 0);
+  EXPECT_LT(summary["relax"]["ropelength_after"].get<double>(), summary["relax"]["ropelength_before"].get<double>());
+  EXPECT_NE(summary["strategy"].get<std::string>().find("relaxed first (as given)"), std::string::npos);
+  EXPECT_EQ(run_cli("tighten trefoil --relax maybe -o '" + (dir / "x").string() + "'").code, 2);
   fs::remove_all(dir);
 }
 

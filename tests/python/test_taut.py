@@ -152,7 +152,10 @@ def test_relax_lowers_the_energy_and_keeps_the_type():
     start = taut.make("dt:4 10 14 12 2 8 6")
     relaxed, summary = taut.relax(start, steps=10)
     assert summary["steps"] == 10 and summary["energy"] < 0.8 * summary["energy_initial"]
+    assert summary["ropelength"] < 0.8 * summary["ropelength_initial"]
     assert relaxed.length() == pytest.approx(start.length(), rel=1e-6)
     assert taut.identify(relaxed)["type"] == "7_2"
+    coarse, summary = taut.relax(start, vertices=84, steps=10)
+    assert coarse.vertex_count == 84 and summary["vertices"] == 84
     with pytest.raises(ValueError):
         taut.relax(start, metric="h1")

@@ -1,11 +1,13 @@
 // The tightening pipeline: the automatic plan, the honest stop, and the kink tolerance of a run.
 
 #include "taut/tighten/pipeline.hpp"
+#include "taut/tighten/run_directory.hpp"
 
 #include <gtest/gtest.h>
 
 #include "support/shared_data.hpp"
 #include "taut/catalog/builtin.hpp"
+#include "taut/catalog/curve_spec.hpp"
 #include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/thickness/thickness.hpp"
@@ -20,6 +22,33 @@ PipelineResult run_plan(geom::Link input, const PipelineOptions& o, PipelineStat
   PipelineResult r = run_pipeline(st);
   if (out) *out = std::move(st);
   return r;
+}
+
+// A crumpled drawing (a trefoil's DT code with a nugatory crossing: Rop_p 439, more than 4x the
+// estimate 16 + 7.3 x 3) is relaxed before the plan is made; the catalog's trefoil (Rop_p 47) is
+// not; the record survives the checkpoint and shows in the strategy.
+TEST(Pipeline, ARoughStartIsRelaxedFirstAndAFairOneIsNot) {
+  const geom::Link crumpled = catalog::curve_of_spec("dt:4 8 2 6");
+  const auto type = topology::identify_quietly(crumpled);
+  ASSERT_GT(thickness::measure_thickness(crumpled).ropelength, kRoughStart * (16 + 7.3 * 3));
+  const PipelineState st = begin_pipeline(crumpled, {}, type);
+  EXPECT_TRUE(st.plan.relax.done);
+  EXPECT_GT(st.plan.relax.steps, 0);
+  EXPECT_LT(st.plan.relax.ropelength_after, 0.5 * st.plan.relax.ropelength_before);
+  EXPECT_NEAR(st.start.ropelength_initial, st.plan.relax.ropelength_before, 1e-6 * st.start.ropelength_initial);
+  EXPECT_EQ(st.input.vertex_count(), crumpled.vertex_count());
+  EXPECT_NE(st.plan.strategy.find("relaxed first"), std::string::npos) << st.plan.strategy;
+  EXPECT_TRUE(topology::same_type(*type, *topology::identify_quietly(st.input)));
+  const PipelineState back = state_from_json(state_to_json(st), "checkpoint");
+  EXPECT_TRUE(back.plan.relax.done);
+  EXPECT_EQ(back.plan.relax.steps, st.plan.relax.steps);
+  EXPECT_EQ(back.plan.relax.ropelength_after, st.plan.relax.ropelength_after);
+
+  const geom::Link fair = catalog::builtin_curve("trefoil:150");
+  EXPECT_FALSE(begin_pipeline(fair, {}, topology::identify_quietly(fair)).plan.relax.done);
+  PipelineOptions never;
+  never.relax = false;
+  EXPECT_FALSE(begin_pipeline(crumpled, never, type).plan.relax.done);
 }
 
 TEST(Pipeline, AutomaticPlanStartsARoughCurveCoarseWithSqpSteps) {

@@ -51,9 +51,20 @@ struct PipelineOptions {
   /// best start where it has fewer; 0: the input's counts). Unset: kMinimumResolution, unless
   /// refinement stages are given.
   std::optional<double> resolution;
+  /// Relax the start first (relax/relax.hpp: the tangent-point flow, at the input's resolution);
+  /// unset: where the start is rough (kRoughStart).
+  std::optional<bool> relax;
 
   void validate() const;
   std::string to_string() const;
+};
+
+/// The relaxation a run began with (begin_pipeline).
+struct RelaxRecord {
+  bool done = false;
+  int steps = 0;
+  double ropelength_before = 0, ropelength_after = 0;  ///< Rop_p of the input and of the relaxed curve
+  double cpu_seconds = 0;
 };
 
 /// The stages of a run and the options they run with: everything a resumed run needs to carry on
@@ -67,6 +78,7 @@ struct Plan {
   double stage_time_limit = 0;
   /// Why this plan, in words (summary.json's "strategy").
   std::string strategy;
+  RelaxRecord relax;  ///< the relaxation the stages start from (none: done = false)
 };
 
 /// Below this residual a start counts as nearly critical: it is tightened as it is, since a
@@ -141,6 +153,22 @@ struct PipelineState {
   int best_attempt = -1;
   geom::Link best_link;
 };
+
+/// A start is rough, and relaxed by default, when its Rop_p is above this many times the tight
+/// ropelength estimated from its crossing number (16 + 7.3 c). Relaxed curves come to 1.2-1.6
+/// times the tables' values, but a fair drawing needs no relaxing: 7_2's DT drawing (2.8x) tightens
+/// to 63.977 as drawn and to 64.888 relaxed, 7_4's (2.7x) to 64.349 both ways (42 s against 69 s),
+/// 4_1's (2.7x) to 42.146 both ways (3.7 s against 5.8 s). The catalog's curves and tightened
+/// curves are not rough.
+constexpr double kRoughStart = 4.0;
+
+/// A fresh run's state: the input relaxed first where options.relax says so (unset: where it is
+/// rough and free of vertex constraints), the plan made for the curve the stages start from
+/// (make_plan) and the pipeline started (start_pipeline). The state's input is then the relaxed
+/// curve (same type, same vertex counts), the plan records the relaxation, the run's initial
+/// Rop_p is the input's.
+PipelineState begin_pipeline(const geom::Link& input, const PipelineOptions& options,
+                             const std::optional<topology::Identification>& type);
 
 /// The header of log.csv, and its row for one step of stage `stage`.
 const std::string& log_header();
