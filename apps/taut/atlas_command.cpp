@@ -26,6 +26,7 @@
 #include "taut/atlas/pool.hpp"
 #include "taut/atlas/store.hpp"
 #include "taut/atlas/summary.hpp"
+#include "taut/catalog/curve_spec.hpp"
 #include "taut/catalog/diagram_curve.hpp"
 #include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
@@ -47,12 +48,14 @@ constexpr int kStickVertices = 20;
 
 struct AtlasArgs {
   std::vector<std::string> inputs;
+  std::string table;  ///< --table: types of the reference table, added to the inputs
   std::string db, runs, format = "text", against, output;
   int jobs = 1;
   std::vector<double> refine;
   double stop_residual = 1e-3, time_limit = 60, stage_time_limit = 0;
   int coarsen = 0;         ///< 0: the pipeline chooses
   double resolution = -1;  ///< < 0: the pipeline chooses
+  std::string relax = "auto";  ///< auto: the pipeline relaxes rough starts
   long max_steps = 0;
   bool summary = false, mpi = false;
   // One run in a process of its own (what the pool's workers start): its row goes to row_file.
@@ -77,11 +80,12 @@ void add_stage_arguments(const AtlasArgs& a, std::vector<std::string>& args) {
 }
 
 std::string settings_of(const AtlasArgs& a) {
-  std::string key = fmt::format("refine={};stop_residual={:g};time_limit={:g};max_steps={};sticks=redrawn:3/32;pipeline=auto-1",
+  std::string key = fmt::format("refine={};stop_residual={:g};time_limit={:g};max_steps={};sticks=redrawn:3/32;pipeline=auto-2",
                                 refine_list(a), a.stop_residual, a.time_limit, a.max_steps);
   if (a.stage_time_limit > 0) key += fmt::format(";stage_time_limit={:g}", a.stage_time_limit);
   if (a.coarsen > 0) key += fmt::format(";coarsen={}", a.coarsen);
   if (a.resolution >= 0) key += fmt::format(";resolution={:g}", a.resolution);
+  if (a.relax != "auto") key += ";relax=" + a.relax;
   return key;
 }
 
@@ -129,6 +133,7 @@ tighten::PipelineOptions pipeline_options(const AtlasArgs& a) {
   o.stage_time_limit = a.stage_time_limit;
   if (a.coarsen > 0) o.coarsen = a.coarsen;
   if (a.resolution >= 0) o.resolution = a.resolution;
+  if (a.relax != "auto") o.relax = a.relax == "yes";
   return o;
 }
 
@@ -182,6 +187,7 @@ std::vector<std::string> child_arguments(const AtlasArgs& a, const atlas::Job& j
   add_stage_arguments(a, args);
   if (a.coarsen > 0) args.insert(args.end(), {"--coarsen", std::to_string(a.coarsen)});
   if (a.resolution >= 0) args.insert(args.end(), {"--resolution", fmt::format("{:g}", a.resolution)});
+  if (a.relax != "auto") args.insert(args.end(), {"--relax", a.relax});
   return args;
 }
 
@@ -286,7 +292,7 @@ int run_summary(const AtlasArgs& a) {
     if (!fs::exists(a.db)) throw std::invalid_argument(a.db + ": no such database");
     const atlas::Store store(a.db);
     const auto published =
-        a.against.empty() ? std::map<std::string, double>{} : atlas::read_published(a.against);
+        a.against.empty() ? std::map<std::string, atlas::Published>{} : atlas::read_published(a.against);
     const std::string table = atlas::summary_table(store.rows(), a.format, published);
     if (a.output.empty())
       std::cout << table;
@@ -299,10 +305,24 @@ int run_summary(const AtlasArgs& a) {
   return kExitOk;
 }
 
+// The reference table of Ashton et al.'s Tables 3-5 in the shared data (TAUT_SHARED).
+std::string reference_table() {
+  return catalog::reference_data_dir() + "/reference_values/ashton2011_ropelength.csv";
+}
+
 int run_atlas(AtlasArgs& a) {
   if (a.summary) return run_summary(a);
+  if (!a.table.empty()) {
+    try {
+      const auto names = atlas::table_selection(a.table, reference_table());
+      a.inputs.insert(a.inputs.end(), names.begin(), names.end());
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "taut atlas: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
   if (a.inputs.empty() && a.run_one_input.empty()) {
-    std::cerr << "taut atlas: give INPUTS (files, folders, catalog names), or --summary\n";
+    std::cerr << "taut atlas: give INPUTS (files, folders, catalog names), --table, or --summary\n";
     return kExitBadInput;
   }
   if (a.jobs < 1 || !(a.stop_residual > 0) || a.time_limit < 0 || a.max_steps < 0) {
@@ -410,6 +430,9 @@ std::function<int()> add_atlas_command(CLI::App& app) {
       "finished rows and resumes interrupted runs");
   cmd->add_option("inputs", a->inputs,
                   "Curve files, folders of curve files, catalog names (builtin:..., torus:P,Q)");
+  cmd->add_option("--table", a->table,
+                  "Add the types of Ashton et al.'s Tables 3-5 (the reference data's ashton2011_ropelength.csv): "
+                  "knots, links or all, optionally <=N crossings, e.g. knots<=10,links<=9 (all 379 rows)");
   cmd->add_option("--db", a->db, "SQLite database of the results")->required();
   cmd->add_option("--runs", a->runs, "Folder of the run directories (default: DB name with .runs)");
   cmd->add_option("--jobs", a->jobs, "Worker processes run at once")->capture_default_str();
@@ -435,13 +458,19 @@ std::function<int()> add_atlas_command(CLI::App& app) {
                   "Vertices per unit ropelength each result has at least (0: the start's counts; default: "
                   "as for taut tighten)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--relax", a->relax, "Relax each start first: auto (rough starts, as taut tighten), yes or no")
+      ->check(CLI::IsMember({"auto", "yes", "no"}))
+      ->capture_default_str();
   cmd->add_flag("--mpi", a->mpi,
                 "Under mpirun: rank 0 owns the database, the other ranks run the jobs");
   cmd->add_flag("--summary", a->summary, "Print the table of results instead of running");
   cmd->add_option("--format", a->format, "Summary format")
       ->check(CLI::IsMember({"text", "csv", "html"}));
   cmd->add_option("--against", a->against,
-                  "CSV of published values (knot,rop_p): adds ours / published");
+                  "CSV of published values: knot,rop_p[,rop], or the reference table "
+                  "(../shared/data/reference_values/ashton2011_ropelength.csv: type, thistlethwaite, rop_p, rop, "
+                  "confidence); adds ours / published for Rop_p and for the smooth bound against Rop, and whether "
+                  "ours is lower");
   cmd->add_option("-o,--output", a->output,
                   "Write the summary to this file (refused if it exists)");
   // Internal: what a worker starts for one job.

@@ -49,7 +49,8 @@ int run_relax(RelaxArgs& a) {
   }
   fmt::print("{}: tangent-point energy {:.6g} -> {:.6g} in {} {} steps ({}{}), Rop_p {:.4f} -> {:.4f}, {} -> {} vertices\n",
              a.input, s.energy_initial, s.energy, s.steps, a.metric, relax::termination_name(s.flow.termination),
-             s.gap_phase.steps > 0 ? fmt::format("; {} of them opening close strands first", s.gap_phase.steps) : "",
+             (s.flow.termination == relax::FlowTermination::converged ? "" : fmt::format(" at criticality {:.2g}", s.flow.criticality)) +
+                 (s.gap_phase.steps > 0 ? fmt::format("; {} of them opening close strands first", s.gap_phase.steps) : ""),
              s.ropelength_initial, s.ropelength, s.vertices_initial, s.vertices);
   fmt::print("type {} -> {} ({})\nwrote {}\n", topology::describe(before), topology::describe(after),
              kept ? "invariants preserved" : "INVARIANTS CHANGED", a.output);

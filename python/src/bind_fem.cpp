@@ -139,6 +139,7 @@ py::tuple relax_link(const geom::Link& input, int steps, int vertices, const std
   py::dict summary;
   summary["termination"] = relax::termination_name(s.flow.termination);
   summary["steps"] = s.steps;
+  summary["criticality"] = s.flow.criticality;
   summary["gap_steps"] = s.gap_phase.steps;
   summary["refused_trials"] = s.gap_phase.refused_trials + s.flow.refused_trials;
   summary["energy_initial"] = s.energy_initial;

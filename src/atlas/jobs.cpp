@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
+#include "csv.hpp"
 #include "taut/catalog/curve_spec.hpp"
 
 namespace taut::atlas {
@@ -58,6 +62,59 @@ std::vector<Job> expand_inputs(const std::vector<std::string>& inputs) {
     }
   }
   return jobs;
+}
+
+std::vector<std::string> table_selection(const std::string& selection, const std::string& table_csv) {
+  struct Part {
+    int components = 0;  ///< 1 knots, 2 links (two or more components), 0 all
+    int max_crossings = 1000;
+  };
+  std::vector<Part> parts;
+  static const std::regex part(R"(^(knots|links|all)(?:(<=|<)(\d+))?$)");
+  std::stringstream ss(selection);
+  std::string text;
+  while (std::getline(ss, text, ',')) {
+    std::smatch m;
+    if (!std::regex_match(text, m, part))
+      throw std::invalid_argument("--table: expected knots, links or all, optionally <=N (e.g. knots<=10,links<=9), found '" +
+                                  text + "'");
+    Part p;
+    p.components = m[1] == "knots" ? 1 : m[1] == "links" ? 2 : 0;
+    if (m[2].matched) p.max_crossings = std::stoi(m[3]) - (m[2] == "<" ? 1 : 0);
+    parts.push_back(p);
+  }
+  if (parts.empty()) throw std::invalid_argument("--table: expected knots, links or all, optionally <=N");
+  std::ifstream in(table_csv);
+  if (!in) throw std::invalid_argument(table_csv + ": cannot be read (set TAUT_SHARED to the shared folder)");
+  std::string line;
+  std::getline(in, line);
+  const auto header = detail::csv_fields(line);
+  auto index = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::invalid_argument(table_csv + ":1: expected a column '" + name + "'");
+    return static_cast<size_t>(it - header.begin());
+  };
+  const size_t type = index("type"), components = index("components"), crossings = index("crossings");
+  std::vector<std::string> names;
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const auto f = detail::csv_fields(line);
+    int c = 0, x = 0;
+    try {
+      c = std::stoi(f.at(components));
+      x = std::stoi(f.at(crossings));
+    } catch (const std::exception&) {
+      throw std::invalid_argument(table_csv + ":" + std::to_string(number) + ": expected whole numbers of components and crossings");
+    }
+    for (const Part& p : parts)
+      if ((p.components == 0 || (p.components == 1) == (c == 1)) && x <= p.max_crossings) {
+        names.push_back(f.at(type));
+        break;
+      }
+  }
+  return names;
 }
 
 }  // namespace taut::atlas

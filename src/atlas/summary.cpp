@@ -1,46 +1,83 @@
 #include "taut/atlas/summary.hpp"
 
+#include "csv.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 namespace taut::atlas {
 
-std::map<std::string, double> read_published(const std::string& path) {
+namespace {
+
+double number_of(const std::string& text, const std::string& where, const std::string& what) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(v)) return v;
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument(where + ": expected " + what);
+}
+
+}  // namespace
+
+std::map<std::string, Published> read_published(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": cannot be read");
-  std::map<std::string, double> out;
+  std::map<std::string, Published> out;
+  std::map<std::string, size_t> column;  // from a header naming `type`
   std::string line;
   int number = 0;
   while (std::getline(in, line)) {
     ++number;
     if (line.empty() || line[0] == '#' || line.rfind("knot,", 0) == 0) continue;
-    std::stringstream ss(line);
-    std::string knot, rop;
-    std::getline(ss, knot, ',');
-    std::getline(ss, rop, ',');
-    try {
-      out[knot] = std::stod(rop);
-    } catch (const std::exception&) {
-      throw std::invalid_argument(
-          fmt::format("{}:{}: expected knot,rop_p with a number", path, number));
+    const auto fields = detail::csv_fields(line);
+    if (column.empty() && fields[0] == "type") {
+      for (size_t k = 0; k < fields.size(); ++k) column[fields[k]] = k;
+      if (!column.count("rop_p")) throw std::invalid_argument(fmt::format("{}:{}: expected a rop_p column", path, number));
+      continue;
     }
+    const std::string where = fmt::format("{}:{}", path, number);
+    auto field = [&](const std::string& name) -> std::string {
+      const auto it = column.find(name);
+      return it == column.end() || it->second >= fields.size() ? "" : fields[it->second];
+    };
+    Published p;
+    std::vector<std::string> names;
+    if (column.empty()) {
+      if (fields.size() < 2) throw std::invalid_argument(where + ": expected knot,rop_p with a number");
+      p.rop_p = number_of(fields[1], where, "knot,rop_p with a number");
+      if (fields.size() > 2 && !fields[2].empty()) p.rop = number_of(fields[2], where, "a number for rop");
+      names = {fields[0]};
+    } else {
+      p.rop_p = number_of(field("rop_p"), where, "a number in the rop_p column");
+      if (!field("rop").empty()) p.rop = number_of(field("rop"), where, "a number in the rop column");
+      p.counted = field("confidence") != "doubtful" && field("note").find("PAPER-INCONSISTENT") == std::string::npos;
+      names = {field("type"), field("thistlethwaite")};
+    }
+    for (const auto& n : names)
+      if (!n.empty()) out[n] = p;
   }
   return out;
 }
 
 std::string summary_table(const std::vector<Row>& rows, const std::string& format,
-                          const std::map<std::string, double>& published) {
+                          const std::map<std::string, Published>& published) {
   const bool against = !published.empty();
   std::vector<std::vector<std::string>> table;
   std::vector<std::string> header = {"name",        "type",          "vertices", "Rop_p",
                                      "smooth Rop",  "residual",      "steps",    "CPU s",
                                      "termination", "type preserved"};
-  if (against) header.insert(header.end(), {"published Rop_p", "ours / published"});
-  int within1 = 0, within01 = 0, compared = 0, failures = 0;
+  if (against)
+    header.insert(header.end(), {"published Rop_p", "ours / published", "published Rop", "smooth / published Rop",
+                                 "lower"});
+  int within1 = 0, within01 = 0, compared = 0, failures = 0, uncounted = 0;
+  int smooth_compared = 0, smooth05 = 0, smooth01 = 0, lower = 0;
   for (const auto& r : rows) {
     // A failed run has no curve: its numbers are blank, not zeros, and its type is not "lost".
     const bool failed = !r.error.empty();
@@ -61,14 +98,30 @@ std::string summary_table(const std::vector<Row>& rows, const std::string& forma
       const auto it =
           published.find(r.knot_type.substr(0, r.knot_type.find(' ')));  // "8_19 (mirror)" is 8_19
       if (it != published.end() && r.error.empty()) {
-        const double ratio = r.ropelength / it->second;
-        cells.push_back(fmt::format("{:.4f}", it->second));
+        const Published& p = it->second;
+        const double ratio = r.ropelength / p.rop_p;
+        cells.push_back(fmt::format("{:.4f}{}", p.rop_p, p.counted ? "" : " (not counted)"));
         cells.push_back(fmt::format("{:.5f}", ratio));
-        ++compared;
-        within1 += ratio <= 1.01;
-        within01 += ratio <= 1.001;
+        const bool smooth = p.rop > 0 && r.smooth_ropelength > 0;
+        const double sratio = smooth ? r.smooth_ropelength / p.rop : 0;
+        cells.push_back(p.rop > 0 ? fmt::format("{:.4f}", p.rop) : "");
+        cells.push_back(smooth ? fmt::format("{:.5f}", sratio) : "");
+        cells.push_back(smooth ? (sratio < 1 ? "yes" : "no") : "");
+        if (!p.counted) {
+          ++uncounted;
+        } else {
+          ++compared;
+          within1 += ratio <= 1.01;
+          within01 += ratio <= 1.001;
+          if (smooth) {
+            ++smooth_compared;
+            smooth05 += std::abs(sratio - 1) <= 0.005;
+            smooth01 += std::abs(sratio - 1) <= 0.001;
+            lower += sratio < 1;
+          }
+        }
       } else {
-        cells.insert(cells.end(), {"", ""});
+        cells.insert(cells.end(), {"", "", "", "", ""});
       }
     }
     table.push_back(cells);
@@ -111,9 +164,15 @@ std::string summary_table(const std::vector<Row>& rows, const std::string& forma
   }
   out += fmt::format("{} runs", rows.size());
   if (failures > 0) out += fmt::format(" ({} failed)", failures);
-  if (against)
-    out += fmt::format("; {} compared with the published table: {} within 1 %, {} within 0.1 %",
-                       compared, within1, within01);
+  if (against) {
+    out += fmt::format("; {} compared with the published table: {} within 1 %, {} within 0.1 %", compared, within1,
+                       within01);
+    if (smooth_compared > 0)
+      out += fmt::format("; smooth bound against the published Rop ({} rows): {} within 0.5 %, {} within 0.1 %, {} "
+                         "lower",
+                         smooth_compared, smooth05, smooth01, lower);
+    if (uncounted > 0) out += fmt::format("; {} shown, not counted (doubtful or inconsistent in the paper)", uncounted);
+  }
   return out + "\n";
 }
 

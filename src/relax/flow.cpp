@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <deque>
 #include <functional>
 #include <stdexcept>
 #include <vector>
@@ -18,6 +19,8 @@
 
 namespace taut::relax {
 namespace {
+
+constexpr size_t kSettleWindow = 10;
 
 Eigen::VectorXd edge_lengths_of(const geom::Link& link) {
   const auto edges = detail::edges_of(link);
@@ -98,6 +101,7 @@ void FlowOptions::validate() const {
   if (max_steps < 0) throw std::invalid_argument("FlowOptions.max_steps must be >= 0");
   if (!(tolerance >= 0)) throw std::invalid_argument("FlowOptions.tolerance must be >= 0");
   if (!(first_move > 0) || !std::isfinite(first_move)) throw std::invalid_argument("FlowOptions.first_move must be > 0");
+  if (!(critical >= 0) || !std::isfinite(critical)) throw std::invalid_argument("FlowOptions.critical must be >= 0");
   if (!(clearance_floor >= 0) || !std::isfinite(clearance_floor))
     throw std::invalid_argument("FlowOptions.clearance_floor must be >= 0");
 }
@@ -112,6 +116,8 @@ const char* termination_name(FlowTermination t) {
   switch (t) {
     case FlowTermination::converged:
       return "converged";
+    case FlowTermination::settled:
+      return "settled";
     case FlowTermination::max_steps:
       return "max_steps";
     case FlowTermination::no_descent:
@@ -143,11 +149,14 @@ FlowSummary flow(geom::Link& link, const FlowOptions& options, const FlowCallbac
   const double clearance_floor = 0.5 * std::min(topology::clearance(link), options.clearance_floor * mean_edge);
   double step = -1;  // the step length along the direction, carried from step to step
   bool grow = false;  // whether the last step was taken at its first trial
+  std::deque<double> recent{energy};
   while (s.steps < options.max_steps) {
     const Eigen::VectorXd d = descent(g, link, options);
     const double slope = -g.dot(d);  // the energy's fall per unit step, to first order
     const double move = largest_move(d);
-    if (!(move > 0)) {
+    // Scale-free: the energy's first-order fall, as a fraction of it, for a move of one mean edge.
+    s.criticality = move > 0 ? slope * (mean_edge / move) / energy : 0;
+    if (!(s.criticality > options.critical)) {
       s.termination = FlowTermination::converged;
       break;
     }
@@ -187,7 +196,6 @@ FlowSummary flow(geom::Link& link, const FlowOptions& options, const FlowCallbac
       s.termination = FlowTermination::no_descent;
       break;
     }
-    const double fall = energy - trial_energy;
     link = trial;
     energy = trial_energy;
     g = trial_gradient;
@@ -197,9 +205,15 @@ FlowSummary flow(geom::Link& link, const FlowOptions& options, const FlowCallbac
       s.termination = FlowTermination::interrupted;
       break;
     }
-    if (fall <= options.tolerance * energy) {
-      s.termination = FlowTermination::converged;
-      break;
+    // Settled: the energy fell by less than `tolerance` of it per step over the last ten steps
+    // (one short step - a line search held back by the certificate - is not yet a plateau).
+    recent.push_back(energy);
+    if (recent.size() > kSettleWindow) {
+      recent.pop_front();
+      if (recent.front() - energy <= options.tolerance * energy * kSettleWindow) {
+        s.termination = FlowTermination::settled;
+        break;
+      }
     }
   }
   return s;

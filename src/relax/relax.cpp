@@ -31,7 +31,7 @@ FlowOptions RelaxOptions::default_flow() {
   FlowOptions f;
   f.energy.alpha = 4;
   f.energy.beta = 8;
-  f.max_steps = 400;
+  f.max_steps = 200;
   f.tolerance = 1e-5;
   return f;
 }

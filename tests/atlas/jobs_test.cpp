@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/shared_data.hpp"
 #include "support/temp_dir.hpp"
 
 namespace taut::atlas {
@@ -29,6 +30,22 @@ TEST(AtlasJobs, FoldersFilesAndCatalogNamesInOrderWithUniqueNames) {
   EXPECT_EQ(jobs[4].input, "torus:3,4");
   EXPECT_THROW(expand_inputs({(dir / "nowhere").string()}), std::invalid_argument);
   fs::remove_all(dir);
+}
+
+// The paper's atlas: every prime knot to 10 crossings (249) and every prime link to 9 (130).
+TEST(AtlasJobs, TheTableSelectionNamesThePapersRows) {
+  TAUT_REQUIRE_SHARED(table, "reference_values/ashton2011_ropelength.csv");
+  const auto all = table_selection("knots<=10,links<=9", table);
+  EXPECT_EQ(all.size(), 379u);
+  EXPECT_EQ(table_selection("all", table).size(), 379u);
+  const auto knots = table_selection("knots", table);
+  EXPECT_EQ(knots.size(), 249u);
+  EXPECT_EQ(knots.front(), "3_1");
+  const auto small = table_selection("links<5", table);  // 2^2_1, 4^2_1
+  EXPECT_EQ(small, (std::vector<std::string>{"2^2_1", "4^2_1"}));
+  EXPECT_THROW(table_selection("knots<=ten", table), std::invalid_argument);
+  EXPECT_THROW(table_selection("tangles", table), std::invalid_argument);
+  EXPECT_THROW(table_selection("knots", table + ".missing"), std::invalid_argument);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "support/cli.hpp"
+#include "support/shared_data.hpp"
 #include "support/temp_dir.hpp"
 #include "taut/atlas/store.hpp"
 
@@ -58,6 +59,27 @@ TEST(AtlasCli, AFullDiskStopsTheAtlasWithItsRowsIntactAndARerunFinishesIt) {
   EXPECT_LT(stored, specs.size());
   EXPECT_EQ(again.code, 0) << again.err;
   EXPECT_EQ(rows_after, specs.size());
+  fs::remove_all(dir);
+}
+
+// `--table` names rows of the reference table; `--against` it compares Rop_p and the smooth bound
+// (the Hopf link: Rop_p 25.1415 and Rop 25.1334 = 8 pi in the paper).
+TEST(AtlasCli, TheTableSelectionRunsThePapersLinksAndComparesBothFigures) {
+  TAUT_REQUIRE_SHARED(table, "reference_values/ashton2011_ropelength.csv");
+  setenv("TAUT_SHARED", fs::absolute(shared_dir()).c_str(), 1);  // the children look names up there
+  const fs::path dir = fresh_dir("atlas-table");
+  fs::create_directories(dir);
+  const std::string db = (dir / "a.db").string();
+  const CliResult r = run_cli("atlas --table 'links<3' --db '" + db + "'", "", 300);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("1 inputs"), std::string::npos) << r.out;
+  const CliResult s =
+      run_cli("atlas --summary --format csv --db '" + db + "' --against '" + fs::absolute(table).string() + "'");
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_NE(s.out.find("\n2^2_1,2^2_1,"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find(",25.1415,1.00"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find(",25.1334,"), std::string::npos) << s.out;
+  EXPECT_EQ(run_cli("atlas --table 'links<=x' --db '" + db + "'").code, 2);
   fs::remove_all(dir);
 }
 

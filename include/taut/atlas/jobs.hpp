@@ -18,6 +18,14 @@ struct Job {
 /// in order, without duplicates. Throws std::invalid_argument for a path that does not exist.
 std::vector<Job> expand_inputs(const std::vector<std::string>& inputs);
 
+/// The types of a published table that a selection names, in the table's order, by the table's
+/// names (Rolfsen's: 3_1, 6^3_2; each a curve name of catalog/curve_spec.hpp): comma-separated
+/// parts "knots", "links", "all", optionally with "<=N" or "<N" on the crossing number, e.g.
+/// "knots<=10,links<=9". The table is a CSV with columns type, components and crossings (the
+/// reference table ashton2011_ropelength.csv). Throws std::invalid_argument for a bad selection
+/// ("expected ...") or an unreadable table.
+std::vector<std::string> table_selection(const std::string& selection, const std::string& table_csv);
+
 /// Whether a string names a curve (catalog, code or table name) rather than a file.
 bool is_catalog_name(const std::string& input);
 

@@ -21,8 +21,11 @@ struct FlowOptions {
   /// lets them), or only the total length.
   bool edge_lengths = true;
   int max_steps = 200;
-  /// Stop when a step lowers the energy by less than this fraction of it.
+  /// Stop (settled) when a step lowers the energy by less than this fraction of it.
   double tolerance = 1e-6;
+  /// Stop (converged) when the curve is critical: when moving it one mean edge along the descent
+  /// would lower the energy, to first order, by at most this fraction of it.
+  double critical = 1e-4;
   /// The first trial step: the largest vertex move, as a fraction of the mean edge length.
   double first_move = 0.1;
   /// No step may bring the polygon's clearance (topology::clearance) below the smaller of its
@@ -34,7 +37,10 @@ struct FlowOptions {
   std::string to_string() const;
 };
 
-enum class FlowTermination { converged, max_steps, no_descent, interrupted };
+/// converged: the curve is critical (criticality at most FlowOptions::critical); settled: a step
+/// lowered the energy by less than FlowOptions::tolerance of it (progress slowed, which is not
+/// criticality); max_steps; no_descent: the line search found no lower, certified step.
+enum class FlowTermination { converged, settled, max_steps, no_descent, interrupted };
 const char* termination_name(FlowTermination t);
 
 struct FlowSummary {
@@ -42,6 +48,9 @@ struct FlowSummary {
   int steps = 0;
   long refused_trials = 0;  ///< trial steps the energy or the isotopy certificate refused
   double energy_initial = 0, energy = 0;
+  /// At the last direction computed: the energy's first-order fall, as a fraction of it, for a
+  /// move of one mean edge along it (0 at a critical curve; scale-free).
+  double criticality = 0;
 };
 
 /// Called after every accepted step with the step number and the energy; false stops the flow.
