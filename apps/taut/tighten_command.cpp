@@ -22,6 +22,7 @@
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
 #include "taut/report/frames.hpp"
+#include "taut/thickness/thickness.hpp"
 #include "taut/tighten/run_directory.hpp"
 #include "taut/tighten/vertex_constraints.hpp"
 
@@ -138,6 +139,19 @@ int run(TightenArgs& a) {
     line.update(p, stage);
     return g_signal.load() == 0;
   };
+  // A relaxation the run begins with leads the player in, at negative steps.
+  report::FrameRecorder relax_frames(40);
+  long relax_step = 0;
+  request.relax_progress = [&](int, int, double, const geom::Link& curve) {
+    if (relax_frames.wants(relax_step)) {
+      const double thickness = thickness::measure_thickness(curve).thickness;
+      geom::Link scaled = curve;
+      if (thickness > 0) tighten::scale_link(scaled, tighten::kOutputRadius / thickness);
+      relax_frames.record(relax_step, scaled);
+    }
+    ++relax_step;
+    return g_signal.load() == 0;
+  };
   tighten::RunOutcome out;
   try {
     out = tighten::tighten_in_directory(request, progress);
@@ -162,7 +176,9 @@ int run(TightenArgs& a) {
   if (out.already_finished) return kExitOk;
   std::cout << type_line(out.result.type_initial, out.result.type_final, out.result.open);
   frames.record(out.result.summary.steps, out.state.link);
-  io::write_file_atomically((fs::path(a.rundir) / "frames.json").string(), frames.to_json("step"), true);
+  io::write_file_atomically((fs::path(a.rundir) / "frames.json").string(),
+                            report::frames_to_json(report::with_lead_in(relax_frames.frames(), frames.frames()), "step"),
+                            true);
   if (out.result.interrupted) {
     std::cout << "interrupted: resume with taut tighten -o " << a.rundir << " --resume\n";
     return 128 + g_signal.load();

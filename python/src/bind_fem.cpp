@@ -133,7 +133,7 @@ py::tuple relax_link(const geom::Link& input, int steps, int vertices, const std
   relax::RelaxSummary s;
   {
     py::gil_scoped_release release;
-    s = relax::relax_curve(link, o, [&](int, int, double) { return watch.keep_going(); });
+    s = relax::relax_curve(link, o, [&](int, int, double, const geom::Link&) { return watch.keep_going(); });
   }
   watch.rethrow();
   py::dict summary;

@@ -44,15 +44,39 @@ const std::map<std::string, std::string>& atlas_codes(const fs::path& file, cons
   return it->second;
 }
 
-// "6^3_2" is the table's alias of L6a4; other names are the table's own.
-std::string table_name_of(const std::string& name) {
+// Rolfsen's link names with their Knot Atlas (Thistlethwaite) names from the reference table's
+// columns type,thistlethwaite (empty without the shared data).
+const std::map<std::string, std::string>& rolfsen_links(const CurveSpecOptions& options) {
+  static std::mutex guard;
+  static std::map<std::string, std::map<std::string, std::string>> cache;
+  const fs::path file = fs::path(reference_data_dir(options)) / "reference_values" / "ashton2011_ropelength.csv";
+  std::lock_guard lock(guard);
+  auto [it, inserted] = cache.try_emplace(file.string());
+  if (inserted) {
+    std::ifstream in(file);
+    std::string line;
+    while (std::getline(in, line)) {
+      const size_t a = line.find(','), b = a == std::string::npos ? a : line.find(',', a + 1);
+      if (b != std::string::npos && b > a + 1) it->second[line.substr(0, a)] = line.substr(a + 1, b - a - 1);
+    }
+  }
+  return it->second;
+}
+
+// "6^3_2" is the invariant table's alias of L6a4, "6^2_1" the reference table's of L6a3; other
+// names are the Knot Atlas's own.
+std::string table_name_of(const std::string& name, const CurveSpecOptions& options) {
   for (const auto& e : topology::InvariantTable::builtin().entries)
     if (e.alias == name) return e.name;
+  if (name.find('^') != std::string::npos) {
+    const auto& links = rolfsen_links(options);
+    if (const auto it = links.find(name); it != links.end()) return it->second;
+  }
   return name;
 }
 
 topology::PdCode code_of_name(const std::string& name, const CurveSpecOptions& options) {
-  const std::string table_name = table_name_of(name);
+  const std::string table_name = table_name_of(name, options);
   const bool link = table_name[0] == 'L' || table_name.find('^') != std::string::npos;
   const fs::path dir = fs::path(reference_data_dir(options)) / "knot_atlas_gpl";
   const fs::path file = dir / (link ? "PD4Links.m" : "PD4Knots.m");

@@ -57,7 +57,7 @@ RelaxSummary relax_curve(geom::Link& link, const RelaxOptions& options, const Re
   const double gap = options.gap * link.length() / target;
   auto phase = [&](int index) -> FlowCallback {
     return [&callback, &link, index, gap](int step, double energy) {
-      if (callback && !callback(index, step, energy)) return false;
+      if (callback && !callback(index, step, energy, link)) return false;
       return index == 1 || topology::clearance(link) < gap;
     };
   };

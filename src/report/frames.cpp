@@ -29,12 +29,22 @@ void FrameRecorder::record(long step, const geom::Link& curve) {
   frames_ = std::move(kept);
 }
 
-std::string FrameRecorder::to_json(const std::string& unit) const {
+std::string FrameRecorder::to_json(const std::string& unit) const { return frames_to_json(frames_, unit); }
+
+std::string frames_to_json(const std::vector<Frame>& list, const std::string& unit) {
   nlohmann::json frames = nlohmann::json::array();
-  for (const Frame& f : frames_)
-    frames.push_back({{"step", f.step}, {"components", detail::components_json(f.curve)}});
-  return nlohmann::json{{"format", "taut-frames"}, {"unit", unit}, {"frames", frames}}.dump() +
-         "\n";
+  for (const Frame& f : list) frames.push_back({{"step", f.step}, {"components", detail::components_json(f.curve)}});
+  return nlohmann::json{{"format", "taut-frames"}, {"unit", unit}, {"frames", frames}}.dump() + "\n";
+}
+
+std::vector<Frame> with_lead_in(const std::vector<Frame>& before, const std::vector<Frame>& run) {
+  std::vector<Frame> out;
+  if (!before.empty()) {
+    const long last = before.back().step;
+    for (const Frame& f : before) out.push_back({f.step - last - 1, f.curve});
+  }
+  out.insert(out.end(), run.begin(), run.end());
+  return out;
 }
 
 std::vector<Frame> read_frames(const std::string& path, std::string* unit) {

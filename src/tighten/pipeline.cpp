@@ -313,7 +313,8 @@ PipelineState start_pipeline(const geom::Link& input, Plan plan) {
 }
 
 PipelineState begin_pipeline(const geom::Link& input, const PipelineOptions& options,
-                             const std::optional<topology::Identification>& type) {
+                             const std::optional<topology::Identification>& type,
+                             const relax::RelaxCallback& relax_progress) {
   options.validate();
   const double rop_input = measure_start(input, options.tighten).ropelength_initial;
   const int crossings = crossing_number(type);
@@ -323,7 +324,7 @@ PipelineState begin_pipeline(const geom::Link& input, const PipelineOptions& opt
   RelaxRecord record;
   if (!constrained && options.relax.value_or(rough)) {
     const double cpu0 = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
-    const relax::RelaxSummary r = relax::relax_curve(start);
+    const relax::RelaxSummary r = relax::relax_curve(start, {}, relax_progress);
     record = {true, r.steps, r.ropelength_initial, r.ropelength,
               static_cast<double>(std::clock()) / CLOCKS_PER_SEC - cpu0};
   }

@@ -324,7 +324,7 @@ RunOutcome tighten_in_directory(const RunRequest& request, const PipelineCallbac
   } else {
     request.options.validate();
     const auto type = topology::identify_quietly(request.input);
-    out.state = begin_pipeline(request.input, request.options, type);
+    out.state = begin_pipeline(request.input, request.options, type, request.relax_progress);
     out.state.input_name = request.input_name;
     out.state.checkpoint_every = request.checkpoint_every;
   }

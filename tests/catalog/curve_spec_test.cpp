@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+#include <vector>
+
 #include <filesystem>
 #include <fstream>
 
@@ -54,6 +57,18 @@ TEST(CurveSpec, NamesAreDrawnFromTheAtlasCodes) {
         << name << ": " << topology::describe(id);
   }
   EXPECT_THROW(curve_of_spec("11_1", options), std::invalid_argument);  // knots up to 10 crossings
+  // Rolfsen's link names through the reference table's thistlethwaite column (6^2_1 = L6a3, the
+  // three-component 6^3_1 = L6a5).
+  if (!test::shared_data("reference_values/ashton2011_ropelength.csv").empty()) {
+    for (const auto& [rolfsen, atlas, components] :
+         std::vector<std::tuple<std::string, std::string, int>>{{"6^2_1", "L6a3", 2}, {"6^3_1", "L6a5", 3}}) {
+      const geom::Link link = curve_of_spec(rolfsen, options);
+      EXPECT_EQ(link.component_count(), components) << rolfsen;
+      const auto id = topology::identify(link);
+      EXPECT_TRUE(std::any_of(id.candidates.begin(), id.candidates.end(), [&](const auto& c) { return c.name == atlas; }))
+          << rolfsen << ": " << topology::describe(id);
+    }
+  }
   try {
     curve_of_spec("7_4", {"", "/no/such/folder"});
     FAIL() << "a name without the reference data";

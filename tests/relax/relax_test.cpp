@@ -48,7 +48,10 @@ TEST(Relax, KeepsTheInputsResolutionByDefaultAndStopsOnRequest) {
   geom::Link link = drawing("4 6 2");
   const int n = link.vertex_count();
   int calls = 0;
-  const RelaxSummary s = relax_curve(link, {}, [&](int, int, double) { return ++calls < 5; });
+  const RelaxSummary s = relax_curve(link, {}, [&](int, int, double, const geom::Link& now) {
+    EXPECT_EQ(&now, &link);
+    return ++calls < 5;
+  });
   EXPECT_TRUE(s.interrupted);
   EXPECT_EQ(s.steps, 5);
   EXPECT_EQ(link.vertex_count(), n);

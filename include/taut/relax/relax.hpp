@@ -45,9 +45,9 @@ struct RelaxSummary {
   bool interrupted = false;
 };
 
-/// Called after every step with the phase (0 or 1), the step within it and the energy; false
-/// stops the relaxation (the curve is left where it is, summary.interrupted).
-using RelaxCallback = std::function<bool(int phase, int step, double energy)>;
+/// Called after every step with the phase (0 or 1), the step within it, the energy and the curve
+/// now; false stops the relaxation (the curve is left where it is, summary.interrupted).
+using RelaxCallback = std::function<bool(int phase, int step, double energy, const geom::Link& curve)>;
 
 /// Relaxes `link` in place (see above). Every step is certified an isotopy; the resampling
 /// between the phases is checked to keep the curve's invariants (std::invalid_argument when it

@@ -38,6 +38,13 @@ class FrameRecorder {
   std::vector<Frame> frames_;
 };
 
+/// frames.json of a list of frames.
+std::string frames_to_json(const std::vector<Frame>& frames, const std::string& unit);
+
+/// The frames of what came before a run (a relaxation, numbered from 0) renumbered to negative
+/// steps ending at -1, followed by the run's own frames.
+std::vector<Frame> with_lead_in(const std::vector<Frame>& before, const std::vector<Frame>& run);
+
 /// The frames of a frames.json file; std::invalid_argument naming the file when it is malformed.
 std::vector<Frame> read_frames(const std::string& path, std::string* unit = nullptr);
 

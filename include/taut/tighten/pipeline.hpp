@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "taut/geom/link.hpp"
+#include "taut/relax/relax.hpp"
 #include "taut/tighten/tighten.hpp"
 #include "taut/topology/identify.hpp"
 
@@ -167,8 +168,10 @@ constexpr double kRoughStart = 4.0;
 /// (make_plan) and the pipeline started (start_pipeline). The state's input is then the relaxed
 /// curve (same type, same vertex counts), the plan records the relaxation, the run's initial
 /// Rop_p is the input's.
+/// `relax_progress` sees every step of the relaxation (frames for the report's player).
 PipelineState begin_pipeline(const geom::Link& input, const PipelineOptions& options,
-                             const std::optional<topology::Identification>& type);
+                             const std::optional<topology::Identification>& type,
+                             const relax::RelaxCallback& relax_progress = {});
 
 /// The header of log.csv, and its row for one step of stage `stage`.
 const std::string& log_header();

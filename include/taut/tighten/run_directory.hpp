@@ -31,6 +31,8 @@ struct RunRequest {
   PipelineOptions options;  ///< ignored when resuming
   std::string dir;
   bool resume = false;
+  /// Sees every step of a relaxation the run begins with (not called when resuming).
+  relax::RelaxCallback relax_progress;
   long checkpoint_every = 1000;  ///< steps between checkpoints (0: only at an interruption); a resume keeps the run's
 };
 
