@@ -60,6 +60,20 @@ TEST(RelaxCli, MakeRelaxesToItsVertexCountAndTightenRecordsTheRelaxation) {
   EXPECT_GT(summary["relax"]["steps"].get<int>(), 0);
   EXPECT_LT(summary["relax"]["ropelength_after"].get<double>(), summary["relax"]["ropelength_before"].get<double>());
   EXPECT_NE(summary["strategy"].get<std::string>().find("relaxed first (as given)"), std::string::npos);
+  // The player starts with the relaxation, at negative steps up to -1 (its end, the tightening's
+  // start), then the run's steps.
+  const auto frames = nlohmann::json::parse(std::ifstream(dir / "run" / "frames.json"))["frames"];
+  ASSERT_GT(frames.size(), 2u);
+  EXPECT_LT(frames.front()["step"].get<long>(), -1);
+  long previous = frames.front()["step"].get<long>() - 1;
+  bool lead_in_ends = false;
+  for (const auto& f : frames) {
+    EXPECT_GT(f["step"].get<long>(), previous);
+    previous = f["step"].get<long>();
+    lead_in_ends = lead_in_ends || previous == -1;
+  }
+  EXPECT_TRUE(lead_in_ends);
+  EXPECT_GT(previous, 0);
   EXPECT_EQ(run_cli("tighten trefoil --relax maybe -o '" + (dir / "x").string() + "'").code, 2);
   fs::remove_all(dir);
 }
