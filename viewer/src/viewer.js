@@ -162,7 +162,9 @@ function showFrame(index) {
   else showCurve(frames[index].components, null, false);
   struts.visible = final && ui.struts.checked;
   const step = final ? 0 : frames[index].step;
-  ui.label.textContent = final ? 'final curve' : step < 0 ? 'start' : `${data.frame_unit || 'step'} ${step}`;
+  // Negative steps lead in: the start, then a relaxation before the run's step 0.
+  const before = step < 0 ? (index === 0 ? 'start' : `relaxing (${step})`) : null;
+  ui.label.textContent = final ? 'final curve' : before || `${data.frame_unit || 'step'} ${step}`;
 }
 
 ui.slider.max = String(lastFrame);
