@@ -71,6 +71,7 @@ add_library(taut
   atlas/store.cpp
   atlas/pool.cpp
   atlas/summary.cpp
+  atlas/starts.cpp
   report/plots.cpp
   report/frames.cpp
   report/report.cpp

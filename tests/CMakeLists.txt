@@ -78,6 +78,7 @@ add_executable(taut_tests
   atlas/store_test.cpp
   atlas/pool_test.cpp
   atlas/summary_test.cpp
+  atlas/starts_test.cpp
   report/plots_test.cpp
   report/frames_test.cpp
   report/report_test.cpp

@@ -24,11 +24,10 @@
 #include "curve_input.hpp"
 #include "taut/atlas/jobs.hpp"
 #include "taut/atlas/pool.hpp"
+#include "taut/atlas/starts.hpp"
 #include "taut/atlas/store.hpp"
 #include "taut/atlas/summary.hpp"
 #include "taut/catalog/curve_spec.hpp"
-#include "taut/catalog/diagram_curve.hpp"
-#include "taut/geom/resample.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/thickness/smooth_bound.hpp"
 #include "taut/thickness/thickness.hpp"
@@ -44,7 +43,6 @@ std::atomic<bool> g_stop{false};
 void request_stop(int) { g_stop = true; }
 
 // Components with fewer vertices than this are stick polygons: their corners are rounded first.
-constexpr int kStickVertices = 20;
 
 struct AtlasArgs {
   std::vector<std::string> inputs;
@@ -98,7 +96,9 @@ std::string last_line(const fs::path& log) {
 }
 
 // Runs `taut ARGS` as a child that dies with us (so a killed atlas leaves no orphan writing into
-// its run directory), output to `log`; its exit code, or -1.
+// its run directory), output to `log`; its exit code, or -1. The child runs this process's own
+// image (/proc/self/exe), not the file at its path: an atlas of days survives taut being rebuilt or
+// upgraded under it (the children of one that exec'd the path failed with 127 while it was relinked).
 int run_child(const std::vector<std::string>& args, const fs::path& log) {
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   const pid_t pid = fork();
@@ -114,7 +114,7 @@ int run_child(const std::vector<std::string>& args, const fs::path& log) {
     std::vector<char*> argv{const_cast<char*>(self.c_str())};
     for (const auto& s : args) argv.push_back(const_cast<char*>(s.c_str()));
     argv.push_back(nullptr);
-    execv(self.c_str(), argv.data());
+    execv("/proc/self/exe", argv.data());
     _exit(127);
   }
   int status = 0;
@@ -142,26 +142,6 @@ std::string settings_digest(const std::string& settings) {
   std::uint64_t h = 14695981039346656037ull;
   for (const unsigned char c : settings) h = (h ^ c) * 1099511628211ull;
   return fmt::format("{:08x}", static_cast<std::uint32_t>(h ^ (h >> 32)));
-}
-
-// The start for a stick polygon: a minimal stick knot nearly touches itself (Rop_p in the
-// thousands), so it is redrawn from its own diagram (the same type, Rop_p in the hundreds) with
-// 6 vertices per crossing: coarse polygons tighten fastest (10_100: converged in 15 s at 72
-// vertices, Rop_p 148 after 30 s at 96), and `--refine` then resamples the tight shape. Where
-// that fails, its corners are rounded (round_corners keeps the type too).
-geom::Link stick_start(const geom::Link& stick) {
-  try {
-    return catalog::redraw_from_diagram(stick, 3);
-  } catch (const std::exception&) {
-  }
-  geom::Link rounded = stick;
-  try {
-    for (auto& c : rounded.components)
-      if (c.closed && c.vertex_count() < kStickVertices) c = geom::round_corners(c, 0.4, 3, false);
-  } catch (const std::invalid_argument&) {
-    throw std::invalid_argument("the polygon meets itself (its strands intersect or touch): it is not a knot or link");
-  }
-  return rounded;
 }
 
 // The arguments of `taut atlas` that run one job in a child process.
@@ -232,9 +212,7 @@ atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas:
   }
   geom::Link curve = raw;
   try {
-    if (std::any_of(raw.components.begin(), raw.components.end(),
-                    [](const geom::Component& c) { return c.vertex_count() < kStickVertices; }))
-      curve = stick_start(raw);
+    curve = atlas::atlas_start(raw);
   } catch (const std::exception& e) {  // a stick polygon that meets itself
     return refused(job.input + ": " + e.what());
   }
