@@ -354,7 +354,7 @@ int run_atlas(AtlasArgs& a) {
     atlas::Store store(a.db);
     std::vector<atlas::Job> pending;
     for (const auto& j : jobs)
-      if (!store.find(j.input, settings)) pending.push_back(j);
+      if (const auto row = store.find(j.input, settings); !row || !atlas::needs_no_rerun(*row)) pending.push_back(j);
     std::cout << fmt::format("{} inputs, {} done earlier, {} to run with {} workers; runs in {}/\n",
                              jobs.size(), jobs.size() - pending.size(), pending.size(), a.jobs,
                              a.runs);

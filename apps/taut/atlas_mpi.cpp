@@ -44,7 +44,7 @@ int coordinate(int ranks, const std::string& db, const std::vector<std::string>&
   try {
     store = std::make_unique<atlas::Store>(db);
     for (const auto& j : atlas::expand_inputs(inputs))
-      if (!store->find(j.input, settings)) pending.push_back(j);
+      if (const auto row = store->find(j.input, settings); !row || !atlas::needs_no_rerun(*row)) pending.push_back(j);
     std::cout << fmt::format("coordinator: {} runs for {} workers\n", pending.size(), ranks - 1)
               << std::flush;
   } catch (const std::exception& e) {

@@ -117,5 +117,17 @@ TEST(AtlasStore, SigkillDuringWritesKeepsEveryFinishedRowAndAnIntactFile) {
   fs::remove_all(dir);
 }
 
+// The next atlas runs a failed row again (the worker died, the disk was full), not a finished
+// row or a refused input.
+TEST(AtlasStore, AFailedRowIsRunAgainAFinishedOrRefusedOneIsNot) {
+  Row r;
+  r.termination = "converged";
+  EXPECT_TRUE(needs_no_rerun(r));
+  r.termination = "refused";
+  EXPECT_TRUE(needs_no_rerun(r));
+  r.termination = "failed";
+  EXPECT_FALSE(needs_no_rerun(r));
+}
+
 }  // namespace
 }  // namespace taut::atlas

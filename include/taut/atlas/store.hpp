@@ -28,6 +28,11 @@ struct Row {
   std::string error;  ///< why the run failed ("" when it did not)
 };
 
+/// Whether a stored row needs no new run: a finished run or a refused input (neither changes by
+/// running again). A failed run is tried again by the next atlas (a worker that died, a binary
+/// that was being rebuilt, a full disk).
+inline bool needs_no_rerun(const Row& row) { return row.termination != "failed"; }
+
 class Store {
  public:
   /// Opens (creating when needed) the database; throws std::runtime_error naming the file.
