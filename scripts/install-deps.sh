@@ -15,6 +15,7 @@ packages=(
   libbenchmark-dev     # bench/
   libmuparser-dev      # surfaces given as expressions (taut adsorb --surface expr:...)
   libsqlite3-dev       # the results store of taut atlas
+  librsvg2-dev poppler-utils  # figures as PDF and PNG (taut plot -o F.pdf); pdftoppm in its test
   chromium             # the browser test of the HTML reports (headless)
   admesh               # the test that a standard tool reads taut's STL meshes
   libopenmpi-dev openmpi-bin  # cluster runs of taut atlas --mpi (and its test under mpirun)

@@ -15,6 +15,7 @@ add_library(taut
   io/mesh_file.cpp
   io/svg_plot.cpp
   io/struts_file.cpp
+  io/figure_file.cpp
   thickness/minrad.cpp
   thickness/critical_pairs.cpp
   thickness/thickness.cpp
@@ -99,8 +100,11 @@ find_library(GC_LIBRARY gc REQUIRED)
 find_path(HOMFLY_INCLUDE_DIR homfly.h REQUIRED)
 target_include_directories(taut PRIVATE ${HOMFLY_INCLUDE_DIR})
 find_package(SQLite3 REQUIRED)
+# Figures as PDF and PNG (taut plot -o F.pdf|.png): librsvg renders the SVG plots with cairo.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo-pdf cairo-png)
 find_package(Threads REQUIRED)
-target_link_libraries(taut PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json PRIVATE SQLite::SQLite3 SuiteSparse::CHOLMOD SuiteSparse::UMFPACK SuiteSparse::KLU muparser::muparser fmt::fmt
+target_link_libraries(taut PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json PRIVATE SQLite::SQLite3 PkgConfig::RSVG SuiteSparse::CHOLMOD SuiteSparse::UMFPACK SuiteSparse::KLU muparser::muparser fmt::fmt
                       ${HOMFLY_LIBRARY} ${GC_LIBRARY})
 target_compile_options(taut PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(taut PROPERTIES POSITION_INDEPENDENT_CODE ON)

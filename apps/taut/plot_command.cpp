@@ -15,6 +15,7 @@
 #include "curve_input.hpp"
 #include "taut/catalog/curve_spec.hpp"
 #include "taut/io/curve_file.hpp"
+#include "taut/io/figure_file.hpp"
 #include "taut/io/struts_file.hpp"
 #include "taut/report/plots.hpp"
 #include "taut/thickness/thickness.hpp"
@@ -48,9 +49,12 @@ thickness::ThicknessReport with_contacts_of(const io::StrutsFile& file, thicknes
 }
 
 int run_plot(const PlotArgs& a) {
-  // The plots are SVG: another extension would put SVG into a file named as something else.
-  if (std::filesystem::path(a.output).extension() != ".svg") {
-    std::cerr << "taut plot: -o " << a.output << ": the plots are SVG; expected a file name ending in .svg\n";
+  // The format from the extension: SVG as drawn, PDF and PNG rendered from it.
+  io::FigureFormat format = io::FigureFormat::svg;
+  try {
+    format = io::figure_format_from_path(a.output);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "taut plot: -o " << e.what() << "\n";
     return kExitBadInput;
   }
   if (a.kind == "convergence" || a.kind == "rho" || a.kind == "f") {
@@ -58,7 +62,7 @@ int run_plot(const PlotArgs& a) {
     try {
       svg = a.kind == "convergence" ? report::convergence_plot(a.input)
                                     : report::along_curve_plot(a.input, a.kind == "f");
-      io::write_file_atomically(a.output, svg, a.force);
+      io::write_file_atomically(a.output, io::render_figure(svg, format), a.force);
     } catch (const std::exception& e) {
       std::cerr << e.what() << "\n";
       return kExitBadInput;
@@ -90,7 +94,7 @@ int run_plot(const PlotArgs& a) {
   const std::string svg = a.kind == "contacts" ? report::contact_map_plot(a.input, *loaded, r)
                                                : report::curvature_plot(a.input, *loaded, r);
   try {
-    io::write_file_atomically(a.output, svg, a.force);
+    io::write_file_atomically(a.output, io::render_figure(svg, format), a.force);
   } catch (const std::exception& e) {
     std::cerr << "taut plot: " << e.what() << "\n";
     return kExitBadInput;
@@ -105,7 +109,7 @@ std::function<int()> add_plot_command(CLI::App& app) {
   auto args = std::make_shared<PlotArgs>();
   CLI::App* cmd = app.add_subcommand(
       "plot",
-      "SVG plots: a curve's self-contact map (struts and kinks, as in the Atlas of tight knots) "
+      "Plots (SVG, PDF or PNG by the -o extension): a curve's self-contact map (struts and kinks, as in the Atlas of tight knots) "
       "or curvature along the arc length; a run's convergence (RUNDIR/log.csv of tighten, adsorb, "
       "inflate); rho_G or f along an inflated knot (RUNDIR/f.csv)");
   cmd->add_option("kind", args->kind, "contacts, curvature, convergence, rho or f")
@@ -114,7 +118,7 @@ std::function<int()> add_plot_command(CLI::App& app) {
   cmd->add_option("input", args->input,
                   "contacts, curvature: " + catalog::curve_spec_help() + "; the others: RUNDIR")
       ->required();
-  cmd->add_option("-o,--output", args->output, "SVG file to write")->required();
+  cmd->add_option("-o,--output", args->output, "Figure file to write: .svg, .pdf (vector) or .png (300 dpi), by its extension")->required();
   cmd->add_option("--format", args->format, "Input format when the extension does not tell")
       ->check(CLI::IsMember({"vect", "tsv", "xyz", "txt", "csv", "json"}));
   cmd->add_option("--struts", args->struts,
