@@ -80,7 +80,7 @@ std::function<int()> add_make_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "make",
       "Write a start curve from the catalog: trefoil, figure-eight, unknot, hopf, "
-      "borromean, torus:P,Q (torus knots and links), lissajous:NX,NY,NZ[,PX,PY,PZ], "
+      "borromean, torus:P,Q (torus knots and links), lissajous:NX,NY,NZ[,PX,PY,PZ], chains and necklaces of rings (chain:RINGS, necklace:RINGS), "
       "or any knot or link from its DT code (dt:4 6 2), PD code (pd:[[1,5,2,4],...]) or name (7_4, L6a4, "
       "6^3_2: from the Knot Atlas codes of the reference data)");
   cmd->add_option("spec", args->spec, catalog::curve_spec_help() + "; e.g. torus:3,4 or trefoil:200 (N vertices)")

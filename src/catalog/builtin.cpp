@@ -89,7 +89,7 @@ geom::Link borromean_rings(int vertices) {
 
 std::vector<std::string> builtin_names() {
   return {"trefoil", "figure-eight", "circle", "unknot", "hopf", "hopf-loose", "borromean", "torus:P,Q",
-          "lissajous:NX,NY,NZ[,PX,PY,PZ]"};
+          "lissajous:NX,NY,NZ[,PX,PY,PZ]", "chain:RINGS", "necklace:RINGS"};
 }
 
 namespace {
@@ -166,6 +166,13 @@ geom::Link builtin_curve(const std::string& spec) {
         v.size() == 6 ? std::array<double, 3>{v[3], v[4], v[5]} : std::array<double, 3>{0.1, 0.7, 0.0};
     return lissajous_knot(f, phase, n ? n : 40 * (f[0] + f[1] + f[2]));
   }
+  if (name == "chain" || name == "necklace") {  // chain:RINGS[:N], N vertices per ring
+    if (parts.size() < 2 || parts.size() > 3)
+      throw std::invalid_argument("builtin:" + spec + ": expected " + name + ":RINGS[:N]");
+    const int rings = as_int(spec, numbers(spec, parts[1], 1)[0]);
+    const int n = parts.size() == 3 ? vertex_count(spec, parts[2]) : 40;
+    return name == "chain" ? ring_chain(rings, n) : ring_necklace(rings, n);
+  }
   if (parts.size() > 2)
     throw std::invalid_argument("builtin:" + spec + ": expected NAME or NAME:VERTICES");
   const int n = parts.size() == 2 ? vertex_count(spec, parts[1]) : 0;
@@ -178,7 +185,7 @@ geom::Link builtin_curve(const std::string& spec) {
   throw std::invalid_argument(
       "builtin:" + spec +
       ": unknown curve (expected trefoil, figure-eight, circle, unknot, hopf, hopf-loose, "
-      "borromean, torus:P,Q or lissajous:NX,NY,NZ[,PX,PY,PZ])");
+      "borromean, torus:P,Q, lissajous:NX,NY,NZ[,PX,PY,PZ], chain:RINGS or necklace:RINGS)");
 }
 
 }  // namespace taut::catalog

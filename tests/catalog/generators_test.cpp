@@ -2,7 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
+#include <vector>
+
+#include <tuple>
+
 #include "taut/catalog/builtin.hpp"
+#include "taut/topology/isotopy.hpp"
 #include "taut/topology/identify.hpp"
 
 namespace taut::catalog {
@@ -46,6 +53,32 @@ TEST(Generators, LissajousKnotsAreKnotsAndBadParametersAreRefused) {
   EXPECT_THROW(builtin_curve("lissajous:3,2,7:2"), std::invalid_argument);
   EXPECT_EQ(builtin_curve("lissajous:3,2,5,1.5,0.2,0:300").vertex_count(), 300);
   EXPECT_EQ(builtin_curve("unknot").vertex_count(), 100);
+}
+
+// Each ring links its neighbours once and no other ring: lk(i, j) = +-1 for |i - j| = 1 (and for
+// the necklace's first and last), 0 otherwise; the curves keep a clearance.
+TEST(Generators, ChainsAndNecklacesLinkEachRingWithItsNeighboursOnly) {
+  int compared = 0;
+  for (const auto& [name, rings, closed] : std::vector<std::tuple<std::string, int, bool>>{
+           {"chain", 2, false}, {"chain", 6, false}, {"necklace", 5, true}, {"necklace", 8, true}}) {
+    const geom::Link link = builtin_curve(name + ":" + std::to_string(rings));
+    ASSERT_EQ(link.component_count(), rings);
+    EXPECT_GT(topology::clearance(link), 0.05) << name;
+    const auto lk = topology::identify(link).linking_numbers;
+    ASSERT_EQ(lk.size(), static_cast<size_t>(rings * (rings - 1) / 2));
+    size_t k = 0;
+    for (int i = 0; i < rings; ++i)
+      for (int j = i + 1; j < rings; ++j, ++k) {
+        const bool neighbours = j == i + 1 || (closed && i == 0 && j == rings - 1);
+        EXPECT_EQ(std::abs(lk[k]), neighbours ? 1 : 0) << name << rings << " lk(" << i << "," << j << ")";
+        ++compared;
+      }
+  }
+  EXPECT_EQ(compared, 1 + 15 + 10 + 28);
+  EXPECT_THROW(builtin_curve("necklace:4"), std::invalid_argument);
+  EXPECT_THROW(builtin_curve("chain:1"), std::invalid_argument);
+  EXPECT_THROW(builtin_curve("chain:x"), std::invalid_argument);
+  EXPECT_EQ(builtin_curve("chain:3:25").vertex_count(), 75);
 }
 
 }  // namespace

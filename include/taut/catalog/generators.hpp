@@ -20,4 +20,16 @@ geom::Link torus_link(int p, int q, int vertices_per_component);
 geom::Link lissajous_knot(const std::array<int, 3>& frequencies,
                           const std::array<double, 3>& phases, int vertices);
 
+/// A chain of `rings` round unit rings (`vertices` each): ring k centred 1.5 k along x, in the
+/// plane of x and y (k even) or x and z (k odd), so each passes through its neighbours' disks
+/// once (linking number +-1) and misses the others. Throws std::invalid_argument unless rings >= 2
+/// and vertices >= 3.
+geom::Link ring_chain(int rings, int vertices);
+
+/// A closed chain (necklace) of `rings` >= 5 unit rings (fewer do not fit round the circle): centred on a circle with 1.5 between
+/// neighbours, each ring's plane holding that circle's tangent and turned about it by m pi / rings
+/// from its predecessor's (m the odd number nearest rings / 2, so the last ring is turned from the
+/// first by the same angle): every ring linked once with each neighbour, the last with the first.
+geom::Link ring_necklace(int rings, int vertices);
+
 }  // namespace taut::catalog
