@@ -38,11 +38,11 @@ std::string header(int w, int h) {
 }  // namespace
 
 std::string contact_map_svg(const ContactMap& m) {
-  constexpr double size = 480, margin = 40;
+  constexpr double size = 480, margin = 48;
   auto px = [&](double f) { return margin + f * size; };
   auto py = [&](double f) { return margin + (1 - f) * size; };
   std::string out =
-      header(static_cast<int>(size + 2 * margin), static_cast<int>(size + 2 * margin + 20));
+      header(static_cast<int>(size + 2 * margin), static_cast<int>(size + 2 * margin + 24));
   out += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\">{}</text>\n",
                      margin + size / 2, escape(m.title));
   out += fmt::format(
@@ -66,10 +66,26 @@ std::string contact_map_svg(const ContactMap& m) {
     out += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"4\" height=\"4\"/>\n", px(k) - 2,
                        py(k) - 2);
   out += "</g>\n";
+  // Ticks and labels on both axes at quarters of the length.
+  out += "<g class=\"ticks\" font-size=\"11\" stroke=\"#444\">\n";
+  for (int q = 0; q <= 4; ++q) {
+    const double f = q / 4.0;
+    const std::string label = q == 0 ? "0" : q == 4 ? "1" : fmt::format("{:g}", f);
+    out += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\"/>\n", px(f), py(0), py(0) + 5);
+    out += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" stroke=\"none\">{}</text>\n", px(f),
+                       py(0) + 17, label);
+    out += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{2:.2f}\" y2=\"{1:.2f}\"/>\n", px(0) - 5, py(f), px(0));
+    out += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\" stroke=\"none\">{}</text>\n", px(0) - 8,
+                       py(f) + 4, label);
+  }
+  out += "</g>\n";
   out += fmt::format(
       "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">arc length s (fraction of the "
       "length)</text>\n",
-      margin + size / 2, size + 2 * margin + 8);
+      margin + size / 2, size + 2 * margin + 14);
+  out += fmt::format(
+      "<text x=\"14\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 14 {0})\">arc length t</text>\n",
+      margin + size / 2);
   return out + "</svg>\n";
 }
 

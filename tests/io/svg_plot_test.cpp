@@ -28,8 +28,15 @@ TEST(SvgPlot, ContactMapDrawsEachStrutTwiceBandsAndKinks) {
   EXPECT_EQ(count(bands, "<rect"), 2);
   const auto kinks = svg.substr(svg.find("class=\"kinks\""));
   EXPECT_EQ(count(kinks, "<rect"), 1);
-  // The strut at (0.1, 0.6): x = 40 + 0.1 * 480, y = 40 + (1 - 0.6) * 480.
-  EXPECT_NE(svg.find("cx=\"88.00\" cy=\"232.00\""), std::string::npos);
+  // The strut at (0.1, 0.6): x = 48 + 0.1 * 480, y = 48 + (1 - 0.6) * 480.
+  EXPECT_NE(svg.find("cx=\"96.00\" cy=\"240.00\""), std::string::npos);
+  // Ticks at quarters on both axes, labelled, and both axes named.
+  const auto ticks = svg.substr(svg.find("class=\"ticks\""));
+  EXPECT_EQ(count(ticks, "<line"), 10);
+  EXPECT_EQ(count(ticks, ">0.25</text>"), 2);
+  EXPECT_EQ(count(ticks, ">0.75</text>"), 2);
+  EXPECT_NE(svg.find("arc length s"), std::string::npos);
+  EXPECT_NE(svg.find("arc length t"), std::string::npos);
 }
 
 TEST(SvgPlot, LinePlotBreaksAtNonFiniteValuesAndShadesHighlights) {
