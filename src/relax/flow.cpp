@@ -22,23 +22,13 @@ namespace {
 
 constexpr size_t kSettleWindow = 10;
 
-Eigen::VectorXd edge_lengths_of(const geom::Link& link) {
-  const auto edges = detail::edges_of(link);
+Eigen::VectorXd lengths_of(const std::vector<detail::Edge>& edges) {
   Eigen::VectorXd l(static_cast<long>(edges.size()));
   for (size_t k = 0; k < edges.size(); ++k) l[static_cast<long>(k)] = edges[k].length;
   return l;
 }
 
-Eigen::VectorXd mean_free(Eigen::VectorXd v) {
-  const long n = v.size() / 3;
-  for (int a = 0; a < 3; ++a) {
-    double mean = 0;
-    for (long i = 0; i < n; ++i) mean += v[3 * i + a];
-    mean /= static_cast<double>(n);
-    for (long i = 0; i < n; ++i) v[3 * i + a] -= mean;
-  }
-  return v;
-}
+Eigen::VectorXd edge_lengths_of(const geom::Link& link) { return lengths_of(detail::edges_of(link)); }
 
 // The steepest descent in the metric M (L2, or A coordinate by coordinate) among the fields that
 // keep the barycentre (M^-1 is mean-free) and, to first order, the edge lengths or the total length.
@@ -49,11 +39,7 @@ Eigen::VectorXd descent(const Eigen::VectorXd& g, const geom::Link& link, const 
                                       ? sobolev_inverse(sobolev_matrix(link, options.energy))
                                       : Eigen::MatrixXd::Identity(n, n);
   if (options.edge_lengths) return solve_keeping_edge_lengths(inverse, link, f);
-  using Field = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
-  const auto solve = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-    const Field u = inverse * Eigen::Map<const Field>(v.data(), n, 3);
-    return Eigen::Map<const Eigen::VectorXd>(u.data(), 3 * n);
-  };
+  const auto solve = [&](const Eigen::VectorXd& v) { return apply_per_coordinate(inverse, v); };
   Eigen::VectorXd total = Eigen::VectorXd::Zero(3 * n);
   for (const auto& e : detail::edges_of(link)) total += e.length_gradient(3 * n);
   return constrained_solve(solve, f, {total});
@@ -63,9 +49,9 @@ Eigen::VectorXd descent(const Eigen::VectorXd& g, const geom::Link& link, const 
 // is sparse (edges meet only their neighbours).
 bool restore_edge_lengths(geom::Link& link, const Eigen::VectorXd& wanted) {
   for (int iteration = 0; iteration < 10; ++iteration) {
-    const Eigen::VectorXd r = edge_lengths_of(link) - wanted;
-    if (r.cwiseAbs().maxCoeff() <= 1e-12 * wanted.maxCoeff()) return true;
     const auto edges = detail::edges_of(link);
+    const Eigen::VectorXd r = lengths_of(edges) - wanted;
+    if (r.cwiseAbs().maxCoeff() <= 1e-12 * wanted.maxCoeff()) return true;
     const long size = 3 * link.vertex_count(), m = static_cast<long>(edges.size());
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(6 * edges.size());

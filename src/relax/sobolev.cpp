@@ -3,7 +3,6 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <vector>
 
 #include "edges.hpp"
@@ -14,6 +13,8 @@ namespace {
 
 using geom::Vec3;
 using detail::Edge;
+// A stacked field (x0, y0, z0, x1, ...) seen as V rows of three coordinates.
+using Field = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 // The per-coordinate solve with the barycentre held: [A 1; 1^t 0] [g; m] = [f; 0].
 Eigen::MatrixXd with_mean_row(const Eigen::MatrixXd& a) {
@@ -71,7 +72,6 @@ Eigen::VectorXd solve_keeping_edge_lengths(const Eigen::MatrixXd& inverse, const
                                            const Eigen::VectorXd& f) {
   const auto edges = detail::edges_of(link);
   const long n = inverse.rows(), m = static_cast<long>(edges.size());
-  using Field = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
   const Field d0 = inverse * Eigen::Map<const Field>(f.data(), n, 3);
   Eigen::MatrixXd s(m, m);
   Eigen::VectorXd c_d0(m);
@@ -98,19 +98,16 @@ Eigen::VectorXd solve_keeping_edge_lengths(const Eigen::MatrixXd& inverse, const
   return Eigen::Map<const Eigen::VectorXd>(d.data(), 3 * n);
 }
 
-std::function<Eigen::VectorXd(const Eigen::VectorXd&)> sobolev_solver(const Eigen::MatrixXd& a) {
-  const long n = a.rows();
-  auto lu = std::make_shared<Eigen::PartialPivLU<Eigen::MatrixXd>>(with_mean_row(a));
-  return [lu, n](const Eigen::VectorXd& f) {
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n + 1, 3);
-    for (long i = 0; i < n; ++i)
-      for (int c = 0; c < 3; ++c) rhs(i, c) = f[3 * i + c];
-    const Eigen::MatrixXd x = lu->solve(rhs);
-    Eigen::VectorXd g(3 * n);
-    for (long i = 0; i < n; ++i)
-      for (int c = 0; c < 3; ++c) g[3 * i + c] = x(i, c);
-    return g;
-  };
+Eigen::VectorXd apply_per_coordinate(const Eigen::MatrixXd& m, const Eigen::VectorXd& field) {
+  const long n = m.rows();
+  const Field out = m * Eigen::Map<const Field>(field.data(), n, 3);
+  return Eigen::Map<const Eigen::VectorXd>(out.data(), 3 * n);
+}
+
+Eigen::VectorXd mean_free(Eigen::VectorXd field) {
+  Eigen::Map<Field> rows(field.data(), field.size() / 3, 3);
+  rows.rowwise() -= rows.colwise().mean();
+  return field;
 }
 
 Eigen::VectorXd constrained_solve(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& solve,
@@ -131,7 +128,10 @@ Eigen::VectorXd constrained_solve(const std::function<Eigen::VectorXd(const Eige
 
 Eigen::VectorXd sobolev_gradient(const Eigen::MatrixXd& a, const Eigen::VectorXd& differential,
                                  const Eigen::VectorXd& length_gradient) {
-  return constrained_solve(sobolev_solver(a), differential, {length_gradient});
+  const Eigen::MatrixXd inverse = sobolev_inverse(a);
+  // G inverts A on mean-free fields: the means go to the barycentre's multiplier.
+  const auto solve = [&](const Eigen::VectorXd& v) { return apply_per_coordinate(inverse, mean_free(v)); };
+  return constrained_solve(solve, differential, {length_gradient});
 }
 
 }  // namespace taut::relax

@@ -25,9 +25,11 @@ namespace taut::relax {
 /// the constants as its kernel.
 Eigen::MatrixXd sobolev_matrix(const geom::Link& link, const TangentPointOptions& options = {});
 
-/// f -> the field g with A g = f coordinate by coordinate and sum g = 0 (the barycentre held):
-/// one LU of [A 1; 1^t 0], reused by every call.
-std::function<Eigen::VectorXd(const Eigen::VectorXd&)> sobolev_solver(const Eigen::MatrixXd& a);
+/// A V x V matrix applied to each coordinate of a field stacked as (x0, y0, z0, x1, ...) (3V).
+Eigen::VectorXd apply_per_coordinate(const Eigen::MatrixXd& m, const Eigen::VectorXd& field);
+
+/// The field with each coordinate's mean removed (the barycentre's motion).
+Eigen::VectorXd mean_free(Eigen::VectorXd field);
 
 /// M^-1 f made tangent to the constraints whose gradients are `rows` (C d = 0), M-orthogonally:
 /// d = M^-1 f - Y lambda with Y = M^-1 C^t and (C Y) lambda = C M^-1 f (least squares where the
@@ -51,6 +53,7 @@ Eigen::VectorXd solve_keeping_edge_lengths(const Eigen::MatrixXd& inverse, const
 /// The Sobolev gradient: the field g (3V, stacked as the energy's gradient) with
 /// <g, v>_A = <differential, v> for every v that keeps the barycentre and, to first order, the
 /// total length, and that itself keeps them. `length_gradient` is the total length's gradient.
+/// Through sobolev_inverse, as the flow computes it.
 Eigen::VectorXd sobolev_gradient(const Eigen::MatrixXd& a, const Eigen::VectorXd& differential,
                                  const Eigen::VectorXd& length_gradient);
 
