@@ -16,6 +16,7 @@ add_library(taut
   io/svg_plot.cpp
   io/struts_file.cpp
   io/figure_file.cpp
+  io/csv_line.cpp
   thickness/minrad.cpp
   thickness/critical_pairs.cpp
   thickness/thickness.cpp

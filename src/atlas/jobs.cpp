@@ -8,8 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "csv.hpp"
 #include "taut/catalog/curve_spec.hpp"
+#include "taut/io/csv_line.hpp"
 
 namespace taut::atlas {
 namespace {
@@ -88,7 +88,7 @@ std::vector<std::string> table_selection(const std::string& selection, const std
   if (!in) throw std::invalid_argument(table_csv + ": cannot be read (set TAUT_SHARED to the shared folder)");
   std::string line;
   std::getline(in, line);
-  const auto header = detail::csv_fields(line);
+  const auto header = io::csv_fields(line);
   auto index = [&](const std::string& name) {
     const auto it = std::find(header.begin(), header.end(), name);
     if (it == header.end()) throw std::invalid_argument(table_csv + ":1: expected a column '" + name + "'");
@@ -100,7 +100,7 @@ std::vector<std::string> table_selection(const std::string& selection, const std
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
-    const auto f = detail::csv_fields(line);
+    const auto f = io::csv_fields(line);
     int c = 0, x = 0;
     try {
       c = std::stoi(f.at(components));

@@ -1,7 +1,5 @@
 #include "taut/atlas/summary.hpp"
 
-#include "csv.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -9,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "taut/io/csv_line.hpp"
 
 namespace taut::atlas {
 
@@ -36,7 +36,7 @@ std::map<std::string, Published> read_published(const std::string& path) {
   while (std::getline(in, line)) {
     ++number;
     if (line.empty() || line[0] == '#' || line.rfind("knot,", 0) == 0) continue;
-    const auto fields = detail::csv_fields(line);
+    const auto fields = io::csv_fields(line);
     if (column.empty() && fields[0] == "type") {
       for (size_t k = 0; k < fields.size(); ++k) column[fields[k]] = k;
       if (!column.count("rop_p")) throw std::invalid_argument(fmt::format("{}:{}: expected a rop_p column", path, number));

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 
 #include "taut/catalog/builtin.hpp"
 #include "taut/catalog/diagram_curve.hpp"
+#include "taut/io/csv_line.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/io/parse_error.hpp"
 #include "taut/topology/invariant_table.hpp"
@@ -55,9 +57,13 @@ const std::map<std::string, std::string>& rolfsen_links(const CurveSpecOptions& 
   if (inserted) {
     std::ifstream in(file);
     std::string line;
-    while (std::getline(in, line)) {
-      const size_t a = line.find(','), b = a == std::string::npos ? a : line.find(',', a + 1);
-      if (b != std::string::npos && b > a + 1) it->second[line.substr(0, a)] = line.substr(a + 1, b - a - 1);
+    std::getline(in, line);
+    const auto header = io::csv_fields(line);
+    const auto column = [&](const char* name) { return std::find(header.begin(), header.end(), name) - header.begin(); };
+    const auto type = static_cast<size_t>(column("type")), atlas = static_cast<size_t>(column("thistlethwaite"));
+    while (atlas < header.size() && std::getline(in, line)) {
+      const auto f = io::csv_fields(line);
+      if (atlas < f.size() && type < f.size() && !f[atlas].empty()) it->second[f[type]] = f[atlas];
     }
   }
   return it->second;

@@ -1,13 +1,8 @@
-#pragma once
-// (Private to src/atlas.) Splitting a CSV line, for the published tables.
+#include "taut/io/csv_line.hpp"
 
-#include <string>
-#include <vector>
+namespace taut::io {
 
-namespace taut::atlas::detail {
-
-// One CSV line's fields; double quotes around a field allow commas ("" is a quote).
-inline std::vector<std::string> csv_fields(const std::string& line) {
+std::vector<std::string> csv_fields(const std::string& line) {
   std::vector<std::string> out(1);
   bool quoted = false;
   for (size_t i = 0; i < line.size(); ++i) {
@@ -26,4 +21,4 @@ inline std::vector<std::string> csv_fields(const std::string& line) {
   return out;
 }
 
-}  // namespace taut::atlas::detail
+}  // namespace taut::io
