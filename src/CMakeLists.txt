@@ -74,6 +74,8 @@ add_library(taut
   atlas/pool.cpp
   atlas/summary.cpp
   atlas/starts.cpp
+  atlas/settings.cpp
+  atlas/shipped.cpp
   report/plots.cpp
   report/frames.cpp
   report/report.cpp

@@ -24,6 +24,8 @@
 #include "curve_input.hpp"
 #include "taut/atlas/jobs.hpp"
 #include "taut/atlas/pool.hpp"
+#include "taut/atlas/settings.hpp"
+#include "taut/atlas/shipped.hpp"
 #include "taut/atlas/starts.hpp"
 #include "taut/atlas/store.hpp"
 #include "taut/atlas/summary.hpp"
@@ -47,45 +49,13 @@ void request_stop(int) { g_stop = true; }
 struct AtlasArgs {
   std::vector<std::string> inputs;
   std::string table;  ///< --table: types of the reference table, added to the inputs
-  std::string db, runs, format = "text", against, output;
+  std::string db, runs, format = "text", against, output, export_dir;
   int jobs = 1;
-  std::vector<double> refine;
-  double stop_residual = 1e-3, time_limit = 60, stage_time_limit = 0;
-  int coarsen = 0;         ///< 0: the pipeline chooses
-  double resolution = -1;  ///< < 0: the pipeline chooses
-  std::string relax = "auto";  ///< auto: the pipeline relaxes rough starts
-  long max_steps = 0;
+  atlas::RunSettings run;  ///< what each run is given (the database's settings key)
   bool summary = false, mpi = false;
   // One run in a process of its own (what the pool's workers start): its row goes to row_file.
   std::string run_one_input, run_one_name, row_file;
 };
-
-// --refine as given: "2,4,8".
-std::string refine_list(const AtlasArgs& a) {
-  std::string list;
-  for (double r : a.refine) {
-    if (!list.empty()) list += ',';
-    list += fmt::format("{:g}", r);
-  }
-  return list;
-}
-
-// --refine and --stage-time-limit as the atlas and tighten both spell them.
-void add_stage_arguments(const AtlasArgs& a, std::vector<std::string>& args) {
-  if (!a.refine.empty()) args.insert(args.end(), {"--refine", refine_list(a)});
-  if (a.stage_time_limit > 0)
-    args.insert(args.end(), {"--stage-time-limit", fmt::format("{:g}", a.stage_time_limit)});
-}
-
-std::string settings_of(const AtlasArgs& a) {
-  std::string key = fmt::format("refine={};stop_residual={:g};time_limit={:g};max_steps={};sticks=redrawn:3/32;pipeline=auto-2",
-                                refine_list(a), a.stop_residual, a.time_limit, a.max_steps);
-  if (a.stage_time_limit > 0) key += fmt::format(";stage_time_limit={:g}", a.stage_time_limit);
-  if (a.coarsen > 0) key += fmt::format(";coarsen={}", a.coarsen);
-  if (a.resolution >= 0) key += fmt::format(";resolution={:g}", a.resolution);
-  if (a.relax != "auto") key += ";relax=" + a.relax;
-  return key;
-}
 
 std::string last_line(const fs::path& log) {
   std::ifstream in(log);
@@ -123,20 +93,6 @@ int run_child(const std::vector<std::string>& args, const fs::path& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// The options of each run: the default pipeline with the atlas's budgets and stages.
-tighten::PipelineOptions pipeline_options(const AtlasArgs& a) {
-  tighten::PipelineOptions o;
-  o.tighten.stop_residual = a.stop_residual;
-  o.tighten.time_limit = a.time_limit;
-  if (a.max_steps > 0) o.tighten.max_steps = a.max_steps;
-  o.refine = a.refine;
-  o.stage_time_limit = a.stage_time_limit;
-  if (a.coarsen > 0) o.coarsen = a.coarsen;
-  if (a.resolution >= 0) o.resolution = a.resolution;
-  if (a.relax != "auto") o.relax = a.relax == "yes";
-  return o;
-}
-
 // Eight hex digits of the settings (FNV-1a): the run folders of different settings apart.
 std::string settings_digest(const std::string& settings) {
   std::uint64_t h = 14695981039346656037ull;
@@ -147,27 +103,10 @@ std::string settings_digest(const std::string& settings) {
 // The arguments of `taut atlas` that run one job in a child process.
 std::vector<std::string> child_arguments(const AtlasArgs& a, const atlas::Job& job,
                                          const fs::path& row_file) {
-  std::vector<std::string> args = {"atlas",
-                                   "--db",
-                                   a.db,
-                                   "--runs",
-                                   a.runs,
-                                   "--run-one",
-                                   job.input,
-                                   "--name",
-                                   job.name,
-                                   "--row-file",
-                                   row_file.string(),
-                                   "--stop-residual",
-                                   fmt::format("{:g}", a.stop_residual),
-                                   "--time-limit-per-run",
-                                   fmt::format("{:g}", a.time_limit),
-                                   "--max-steps-per-run",
-                                   std::to_string(a.max_steps)};
-  add_stage_arguments(a, args);
-  if (a.coarsen > 0) args.insert(args.end(), {"--coarsen", std::to_string(a.coarsen)});
-  if (a.resolution >= 0) args.insert(args.end(), {"--resolution", fmt::format("{:g}", a.resolution)});
-  if (a.relax != "auto") args.insert(args.end(), {"--relax", a.relax});
+  std::vector<std::string> args = {"atlas", "--db", a.db, "--runs", a.runs, "--run-one", job.input,
+                                   "--name", job.name, "--row-file", row_file.string()};
+  const auto settings = a.run.arguments();
+  args.insert(args.end(), settings.begin(), settings.end());
   return args;
 }
 
@@ -179,6 +118,7 @@ atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas:
   row.input = job.input;
   row.name = job.name;
   row.settings = settings;
+  row.machine = atlas::machine_description();
   const fs::path runs(a.runs);
   // One run folder per input and settings: a re-run with other settings must not take up the
   // results of the first.
@@ -223,7 +163,7 @@ atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas:
   tighten::RunRequest request;
   request.input_name = start.string();
   request.input = curve;
-  request.options = pipeline_options(a);
+  request.options = a.run.pipeline_options();
   request.dir = rundir.string();
   request.resume = fs::exists(rundir / "checkpoint.json");
   const auto keep_going = [](const tighten::TightenProgress&, int) { return !g_stop.load(); };
@@ -283,6 +223,43 @@ int run_summary(const AtlasArgs& a) {
   return kExitOk;
 }
 
+// `--export DIR`: the rows of these settings with their final curves, as a shipped atlas (atlas/shipped.hpp).
+int run_export(const AtlasArgs& a) {
+  try {
+    if (!fs::exists(a.db)) throw std::invalid_argument(a.db + ": no such database");
+    if (fs::exists(a.export_dir) && !fs::is_empty(a.export_dir) && !fs::exists(fs::path(a.export_dir) / "atlas.csv"))
+      throw std::invalid_argument(a.export_dir + ": exists and is not a shipped atlas (no atlas.csv); refusing to write into it");
+    const atlas::Store store(a.db);
+    const std::string settings = a.run.key();
+    std::vector<atlas::ShippedCurve> curves;
+    int other_settings = 0, without_result = 0;
+    for (const auto& row : store.rows()) {
+      if (row.settings != settings) {
+        ++other_settings;
+        continue;
+      }
+      if (!row.error.empty()) {
+        ++without_result;
+        continue;
+      }
+      curves.push_back(atlas::ship(row, io::read_curve_file((fs::path(row.rundir) / "final.vect").string())));
+      std::cout << fmt::format("{:<10} {:<16} Rop_p {:.6f}  smooth {:.6f}  {} vertices\n", curves.back().row.name,
+                               curves.back().row.type, curves.back().row.rop_p, curves.back().row.smooth_rop,
+                               curves.back().row.vertices);
+    }
+    atlas::write_shipped(a.export_dir, curves);
+    std::cout << fmt::format("{} rows shipped to {}/atlas.csv ({} without a result, {} of other settings left out)\n",
+                             curves.size(), a.export_dir, without_result, other_settings);
+  } catch (const io::ParseError& e) {
+    std::cerr << "taut atlas: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "taut atlas: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
 // The reference table of Ashton et al.'s Tables 3-5 in the shared data (TAUT_SHARED).
 std::string reference_table() {
   return catalog::reference_data_dir() + "/reference_values/ashton2011_ropelength.csv";
@@ -290,6 +267,7 @@ std::string reference_table() {
 
 int run_atlas(AtlasArgs& a) {
   if (a.summary) return run_summary(a);
+  if (!a.export_dir.empty()) return run_export(a);
   if (!a.table.empty()) {
     try {
       const auto names = atlas::table_selection(a.table, reference_table());
@@ -303,13 +281,18 @@ int run_atlas(AtlasArgs& a) {
     std::cerr << "taut atlas: give INPUTS (files, folders, catalog names), --table, or --summary\n";
     return kExitBadInput;
   }
-  if (a.jobs < 1 || !(a.stop_residual > 0) || a.time_limit < 0 || a.max_steps < 0) {
-    std::cerr << "taut atlas: expected --jobs >= 1, --stop-residual > 0, --time-limit-per-run >= "
-                 "0, --max-steps-per-run >= 0\n";
+  if (a.jobs < 1) {
+    std::cerr << "taut atlas: expected --jobs >= 1\n";
+    return kExitBadInput;
+  }
+  try {
+    a.run.validate();
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "taut atlas: " << e.what() << "\n";
     return kExitBadInput;
   }
   if (a.runs.empty()) a.runs = fs::path(a.db).replace_extension(".runs").string();
-  const std::string settings = settings_of(a);
+  const std::string settings = a.run.key();
   if (!a.run_one_input.empty()) {  // the child of a worker
     // Ctrl-C reaches the whole process group: the run stops with a checkpoint to resume from.
     std::signal(SIGINT, request_stop);
@@ -414,34 +397,38 @@ std::function<int()> add_atlas_command(CLI::App& app) {
   cmd->add_option("--db", a->db, "SQLite database of the results")->required();
   cmd->add_option("--runs", a->runs, "Folder of the run directories (default: DB name with .runs)");
   cmd->add_option("--jobs", a->jobs, "Worker processes run at once")->capture_default_str();
-  cmd->add_option("--refine", a->refine,
+  cmd->add_option("--refine", a->run.refine,
                   "Refinement stages of each tightening (vertices per unit ropelength)")
       ->delimiter(',');
-  cmd->add_option("--stop-residual", a->stop_residual, "Stop each run at this residual")
+  cmd->add_option("--stop-residual", a->run.stop_residual, "Stop each run at this residual")
       ->capture_default_str();
-  cmd->add_option("--time-limit-per-run", a->time_limit, "CPU seconds per run (0: none)")
+  cmd->add_option("--time-limit-per-run", a->run.time_limit, "CPU seconds per run (0: none)")
       ->capture_default_str();
-  cmd->add_option("--max-steps-per-run", a->max_steps, "Steps per stage of each run (0: no limit)")
+  cmd->add_option("--max-steps-per-run", a->run.max_steps, "Steps per stage of each run (0: no limit)")
       ->capture_default_str();
-  cmd->add_option("--stage-time-limit", a->stage_time_limit,
+  cmd->add_option("--stage-time-limit", a->run.stage_time_limit,
                   "CPU seconds per stage of each run, within --time-limit-per-run (0: none; e.g. "
                   "--refine 0,2,4 --stage-time-limit 20 always reaches the last stage)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--coarsen", a->coarsen,
+  cmd->add_option("--coarsen", a->run.coarsen,
                   "Coarse start of each run on every K-th vertex (1: none; default: chosen by the pipeline, "
                   "as for taut tighten)")
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--resolution", a->resolution,
+  cmd->add_option("--resolution", a->run.resolution,
                   "Vertices per unit ropelength each result has at least (0: the start's counts; default: "
                   "as for taut tighten)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--relax", a->relax, "Relax each start first: auto (rough starts, as taut tighten), yes or no")
+  cmd->add_option("--relax", a->run.relax, "Relax each start first: auto (rough starts, as taut tighten), yes or no")
       ->check(CLI::IsMember({"auto", "yes", "no"}))
       ->capture_default_str();
   cmd->add_flag("--mpi", a->mpi,
                 "Under mpirun: rank 0 owns the database, the other ranks run the jobs");
   cmd->add_flag("--summary", a->summary, "Print the table of results instead of running");
+  cmd->add_option("--export", a->export_dir,
+                  "Instead of running: write the rows of these settings as a shipped atlas into DIR (each final curve "
+                  "at thickness 1/2 in DIR/curves/, its row measured again from that file in DIR/atlas.csv; "
+                  "rows already there are kept or replaced by name)");
   cmd->add_option("--format", a->format, "Summary format")
       ->check(CLI::IsMember({"text", "csv", "html"}));
   cmd->add_option("--against", a->against,

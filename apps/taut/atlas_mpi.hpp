@@ -30,7 +30,8 @@ inline nlohmann::json row_to_json(const atlas::Row& r) {
           {"termination", r.termination},
           {"type_preserved", r.type_preserved},
           {"rundir", r.rundir},
-          {"error", r.error}};
+          {"error", r.error},
+          {"machine", r.machine}};
 }
 
 inline atlas::Row row_from_json(const nlohmann::json& j) {
@@ -50,6 +51,7 @@ inline atlas::Row row_from_json(const nlohmann::json& j) {
   r.type_preserved = j["type_preserved"];
   r.rundir = j["rundir"];
   r.error = j["error"];
+  r.machine = j.value("machine", "");
   return r;
 }
 

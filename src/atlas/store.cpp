@@ -31,7 +31,7 @@ CREATE TABLE IF NOT EXISTS runs (
   input TEXT NOT NULL, name TEXT NOT NULL, settings TEXT NOT NULL,
   knot_type TEXT, components INTEGER, vertices INTEGER,
   rop_p REAL, smooth_rop REAL, residual REAL, steps INTEGER, cpu_seconds REAL,
-  termination TEXT, type_preserved INTEGER, rundir TEXT, error TEXT,
+  termination TEXT, type_preserved INTEGER, rundir TEXT, error TEXT, machine TEXT,
   finished_at TEXT DEFAULT (datetime('now')),
   PRIMARY KEY (input, settings));
 )";
@@ -39,7 +39,7 @@ CREATE TABLE IF NOT EXISTS runs (
 constexpr const char* kColumns =
     "input, name, settings, knot_type, components, vertices, rop_p, smooth_rop, residual, steps, "
     "cpu_seconds, "
-    "termination, type_preserved, rundir, error";
+    "termination, type_preserved, rundir, error, machine";
 
 std::string text(sqlite3_stmt* s, int i) {
   const auto* t = sqlite3_column_text(s, i);
@@ -63,6 +63,8 @@ Row read_row(sqlite3_stmt* s) {
   r.type_preserved = sqlite3_column_int(s, 12) != 0;
   r.rundir = text(s, 13);
   r.error = text(s, 14);
+  r.machine = text(s, 15);
+  r.finished_at = text(s, 16);
   return r;
 }
 
@@ -73,6 +75,13 @@ struct Statement {
   }
   ~Statement() { sqlite3_finalize(s); }
 };
+
+// Databases of an older taut have no machine column: added (empty in their rows).
+void add_machine_column(const Store::Impl& impl) {
+  Statement st(impl, "SELECT COUNT(*) FROM pragma_table_info('runs') WHERE name = 'machine'");
+  impl.check(sqlite3_step(st.s), "table_info");
+  if (sqlite3_column_int(st.s, 0) == 0) impl.exec("ALTER TABLE runs ADD COLUMN machine TEXT;");
+}
 
 }  // namespace
 
@@ -88,13 +97,14 @@ Store::Store(const std::string& path) : impl_(std::make_unique<Impl>()) {
   sqlite3_busy_timeout(impl_->db, 10000);
   impl_->exec("PRAGMA journal_mode=WAL;");
   impl_->exec(kSchema);
+  add_machine_column(*impl_);
 }
 
 Store::~Store() { sqlite3_close(impl_->db); }
 
 std::optional<Row> Store::find(const std::string& input, const std::string& settings) const {
   Statement st(*impl_,
-               std::string("SELECT ") + kColumns + " FROM runs WHERE input = ?1 AND settings = ?2");
+               std::string("SELECT ") + kColumns + ", finished_at FROM runs WHERE input = ?1 AND settings = ?2");
   sqlite3_bind_text(st.s, 1, input.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(st.s, 2, settings.c_str(), -1, SQLITE_TRANSIENT);
   const int rc = sqlite3_step(st.s);
@@ -106,7 +116,7 @@ std::optional<Row> Store::find(const std::string& input, const std::string& sett
 void Store::put(const Row& r) {
   Statement st(*impl_,
                std::string("INSERT OR REPLACE INTO runs (") + kColumns +
-                   ") VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15)");
+                   ") VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16)");
   int i = 1;
   for (const std::string* t : {&r.input, &r.name, &r.settings, &r.knot_type})
     sqlite3_bind_text(st.s, i++, t->c_str(), -1, SQLITE_TRANSIENT);
@@ -120,6 +130,7 @@ void Store::put(const Row& r) {
   sqlite3_bind_int(st.s, i++, r.type_preserved ? 1 : 0);
   sqlite3_bind_text(st.s, i++, r.rundir.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(st.s, i++, r.error.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(st.s, i++, r.machine.c_str(), -1, SQLITE_TRANSIENT);
   impl_->check(sqlite3_step(st.s), "insert");
 }
 
@@ -131,7 +142,7 @@ std::string Store::integrity() const {
 }
 
 std::vector<Row> Store::rows() const {
-  Statement st(*impl_, std::string("SELECT ") + kColumns + " FROM runs ORDER BY name, settings");
+  Statement st(*impl_, std::string("SELECT ") + kColumns + ", finished_at FROM runs ORDER BY name, settings");
   std::vector<Row> out;
   for (int rc; (rc = sqlite3_step(st.s)) == SQLITE_ROW;) out.push_back(read_row(st.s));
   return out;

@@ -148,7 +148,7 @@ geom::Link read_vect(const std::string& text, const std::string& name) {
   return link;
 }
 
-std::string write_vect(const geom::Link& link) {
+std::string write_vect(const geom::Link& link, int digits) {
   std::string out = "VECT\n";
   for (const auto& line : link.constraint_lines) out += line + "\n";
   size_t ncol = 0;
@@ -162,8 +162,8 @@ std::string write_vect(const geom::Link& link) {
   out += "\n";
   for (const auto& c : link.components)
     for (int i = 0; i < c.vertex_count(); ++i)
-      out += fmt::format("{:.17g} {:.17g} {:.17g}\n", c.vertices(i, 0), c.vertices(i, 1),
-                         c.vertices(i, 2));
+      out += fmt::format("{:.{}g} {:.{}g} {:.{}g}\n", c.vertices(i, 0), digits, c.vertices(i, 1), digits,
+                         c.vertices(i, 2), digits);
   if (ncol > 0) out += "\n";
   for (const auto& c : link.components)
     for (const auto& col : c.colors)

@@ -94,8 +94,20 @@ bool last_of_attempt(const PipelineState& st, int stage) {
 
 // The options a stage runs with: its step and CPU budgets; only the last stage, whose end is the
 // run's result, must pass the plateau test (an earlier one only has to be near critical).
+// Whether the plan ends with a polish stage.
+bool has_polish(const Plan& plan) { return !plan.stages.empty() && plan.stages.back().kind == StageKind::polish; }
+
+// The CPU time by which the stage must end: the run's time limit, less the polish stage's share for
+// the stages before it (0: none).
+double stage_cpu_limit(const PipelineState& st) {
+  const double limit = st.plan.tighten.time_limit;
+  const bool polish = st.plan.stages[static_cast<size_t>(st.stage)].kind == StageKind::polish;
+  return limit > 0 && has_polish(st.plan) && !polish ? (1 - kPolishShare) * limit : limit;
+}
+
 TightenOptions stage_options(const PipelineState& st) {
   TightenOptions o = st.plan.tighten;
+  o.time_limit = stage_cpu_limit(st);
   o.max_steps = st.stage_first_step + st.plan.tighten.max_steps;  // max_steps is per stage
   if (st.plan.stage_time_limit > 0) {
     const double stage_end = st.stage_first_cpu + st.plan.stage_time_limit;
@@ -279,12 +291,15 @@ Plan make_plan(const geom::Link& input, const PipelineOptions& options,
   const double resolution =
       options.resolution.value_or(options.refine.empty() && !constrained ? kMinimumResolution : 0.0);
   if (resolution > 0) plan.stages.push_back({StageKind::polish, resolution, kPolishAttempt, 1});
-  plan.strategy = fmt::format("method {}{}; {}; {}{}", method_name(plan.tighten.method),
+  plan.strategy = fmt::format("method {}{}; {}; {}{}{}", method_name(plan.tighten.method),
                               options.method ? " (as given)" : "", why,
                               options.refine.empty() ? "back to the input's vertex counts"
                                                      : "the given refinement stages",
                               resolution > 0 ? fmt::format("; at least {:g} vertices per unit ropelength", resolution)
-                                             : "");
+                                             : "",
+                              resolution > 0 && plan.tighten.time_limit > 0
+                                  ? fmt::format(" (the starts within {:g} % of the time limit)", 100 * (1 - kPolishShare))
+                                  : "");
   return plan;
 }
 
@@ -367,12 +382,14 @@ PipelineResult run_pipeline(PipelineState& st, const PipelineCallback& progress,
     st.start = {};  // counters and clocks carry on; the method's memory does not
     carry_counters(s, st.start);
     st.stage_started = false;
-    // A stage's own budget ends the stage; the run's time limit ends the run.
-    const double limit = st.plan.tighten.time_limit;
+    // A stage's own budget ends the stage; the run's time limit ends the starts (the polish stage
+    // then has its share) and, in the polish stage, the run.
+    const double limit = stage_cpu_limit(st);
     const bool out_of_time = s.termination == Termination::time_limit && limit > 0 && s.cpu_seconds >= limit;
     const bool polish = stage.kind == StageKind::polish;
     if (!polish && (last_of_attempt(st, st.stage) || out_of_time)) finish_attempt(st, s, result.type_initial);
-    if (out_of_time) break;
+    if (out_of_time && (polish || !has_polish(st.plan))) break;
+    if (out_of_time) st.stage = static_cast<int>(st.plan.stages.size()) - 2;  // on to the polish stage
   }
   // The polish stage's result is the run's; without it, the best start's.
   if (st.records.empty() || st.records.back().stage.kind != StageKind::polish) keep_best(st, result.summary);

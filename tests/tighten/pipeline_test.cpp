@@ -124,6 +124,24 @@ TEST(Pipeline, ACoarseResultIsPolishedToTheMinimumResolution) {
   EXPECT_EQ(plain.summary.vertices, 40);
 }
 
+// A run whose starts would use up its time limit still ends polished to the minimum resolution:
+// the starts stop at (1 - kPolishShare) of the limit. (7_2 as the atlas draws it: the second of
+// its four starts was still running at the limit, and the run ended at 2.6 vertices per unit.)
+TEST(Pipeline, ARunOutOfTimeStillEndsAtTheMinimumResolution) {
+  const geom::Link drawn = catalog::curve_of_spec("7_2");
+  PipelineOptions o;
+  o.tighten.time_limit = 3;
+  PipelineState st;
+  const PipelineResult r = run_plan(drawn, o, &st);
+  ASSERT_FALSE(st.records.empty());
+  EXPECT_LT(st.attempts.size(), coarse_start_candidates(st.plan.coarsen).size());  // the starts were cut short
+  EXPECT_EQ(st.records.back().stage.kind, StageKind::polish);
+  EXPECT_GE(r.summary.vertices, 0.95 * kMinimumResolution * r.summary.ropelength);
+  EXPECT_LE(r.summary.cpu_seconds, o.tighten.time_limit + 0.5);
+  ASSERT_TRUE(r.type_initial && r.type_final);
+  EXPECT_TRUE(topology::same_type(*r.type_initial, *r.type_final));
+}
+
 TEST(Pipeline, NearlyCriticalStartIsTightenedAsItIs) {
   TAUT_REQUIRE_SHARED(path, "tight_cc0/4_1.tsv");
   const geom::Link tight = io::read_curve_file(path);

@@ -26,6 +26,8 @@ struct Row {
   bool type_preserved = false;  ///< the final curve has the input's invariants
   std::string rundir;
   std::string error;  ///< why the run failed ("" when it did not)
+  std::string machine;  ///< what ran it (atlas::machine_description)
+  std::string finished_at;  ///< when the row was stored (UTC, by the database; read only)
 };
 
 /// Whether a stored row needs no new run: a finished run or a refused input (neither changes by

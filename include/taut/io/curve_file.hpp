@@ -22,7 +22,8 @@ geom::Link read_tsv(const std::string& text, const std::string& name);
 geom::Link read_json(const std::string& text, const std::string& name);
 geom::Link parse_curve(const std::string& text, CurveFormat format, const std::string& name);
 
-std::string write_vect(const geom::Link& link);
+/// VECT text of a link, coordinates to `digits` significant digits (17: exact doubles).
+std::string write_vect(const geom::Link& link, int digits = 17);
 std::string write_tsv(const geom::Link& link);
 std::string write_json(const geom::Link& link);
 std::string format_curve(const geom::Link& link, CurveFormat format);

@@ -104,6 +104,11 @@ std::vector<int> coarse_start_candidates(int k);
 constexpr double kMinimumResolution = 4;
 /// The attempt index of the polish stage.
 constexpr int kPolishAttempt = -1;
+/// The share of a run's time limit (TightenOptions::time_limit) kept for the polish stage: the
+/// starts stop at the rest, so that a run out of time still ends at the resolution it promises
+/// (without it, 6 of the atlas's first 24 rows ended at 2.6 vertices per unit, their polish never
+/// reached).
+constexpr double kPolishShare = 0.25;
 
 /// The plan for `input` (validated options). Automatic choices: Method::newton; a coarse start
 /// where the start is far from critical (residual above kNearlyCriticalResidual) and every K-th
