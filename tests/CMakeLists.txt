@@ -78,6 +78,8 @@ add_executable(taut_tests
   atlas/store_test.cpp
   atlas/pool_test.cpp
   atlas/summary_test.cpp
+  atlas/settings_test.cpp
+  atlas/shipped_test.cpp
   atlas/starts_test.cpp
   report/plots_test.cpp
   report/frames_test.cpp

@@ -49,7 +49,7 @@ void request_stop(int) { g_stop = true; }
 struct AtlasArgs {
   std::vector<std::string> inputs;
   std::string table;  ///< --table: types of the reference table, added to the inputs
-  std::string db, runs, format = "text", against, output, export_dir;
+  std::string db, runs, format = "text", against, output, export_dir, import_dir;
   int jobs = 1;
   atlas::RunSettings run;  ///< what each run is given (the database's settings key)
   bool summary = false, mpi = false;
@@ -242,6 +242,7 @@ int run_export(const AtlasArgs& a) {
         ++without_result;
         continue;
       }
+      if (row.rundir.empty()) continue;  // imported from a shipped atlas: its curve is shipped already
       curves.push_back(atlas::ship(row, io::read_curve_file((fs::path(row.rundir) / "final.vect").string())));
       std::cout << fmt::format("{:<10} {:<16} Rop_p {:.6f}  smooth {:.6f}  {} vertices\n", curves.back().row.name,
                                curves.back().row.type, curves.back().row.rop_p, curves.back().row.smooth_rop,
@@ -260,6 +261,31 @@ int run_export(const AtlasArgs& a) {
   return kExitOk;
 }
 
+// `--import DIR`: the rows of a shipped atlas into the database (those of these settings; a row the
+// database has is kept), so that the atlas runs only what the shipped one lacks.
+int run_import(const AtlasArgs& a) {
+  try {
+    const auto shipped = atlas::read_shipped(a.import_dir);
+    atlas::Store store(a.db);
+    int added = 0, other = 0;
+    for (const auto& s : shipped) {
+      if (s.settings != a.run.key()) {
+        ++other;
+        continue;
+      }
+      if (const auto row = store.find(s.input, s.settings); row && atlas::needs_no_rerun(*row)) continue;
+      store.put(atlas::row_of_shipped(s));
+      ++added;
+    }
+    std::cout << fmt::format("{} rows of {} imported into {} ({} of other settings left out)\n", added,
+                             a.import_dir, a.db, other);
+  } catch (const std::exception& e) {
+    std::cerr << "taut atlas: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
 // The reference table of Ashton et al.'s Tables 3-5 in the shared data (TAUT_SHARED).
 std::string reference_table() {
   return catalog::reference_data_dir() + "/reference_values/ashton2011_ropelength.csv";
@@ -268,6 +294,7 @@ std::string reference_table() {
 int run_atlas(AtlasArgs& a) {
   if (a.summary) return run_summary(a);
   if (!a.export_dir.empty()) return run_export(a);
+  if (!a.import_dir.empty()) return run_import(a);
   if (!a.table.empty()) {
     try {
       const auto names = atlas::table_selection(a.table, reference_table());
@@ -429,6 +456,9 @@ std::function<int()> add_atlas_command(CLI::App& app) {
                   "Instead of running: write the rows of these settings as a shipped atlas into DIR (each final curve "
                   "at thickness 1/2 in DIR/curves/, its row measured again from that file in DIR/atlas.csv; "
                   "rows already there are kept or replaced by name)");
+  cmd->add_option("--import", a->import_dir,
+                  "Instead of running: add the rows of these settings of a shipped atlas folder (e.g. data/atlas) "
+                  "to the database, so that the next atlas runs only the rows it lacks");
   cmd->add_option("--format", a->format, "Summary format")
       ->check(CLI::IsMember({"text", "csv", "html"}));
   cmd->add_option("--against", a->against,

@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kHeader = {
-    "name",  "type",     "components",  "vertices",    "rop_p",    "smooth_rop", "residual",
+    "name",  "input", "type",     "components",  "vertices",    "rop_p",    "smooth_rop", "residual",
     "struts", "kinks",   "steps",       "cpu_seconds", "termination", "type_preserved", "curve",
     "settings", "command", "machine", "finished_at"};
 
@@ -35,7 +35,7 @@ std::string quoted(const std::string& field) {
 
 std::string csv_line(const ShippedRow& r) {
   const std::vector<std::string> fields = {
-      r.name, r.type, std::to_string(r.components), std::to_string(r.vertices),
+      r.name, r.input, r.type, std::to_string(r.components), std::to_string(r.vertices),
       fmt::format("{:.10f}", r.rop_p), fmt::format("{:.10f}", r.smooth_rop), fmt::format("{:.3e}", r.residual),
       std::to_string(r.struts), std::to_string(r.kinks), std::to_string(r.steps),
       fmt::format("{:.1f}", r.cpu_seconds), r.termination, r.type_preserved ? "yes" : "no", r.curve,
@@ -52,29 +52,30 @@ ShippedRow parse_line(const std::vector<std::string>& f, const std::string& file
   if (f.size() != kHeader.size())
     throw io::ParseError(file, line, fmt::format("expected {} fields, found {}", kHeader.size(), f.size()));
   ShippedRow r;
+  r.name = f[0];
+  r.input = f[1];
+  r.type = f[2];
   try {
-    r.name = f[0];
-    r.type = f[1];
-    r.components = std::stoi(f[2]);
-    r.vertices = std::stoi(f[3]);
-    r.rop_p = std::stod(f[4]);
-    r.smooth_rop = std::stod(f[5]);
-    r.residual = std::stod(f[6]);
-    r.struts = std::stoi(f[7]);
-    r.kinks = std::stoi(f[8]);
-    r.steps = std::stol(f[9]);
-    r.cpu_seconds = std::stod(f[10]);
+    r.components = std::stoi(f[3]);
+    r.vertices = std::stoi(f[4]);
+    r.rop_p = std::stod(f[5]);
+    r.smooth_rop = std::stod(f[6]);
+    r.residual = std::stod(f[7]);
+    r.struts = std::stoi(f[8]);
+    r.kinks = std::stoi(f[9]);
+    r.steps = std::stol(f[10]);
+    r.cpu_seconds = std::stod(f[11]);
   } catch (const std::logic_error&) {
     throw io::ParseError(file, line, "expected numbers in the columns components ... cpu_seconds");
   }
-  r.termination = f[11];
-  if (f[12] != "yes" && f[12] != "no") throw io::ParseError(file, line, "expected yes or no as type_preserved");
-  r.type_preserved = f[12] == "yes";
-  r.curve = f[13];
-  r.settings = f[14];
-  r.command = f[15];
-  r.machine = f[16];
-  r.finished_at = f[17];
+  r.termination = f[12];
+  if (f[13] != "yes" && f[13] != "no") throw io::ParseError(file, line, "expected yes or no as type_preserved");
+  r.type_preserved = f[13] == "yes";
+  r.curve = f[14];
+  r.settings = f[15];
+  r.command = f[16];
+  r.machine = f[17];
+  r.finished_at = f[18];
   return r;
 }
 
@@ -111,6 +112,7 @@ ShippedCurve ship(const Row& row, const geom::Link& final_curve) {
   out.vect = io::write_vect(at_thickness_half(final_curve), kShippedDigits);
   out.row = measure_shipped(io::read_vect(out.vect, row.name));
   out.row.name = row.name;
+  out.row.input = row.input;
   out.row.residual = row.residual;
   out.row.steps = row.steps;
   out.row.cpu_seconds = row.cpu_seconds;
@@ -161,6 +163,25 @@ void write_shipped(const std::string& dir, const std::vector<ShippedCurve>& curv
   text += "\n";
   for (const auto& [name, row] : rows) text += csv_line(row);
   io::write_file_atomically((fs::path(dir) / "atlas.csv").string(), text, true);
+}
+
+Row row_of_shipped(const ShippedRow& s) {
+  Row r;
+  r.input = s.input;
+  r.name = s.name;
+  r.settings = s.settings;
+  r.knot_type = s.type;
+  r.components = s.components;
+  r.vertices = s.vertices;
+  r.ropelength = s.rop_p;
+  r.smooth_ropelength = s.smooth_rop;
+  r.residual = s.residual;
+  r.steps = s.steps;
+  r.cpu_seconds = s.cpu_seconds;
+  r.termination = s.termination;
+  r.type_preserved = s.type_preserved;
+  r.machine = s.machine;
+  return r;
 }
 
 }  // namespace taut::atlas

@@ -9,7 +9,10 @@
 #include "support/cli.hpp"
 #include "support/shared_data.hpp"
 #include "support/temp_dir.hpp"
+#include "taut/atlas/shipped.hpp"
 #include "taut/atlas/store.hpp"
+#include "taut/io/curve_file.hpp"
+#include "taut/thickness/thickness.hpp"
 
 namespace taut::test {
 namespace {
@@ -80,6 +83,37 @@ TEST(AtlasCli, TheTableSelectionRunsThePapersLinksAndComparesBothFigures) {
   EXPECT_NE(s.out.find(",25.1415,1.00"), std::string::npos) << s.out;
   EXPECT_NE(s.out.find(",25.1334,"), std::string::npos) << s.out;
   EXPECT_EQ(run_cli("atlas --table 'links<=x' --db '" + db + "'").code, 2);
+
+  // Shipped: the final curve at thickness 1/2 and its row, measured again from the file.
+  const fs::path shipped = dir / "shipped";
+  const CliResult e = run_cli("atlas --db '" + db + "' --export '" + shipped.string() + "'");
+  ASSERT_EQ(e.code, 0) << e.out << e.err;
+  const auto rows = atlas::read_shipped(shipped.string());
+  ASSERT_EQ(rows.size(), 1u);
+  const atlas::ShippedRow& row = rows[0];
+  EXPECT_EQ(row.name, "2^2_1");
+  EXPECT_EQ(row.components, 2);
+  const geom::Link curve = io::read_curve_file((shipped / row.curve).string());
+  const auto measured = thickness::measure_thickness(curve);
+  EXPECT_NEAR(measured.thickness, 0.5, 1e-9);
+  EXPECT_NEAR(measured.ropelength, row.rop_p, 1e-9 * row.rop_p);
+  EXPECT_NEAR(row.rop_p, 25.1648, 0.01);
+  EXPECT_GT(row.struts, 0);
+  EXPECT_NE(row.command.find("taut atlas '2^2_1' --db atlas.sqlite"), std::string::npos) << row.command;
+  EXPECT_NE(row.machine.find("cores"), std::string::npos) << row.machine;
+  EXPECT_FALSE(row.finished_at.empty());
+  // A folder that is not a shipped atlas is not written into.
+  const fs::path other = dir / "other";
+  fs::create_directories(other);
+  std::ofstream(other / "mine.txt") << "a user's file\n";
+  EXPECT_EQ(run_cli("atlas --db '" + db + "' --export '" + other.string() + "'").code, 2);
+  EXPECT_FALSE(fs::exists(other / "atlas.csv"));
+  // Imported into a new database, the row is not run again.
+  const std::string db2 = (dir / "b.db").string();
+  ASSERT_EQ(run_cli("atlas --db '" + db2 + "' --import '" + shipped.string() + "'").code, 0);
+  const CliResult again = run_cli("atlas --table 'links<3' --db '" + db2 + "'", "", 300);
+  ASSERT_EQ(again.code, 0) << again.out << again.err;
+  EXPECT_NE(again.out.find("1 done earlier, 0 to run"), std::string::npos) << again.out;
   fs::remove_all(dir);
 }
 

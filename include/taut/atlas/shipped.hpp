@@ -17,7 +17,8 @@ namespace taut::atlas {
 constexpr int kShippedDigits = 12;
 
 struct ShippedRow {
-  std::string name;  ///< the table's name (3_1, 6^3_2)
+  std::string name;   ///< the table's name (3_1, 6^3_2)
+  std::string input;  ///< what the atlas was given (the name, a curve file, a catalog spec)
   std::string type;  ///< the shipped curve identified (topology::describe)
   int components = 0, vertices = 0, struts = 0, kinks = 0;
   double rop_p = 0;       ///< polygonal ropelength of the shipped curve
@@ -53,5 +54,9 @@ std::vector<ShippedRow> read_shipped(const std::string& dir);
 /// name is replaced, the other rows kept; sorted by name): the folder grows as an atlas run goes
 /// on. Each file is written whole or not at all.
 void write_shipped(const std::string& dir, const std::vector<ShippedCurve>& curves);
+
+/// The database row of a shipped one (no run directory: its curve is the shipped file), so that an
+/// atlas seeded with a shipped folder (`taut atlas --import DIR`) runs only the rows it lacks.
+Row row_of_shipped(const ShippedRow& shipped);
 
 }  // namespace taut::atlas
