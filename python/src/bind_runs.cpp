@@ -12,7 +12,10 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "taut/atlas/shipped.hpp"
 #include "taut/atlas/store.hpp"
+#include "taut/io/curve_file.hpp"
+#include "taut/io/parse_error.hpp"
 #include "taut/catalog/curve_spec.hpp"
 #include "taut/report/figures_json.hpp"
 #include "taut/tighten/pipeline.hpp"
@@ -200,6 +203,47 @@ py::list atlas_rows(const std::string& db) {
     d["type_preserved"] = r.type_preserved;
     d["rundir"] = r.rundir;
     d["error"] = r.error;
+    d["machine"] = r.machine;
+    d["finished_at"] = r.finished_at;
+    out.append(d);
+  }
+  return out;
+}
+
+// A shipped atlas folder (data/atlas): its rows with their curves.
+py::list shipped_atlas(const std::string& dir) {
+  std::vector<atlas::ShippedRow> rows;
+  try {
+    rows = atlas::read_shipped(dir);
+  } catch (const io::ParseError& e) {
+    throw py::value_error(e.what());
+  }
+  py::list out;
+  for (const auto& r : rows) {
+    py::dict d;
+    d["name"] = r.name;
+    d["input"] = r.input;
+    d["type"] = r.type;
+    d["components"] = r.components;
+    d["vertices"] = r.vertices;
+    d["ropelength"] = r.rop_p;
+    d["smooth_ropelength"] = r.smooth_rop;
+    d["residual"] = r.residual;
+    d["struts"] = r.struts;
+    d["kinks"] = r.kinks;
+    d["steps"] = r.steps;
+    d["cpu_seconds"] = r.cpu_seconds;
+    d["termination"] = r.termination;
+    d["type_preserved"] = r.type_preserved;
+    d["settings"] = r.settings;
+    d["command"] = r.command;
+    d["machine"] = r.machine;
+    d["finished_at"] = r.finished_at;
+    try {
+      d["link"] = io::read_curve_file((std::filesystem::path(dir) / r.curve).string());
+    } catch (const io::ParseError& e) {
+      throw py::value_error(e.what());
+    }
     out.append(d);
   }
   return out;
@@ -215,6 +259,9 @@ void bind_runs(py::module_& m) {
         "The knot or link type of a Link or of a curve argument ('pd:...', 'dt:...', '7_4', a file): "
         "the fields of `taut identify --json`.");
   m.def("atlas_rows", &atlas_rows, py::arg("db"), "The rows of a `taut atlas` database, as dicts.");
+  m.def("shipped_atlas", &shipped_atlas, py::arg("dir"),
+        "The rows of a shipped atlas folder (the repository's data/atlas, or one `taut atlas --export` wrote), "
+        "as dicts with their curves as Link ('link', at thickness 1/2).");
 }
 
 }  // namespace taut::python

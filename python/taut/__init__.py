@@ -7,10 +7,10 @@ write (curve files). Bad input raises ValueError with the library's "FILE:LINE: 
 See docs/python.md.
 """
 
-from ._core import Link, __version__, adsorb, atlas_rows, identify, inflate, make, mesh, read, relax
+from ._core import Link, __version__, adsorb, atlas_rows, identify, inflate, make, mesh, read, relax, shipped_atlas
 from ._core import _tighten
 
-__all__ = ["Link", "TightenResult", "adsorb", "atlas_rows", "identify", "inflate", "make", "measure", "mesh", "read",
+__all__ = ["Link", "TightenResult", "adsorb", "atlas_rows", "identify", "inflate", "make", "measure", "mesh", "read", "shipped_atlas",
            "relax", "tighten", "__version__"]
 
 

@@ -133,6 +133,19 @@ def test_atlas_rows():
             taut.atlas_rows(os.path.join(d, "missing.sqlite"))
 
 
+def test_shipped_atlas_rows_and_curves():
+    source = os.environ.get("TAUT_SOURCE_DIR", ".")
+    rows = taut.shipped_atlas(os.path.join(source, "data", "atlas"))
+    trefoil = next(r for r in rows if r["name"] == "3_1")
+    link = trefoil["link"]
+    assert link.vertex_count == trefoil["vertices"] and trefoil["type"] == "3_1"
+    assert taut.measure(link)["ropelength"] == pytest.approx(trefoil["ropelength"], rel=1e-6)
+    assert taut.measure(link)["thickness"] == pytest.approx(0.5, rel=1e-9)
+    assert trefoil["command"].startswith("taut atlas '3_1'")
+    with pytest.raises(ValueError, match="atlas.csv"):
+        taut.shipped_atlas(os.path.join(source, "no-such-atlas"))
+
+
 def test_mesh_adsorb_and_inflate():
     knot = taut.make("trefoil:200")
     m = taut.mesh(knot, radius=0.1, sides=24)
