@@ -79,6 +79,7 @@ add_library(taut
   report/plots.cpp
   report/frames.cpp
   report/report.cpp
+  report/atlas_page.cpp
   report/figures_json.cpp
   ${VIEWER_CPP}
 )

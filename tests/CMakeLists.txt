@@ -84,6 +84,7 @@ add_executable(taut_tests
   report/plots_test.cpp
   report/frames_test.cpp
   report/report_test.cpp
+  report/atlas_page_test.cpp
   cli/report_cli_test.cpp
 )
 target_include_directories(taut_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/apps/taut ${PROJECT_SOURCE_DIR}/src)
@@ -120,6 +121,18 @@ if(TAUT_VIEWER)
             --screenshots ${TAUT_REPORTS}/screenshots)
   set_tests_properties(report.headless_chromium PROPERTIES
     FIXTURES_REQUIRED browser_reports SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # The atlas page of the repository's shipped atlas (data/atlas), against the reference table.
+  add_test(NAME report.write_atlas_page
+    COMMAND ${CMAKE_COMMAND} -E env TAUT_SHARED=${PROJECT_SOURCE_DIR}/../shared
+            bash -c "rm -f '${TAUT_REPORTS}/atlas.html' && mkdir -p '${TAUT_REPORTS}' && '$<TARGET_FILE:taut_cli>' atlas --page '${TAUT_REPORTS}/atlas.html' --shipped '${PROJECT_SOURCE_DIR}/data/atlas' $([ -f '${PROJECT_SOURCE_DIR}/../shared/data/reference_values/ashton2011_ropelength.csv' ] && echo --against '${PROJECT_SOURCE_DIR}/../shared/data/reference_values/ashton2011_ropelength.csv')")
+  set_tests_properties(report.write_atlas_page PROPERTIES FIXTURES_SETUP atlas_page TIMEOUT 300)
+  configure_file(${PROJECT_SOURCE_DIR}/viewer/test/atlas_browser_test.mjs
+                 ${PROJECT_BINARY_DIR}/viewer/test/atlas_browser_test.mjs COPYONLY)
+  add_test(NAME report.atlas_page_chromium
+    COMMAND ${TAUT_NODE_EXECUTABLE} ${PROJECT_BINARY_DIR}/viewer/test/atlas_browser_test.mjs
+            ${TAUT_REPORTS}/atlas.html --screenshots ${TAUT_REPORTS}/screenshots)
+  set_tests_properties(report.atlas_page_chromium PROPERTIES
+    FIXTURES_REQUIRED atlas_page SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
 # taut's STL read by a standard tool (ADMesh): one part, nothing to repair, the same volume.

@@ -5,7 +5,7 @@
 set(VIEWER_SRC ${PROJECT_SOURCE_DIR}/viewer)
 set(VIEWER_DIR ${PROJECT_BINARY_DIR}/viewer)
 set(VIEWER_BUNDLE ${VIEWER_DIR}/viewer.bundle.js)
-set(VIEWER_SOURCES ${VIEWER_SRC}/src/viewer.js)
+set(VIEWER_SOURCES ${VIEWER_SRC}/src/viewer.js ${VIEWER_SRC}/src/atlas.js)
 set(VIEWER_CPP ${PROJECT_BINARY_DIR}/src/viewer_script.cpp)
 
 if(TAUT_VIEWER)

@@ -30,6 +30,7 @@
 #include "taut/atlas/store.hpp"
 #include "taut/atlas/summary.hpp"
 #include "taut/catalog/curve_spec.hpp"
+#include "taut/report/atlas_page.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/thickness/smooth_bound.hpp"
 #include "taut/thickness/thickness.hpp"
@@ -49,7 +50,7 @@ void request_stop(int) { g_stop = true; }
 struct AtlasArgs {
   std::vector<std::string> inputs;
   std::string table;  ///< --table: types of the reference table, added to the inputs
-  std::string db, runs, format = "text", against, output, export_dir, import_dir;
+  std::string db, runs, format = "text", against, output, export_dir, import_dir, page, shipped;
   int jobs = 1;
   atlas::RunSettings run;  ///< what each run is given (the database's settings key)
   bool summary = false, mpi = false;
@@ -286,12 +287,38 @@ int run_import(const AtlasArgs& a) {
   return kExitOk;
 }
 
+// `--page FILE --shipped DIR`: the atlas's web page (report/atlas_page.hpp).
+int run_page(const AtlasArgs& a) {
+  try {
+    const auto published =
+        a.against.empty() ? std::map<std::string, atlas::Published>{} : atlas::read_published(a.against);
+    const report::AtlasPage page = report::build_atlas_page(a.shipped, published);
+    io::write_file_atomically(a.page, page.html, false);
+    std::cout << fmt::format("wrote {} ({} types)\n", a.page, page.types);
+  } catch (const std::exception& e) {
+    std::cerr << "taut atlas: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
 // The reference table of Ashton et al.'s Tables 3-5 in the shared data (TAUT_SHARED).
 std::string reference_table() {
   return catalog::reference_data_dir() + "/reference_values/ashton2011_ropelength.csv";
 }
 
 int run_atlas(AtlasArgs& a) {
+  if (!a.page.empty() || !a.shipped.empty()) {
+    if (a.page.empty() || a.shipped.empty()) {
+      std::cerr << "taut atlas: --page FILE and --shipped DIR go together\n";
+      return kExitBadInput;
+    }
+    return run_page(a);
+  }
+  if (a.db.empty()) {
+    std::cerr << "taut atlas: --db is required (except for --page)\n";
+    return kExitBadInput;
+  }
   if (a.summary) return run_summary(a);
   if (!a.export_dir.empty()) return run_export(a);
   if (!a.import_dir.empty()) return run_import(a);
@@ -421,7 +448,7 @@ std::function<int()> add_atlas_command(CLI::App& app) {
   cmd->add_option("--table", a->table,
                   "Add the types of Ashton et al.'s Tables 3-5 (the reference data's ashton2011_ropelength.csv): "
                   "knots, links or all, optionally <=N crossings, e.g. knots<=10,links<=9 (all 379 rows)");
-  cmd->add_option("--db", a->db, "SQLite database of the results")->required();
+  cmd->add_option("--db", a->db, "SQLite database of the results (required, except for --page)");
   cmd->add_option("--runs", a->runs, "Folder of the run directories (default: DB name with .runs)");
   cmd->add_option("--jobs", a->jobs, "Worker processes run at once")->capture_default_str();
   cmd->add_option("--refine", a->run.refine,
@@ -456,6 +483,10 @@ std::function<int()> add_atlas_command(CLI::App& app) {
                   "Instead of running: write the rows of these settings as a shipped atlas into DIR (each final curve "
                   "at thickness 1/2 in DIR/curves/, its row measured again from that file in DIR/atlas.csv; "
                   "rows already there are kept or replaced by name)");
+  cmd->add_option("--page", a->page,
+                  "Instead of running: write the atlas's web page to this file (refused if it exists): the rows of "
+                  "--shipped DIR against --against, a panel per type with its 3D view, struts, contact map and curvature");
+  cmd->add_option("--shipped", a->shipped, "The shipped atlas folder --page reads (e.g. data/atlas)");
   cmd->add_option("--import", a->import_dir,
                   "Instead of running: add the rows of these settings of a shipped atlas folder (e.g. data/atlas) "
                   "to the database, so that the next atlas runs only the rows it lacks");

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "taut/geom/link.hpp"
+#include "taut/thickness/minrad.hpp"
+#include "taut/thickness/thickness.hpp"
 
 namespace taut::report::detail {
 
@@ -31,6 +33,42 @@ inline nlohmann::json components_json(const geom::Link& link) {
     components.push_back({{"closed", c.closed}, {"points", points}});
   }
   return components;
+}
+
+// radius / MinRad per vertex: the curvature of the polygon at the scale of the tube; averaged over
+// `window` vertices either side (a sampled P2 curve's curvature jumps at element ends).
+inline nlohmann::json curvature_json(const geom::Link& link, double radius, int window) {
+  nlohmann::json out = nlohmann::json::array();
+  const auto minrads = thickness::vertex_minrads(link);
+  for (const auto& component : minrads) {
+    std::vector<double> values;
+    for (const auto& m : component) {
+      const double v = m.value();
+      values.push_back(std::isfinite(v) && v > 0 ? radius / v : 0.0);
+    }
+    const int n = static_cast<int>(values.size());
+    std::vector<double> smooth(values.size());
+    for (int i = 0; i < n; ++i) {
+      double sum = 0;
+      int count = 0;
+      for (int j = i - window; j <= i + window; ++j) {
+        if (j < 0 || j >= n) continue;
+        sum += values[static_cast<size_t>(j)];
+        ++count;
+      }
+      smooth[static_cast<size_t>(i)] = detail::rounded(sum / count, 1e-4);
+    }
+    out.push_back(smooth);
+  }
+  return out;
+}
+
+inline nlohmann::json struts_json(const thickness::ThicknessReport& r, double quantum) {
+  std::vector<double> flat;
+  for (const auto& s : r.struts)
+    for (const geom::Vec3& p : {s.p, s.q})
+      for (int a = 0; a < 3; ++a) flat.push_back(detail::rounded(p[a], quantum));
+  return flat;
 }
 
 }  // namespace taut::report::detail

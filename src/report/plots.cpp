@@ -74,11 +74,9 @@ std::vector<double> iteration_numbers(size_t count) {
 
 }  // namespace
 
-std::string contact_map_plot(const std::string& name, const geom::Link& link,
-                             const thickness::ThicknessReport& r) {
+io::ContactMap contact_map_of(const geom::Link& link, const thickness::ThicknessReport& r) {
   const ArcLengths a = arc_lengths(link);
   io::ContactMap map;
-  map.title = fmt::format("{}: {} struts, {} kinks", name, r.struts.size(), r.kinks.size());
   for (int k = 0; k < link.component_count(); ++k) {
     const double end = k + 1 < link.component_count() ? a.offset[k + 1] : a.total;
     map.components.emplace_back(a.offset[k] / a.total, end / a.total);
@@ -87,6 +85,13 @@ std::string contact_map_plot(const std::string& name, const geom::Link& link,
     map.struts.push_back({a.at(s.comp_a, s.edge_a, s.s, link) / a.total,
                           a.at(s.comp_b, s.edge_b, s.t, link) / a.total});
   for (const auto& k : r.kinks) map.kinks.push_back(a.at_vertex(k.component, k.vertex) / a.total);
+  return map;
+}
+
+std::string contact_map_plot(const std::string& name, const geom::Link& link,
+                             const thickness::ThicknessReport& r) {
+  io::ContactMap map = contact_map_of(link, r);
+  map.title = fmt::format("{}: {} struts, {} kinks", name, r.struts.size(), r.kinks.size());
   return io::contact_map_svg(map);
 }
 

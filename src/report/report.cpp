@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "curve_json.hpp"
+#include "html_text.hpp"
 #include "taut/io/curve_file.hpp"
 #include "taut/report/frames.hpp"
 #include "taut/surface/triangulate.hpp"
@@ -27,36 +28,6 @@ namespace {
 namespace fs = std::filesystem;
 using geom::Vec3;
 using nlohmann::json;
-
-std::string escape_html(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-// Text placed inside a <script> element must not close it.
-std::string inside_script(std::string text) {
-  for (size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3)
-    text.replace(at, 2, "<\\/");
-  return text;
-}
 
 json summary_of(const fs::path& dir) {
   const fs::path path = dir / "summary.json";
@@ -86,21 +57,21 @@ std::string summary_table(const json& summary) {
     } else if (v.is_array() && !v.empty() && v.front().is_object()) {
       std::vector<std::string> columns;
       for (const auto& [k, w] : v.front().items()) columns.push_back(k);
-      tables += fmt::format("<h3>{}</h3>\n<table class=\"rows\"><tr>", escape_html(key));
-      for (const auto& c : columns) tables += "<th>" + escape_html(c) + "</th>";
+      tables += fmt::format("<h3>{}</h3>\n<table class=\"rows\"><tr>", detail::escape_html(key));
+      for (const auto& c : columns) tables += "<th>" + detail::escape_html(c) + "</th>";
       tables += "</tr>\n";
       for (const auto& row : v) {
         tables += "<tr>";
         for (const auto& c : columns)
-          tables += "<td>" + escape_html(row.contains(c) ? scalar_text(row[c]) : "") + "</td>";
+          tables += "<td>" + detail::escape_html(row.contains(c) ? scalar_text(row[c]) : "") + "</td>";
         tables += "</tr>\n";
       }
       tables += "</table>\n";
     } else {
       const std::string text = v.is_array() ? v.dump() : scalar_text(v);
       const bool code = key == "options" || text.size() > 60;
-      rows += fmt::format("<tr><th>{}</th><td>{}{}{}</td></tr>\n", escape_html(key),
-                          code ? "<code>" : "", escape_html(text), code ? "</code>" : "");
+      rows += fmt::format("<tr><th>{}</th><td>{}{}{}</td></tr>\n", detail::escape_html(key),
+                          code ? "<code>" : "", detail::escape_html(text), code ? "</code>" : "");
     }
   };
   for (const auto& [k, v] : summary.items()) add(k, v);
@@ -126,8 +97,8 @@ std::string headline_html(const json& summary, RunKind kind, const std::optional
   const auto& items = kind == RunKind::tighten ? tighten : kind == RunKind::adsorb ? adsorb : inflate;
   std::string out = "<dl class=\"headline\">\n";
   auto add = [&](const std::string& key, const std::string& label, const std::string& value) {
-    out += fmt::format("<div><dt>{}</dt><dd data-field=\"{}\">{}</dd></div>\n", escape_html(label), escape_html(key),
-                       escape_html(value));
+    out += fmt::format("<div><dt>{}</dt><dd data-field=\"{}\">{}</dd></div>\n", detail::escape_html(label), detail::escape_html(key),
+                       detail::escape_html(value));
   };
   if (summary.contains("type_final") && summary["type_final"].is_string()) {
     const bool kept = summary.value("type_preserved", false);
@@ -144,42 +115,6 @@ std::string headline_html(const json& summary, RunKind kind, const std::optional
   }
   if (smooth_ropelength) add("smooth_ropelength", "smooth Rop ≤", fmt::format("{:.6g}", *smooth_ropelength));
   return out + "</dl>\n";
-}
-
-// radius / MinRad per vertex: the curvature of the polygon at the scale of the tube; averaged over
-// `window` vertices either side (a sampled P2 curve's curvature jumps at element ends).
-json curvature_json(const geom::Link& link, double radius, int window) {
-  json out = json::array();
-  const auto minrads = thickness::vertex_minrads(link);
-  for (const auto& component : minrads) {
-    std::vector<double> values;
-    for (const auto& m : component) {
-      const double v = m.value();
-      values.push_back(std::isfinite(v) && v > 0 ? radius / v : 0.0);
-    }
-    const int n = static_cast<int>(values.size());
-    std::vector<double> smooth(values.size());
-    for (int i = 0; i < n; ++i) {
-      double sum = 0;
-      int count = 0;
-      for (int j = i - window; j <= i + window; ++j) {
-        if (j < 0 || j >= n) continue;
-        sum += values[static_cast<size_t>(j)];
-        ++count;
-      }
-      smooth[static_cast<size_t>(i)] = detail::rounded(sum / count, 1e-4);
-    }
-    out.push_back(smooth);
-  }
-  return out;
-}
-
-json struts_json(const thickness::ThicknessReport& r, double quantum) {
-  std::vector<double> flat;
-  for (const auto& s : r.struts)
-    for (const Vec3& p : {s.p, s.q})
-      for (int a = 0; a < 3; ++a) flat.push_back(detail::rounded(p[a], quantum));
-  return flat;
 }
 
 geom::Link read_final_curve(const fs::path& dir) {
@@ -293,7 +228,7 @@ Report build_report(const std::string& rundir, const ReportOptions& options) {
     if (!(r.thickness > 0))
       throw std::invalid_argument(rundir + "/final.vect: the curve meets itself (thickness 0)");
     data["radius"] = r.thickness;
-    data["struts"] = struts_json(r, detail::coordinate_quantum(curve));
+    data["struts"] = detail::struts_json(r, detail::coordinate_quantum(curve));
     report.struts = static_cast<int>(r.struts.size());
     report.kinked_regions = kinked_regions(curve, r);
     plots += figure(contact_map_plot("final curve", curve, r)) +
@@ -312,7 +247,7 @@ Report build_report(const std::string& rundir, const ReportOptions& options) {
     plots += figure(along_curve_plot(rundir, false)) + figure(along_curve_plot(rundir, true));
 
   data["curve"] = {{"components", detail::components_json(curve)},
-                   {"curvature", curvature_json(curve, data["radius"].get<double>(),
+                   {"curvature", detail::curvature_json(curve, data["radius"].get<double>(),
                                                 report.kind == RunKind::tighten ? 0 : 4)}};
   data["surface"] = nullptr;
   if (report.kind == RunKind::adsorb && summary.contains("surface") &&
@@ -325,20 +260,20 @@ Report build_report(const std::string& rundir, const ReportOptions& options) {
   const std::string input = summary.value("input", rundir);
   const std::string title = fmt::format("taut {}: {}", run_kind_name(report.kind), input);
   std::string notes;
-  for (const std::string& n : report.notes) notes += "<li>" + escape_html(n) + "</li>";
+  for (const std::string& n : report.notes) notes += "<li>" + detail::escape_html(n) + "</li>";
   std::string& h = report.html;
   h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   h += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src "
        "'unsafe-inline'; "
        "style-src 'unsafe-inline'; img-src data: blob:\">\n";
   h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-  h += fmt::format("<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n", escape_html(title),
+  h += fmt::format("<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n", detail::escape_html(title),
                    kStyle);
   h += fmt::format(
       "<h1>{}</h1>\n<p>Run directory <code>{}</code>. Drag to rotate, scroll to zoom, right-drag "
       "to "
       "pan.</p>\n",
-      escape_html(title), escape_html(rundir));
+      detail::escape_html(title), detail::escape_html(rundir));
   h += headline_html(summary, report.kind, smooth_ropelength);
   h += "<div id=\"taut-view\"></div>\n<div class=\"controls\">\n"
        "<label><input type=\"checkbox\" id=\"taut-struts\" checked> struts</label>\n"
@@ -359,9 +294,9 @@ Report build_report(const std::string& rundir, const ReportOptions& options) {
   h += "<details class=\"all-fields\"><summary>All fields of summary.json</summary>\n" + summary_table(summary) +
        "</details>\n";
   h += "<h2>Plots</h2>\n" + plots;
-  h += "<script id=\"taut-data\" type=\"application/json\">" + inside_script(data.dump()) +
+  h += "<script id=\"taut-data\" type=\"application/json\">" + detail::inside_script(data.dump()) +
        "</script>\n";
-  h += "<script>" + inside_script(kViewerScript) + "</script>\n</body>\n</html>\n";
+  h += "<script>" + detail::inside_script(kViewerScript) + "</script>\n</body>\n</html>\n";
   return report;
 }
 

@@ -5,8 +5,9 @@
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { initAtlas } from './atlas.js';
 
-const data = JSON.parse(document.getElementById('taut-data').textContent);
+let data = JSON.parse(document.getElementById('taut-data').textContent);
 const view = document.getElementById('taut-view');
 
 // Viridis-like colour map on [0, 1].
@@ -81,15 +82,16 @@ scene.add(curveGroup);
 
 // Curvature of the final curve mapped onto [0, 1] from its minimum to its 95th percentile, so that
 // a few sharp vertices do not flatten the rest (frames have none: plain colour).
-const curvatureRange = (() => {
+function curvatureRangeOf(d) {
   const all = [];
-  for (const c of data.curve.curvature || []) for (const v of c) if (Number.isFinite(v)) all.push(v);
+  for (const c of d.curve.curvature || []) for (const v of c) if (Number.isFinite(v)) all.push(v);
   if (all.length === 0) return [0, 1];
   all.sort((a, b) => a - b);
   const lo = all[0];
   const hi = all[Math.floor(0.95 * (all.length - 1))];
   return hi > lo ? [lo, hi] : [lo, lo + 1];
-})();
+}
+let curvatureRange = curvatureRangeOf(data);
 const scaled = (v) => (v - curvatureRange[0]) / (curvatureRange[1] - curvatureRange[0]);
 
 function showCurve(components, curvature, colourByCurvature) {
@@ -102,13 +104,13 @@ function showCurve(components, curvature, colourByCurvature) {
   });
 }
 
-const struts = (() => {
+function strutGeometry(d) {
   const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.Float32BufferAttribute(data.struts || [], 3));
-  const lines = new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color: 0xc0392b }));
-  scene.add(lines);
-  return lines;
-})();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute(d.struts || [], 3));
+  return geometry;
+}
+const struts = new THREE.LineSegments(strutGeometry(data), new THREE.LineBasicMaterial({ color: 0xc0392b }));
+scene.add(struts);
 
 const surface = (() => {
   if (!data.surface) return null;
@@ -125,16 +127,20 @@ const surface = (() => {
 })();
 
 // Camera framing the final curve (and surface).
-const box = new THREE.Box3();
-for (const c of data.curve.components) for (const p of pointsOf(c)) box.expandByPoint(p);
-if (surface) box.expandByObject(surface);
-const centre = box.getCenter(new THREE.Vector3());
-const size = box.getSize(new THREE.Vector3()).length() + 2 * data.radius;
-camera.position.copy(centre).add(new THREE.Vector3(0.35, -0.55, 0.75).normalize().multiplyScalar(1.2 * size));
-camera.near = size / 100;
-camera.far = size * 20;
-controls.target.copy(centre);
-sun.position.copy(camera.position);
+function frameCamera() {
+  const box = new THREE.Box3();
+  for (const c of data.curve.components) for (const p of pointsOf(c)) box.expandByPoint(p);
+  if (surface) box.expandByObject(surface);
+  const centre = box.getCenter(new THREE.Vector3());
+  const size = box.getSize(new THREE.Vector3()).length() + 2 * data.radius;
+  camera.position.copy(centre).add(new THREE.Vector3(0.35, -0.55, 0.75).normalize().multiplyScalar(1.2 * size));
+  camera.near = size / 100;
+  camera.far = size * 20;
+  camera.updateProjectionMatrix();
+  controls.target.copy(centre);
+  sun.position.copy(camera.position);
+}
+frameCamera();
 
 const ui = {
   struts: document.getElementById('taut-struts'),
@@ -153,8 +159,8 @@ function setOpacity() {
 }
 ui.seeThrough.addEventListener('change', setOpacity);
 setOpacity();
-const frames = data.frames || [];
-const lastFrame = frames.length; // slider value frames.length is the final curve
+let frames = data.frames || [];
+let lastFrame = frames.length; // slider value frames.length is the final curve
 
 function showFrame(index) {
   const final = index >= lastFrame;
@@ -212,4 +218,20 @@ renderer.setAnimationLoop(() => {
   controls.update();
   renderer.render(scene, camera);
 });
+// Another curve in the same view (the atlas page's panels): its data in the report's format.
+function show(newData) {
+  data = newData;
+  curvatureRange = curvatureRangeOf(data);
+  struts.geometry.dispose();
+  struts.geometry = strutGeometry(data);
+  frames = data.frames || [];
+  lastFrame = frames.length;
+  ui.slider.max = String(lastFrame);
+  ui.slider.value = String(lastFrame);
+  ui.struts.disabled = !(data.struts && data.struts.length);
+  ui.colour.disabled = !data.curve.curvature;
+  frameCamera();
+  showFrame(lastFrame);
+}
+initAtlas(show);
 document.body.dataset.viewer = 'ready';

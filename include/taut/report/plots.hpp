@@ -6,12 +6,16 @@
 #include <vector>
 
 #include "taut/geom/link.hpp"
+#include "taut/io/svg_plot.hpp"
 #include "taut/thickness/thickness.hpp"
 
 namespace taut::report {
 
 /// The self-contact map of the Atlas of tight knots (Ashton et al. Figs. 7, 11): each strut at
 /// its two arc-length positions, components as bands, kinked vertices on the diagonal.
+/// The positions of the contact map: struts as pairs of arc-length fractions of the whole link,
+/// kinks as fractions, components as bands (the data of contact_map_plot, for pages that draw it).
+io::ContactMap contact_map_of(const geom::Link& link, const thickness::ThicknessReport& r);
 std::string contact_map_plot(const std::string& name, const geom::Link& link,
                              const thickness::ThicknessReport& r);
 
