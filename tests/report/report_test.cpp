@@ -70,9 +70,10 @@ TEST(Report, TightenRunHasTubeStrutsFramesPlotsAndSummary) {
   EXPECT_NE(r.html.find("<h3>stages</h3>"), std::string::npos);
   EXPECT_NE(r.html.find("<th>ropelength</th><td>40.5</td>"), std::string::npos);
   EXPECT_NE(r.html.find("&lt;/script&gt; stays text"), std::string::npos);
-  // Contact map, curvature and four convergence plots, inline.
+  // Contact map, curvature and four convergence plots, inline (in the page, not the viewer's script).
+  const std::string page = r.html.substr(0, r.html.find("<script"));
   size_t svgs = 0;
-  for (size_t at = 0; (at = r.html.find("<svg ", at)) != std::string::npos; ++at) ++svgs;
+  for (size_t at = 0; (at = page.find("<svg ", at)) != std::string::npos; ++at) ++svgs;
   EXPECT_EQ(svgs, 6u);
   const nlohmann::json data = embedded_data(r.html);
   EXPECT_EQ(data["kind"], "tighten");
