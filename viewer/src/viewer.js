@@ -92,6 +92,20 @@ function curvatureRangeOf(d) {
   return hi > lo ? [lo, hi] : [lo, lo + 1];
 }
 let curvatureRange = curvatureRangeOf(data);
+
+// The colour legend of the tube: the colour map from the smallest curvature to the 95th
+// percentile (brighter is more curved), as thickness / MinRad; hidden when the tube is plain.
+const legend = document.createElement('div');
+legend.id = 'taut-legend';
+legend.style.cssText = 'display:flex;align-items:center;gap:6px;font-size:0.85em;margin:4px 0';
+view.insertAdjacentElement('afterend', legend);
+function updateLegend(visible) {
+  const gradient = STOPS.map((c, i) => `rgb(${c.map((v) => Math.round(255 * v)).join(',')}) ${(100 * i) / (STOPS.length - 1)}%`);
+  legend.innerHTML = `<span>tube colour: thickness / MinRad</span><span class="lo">${curvatureRange[0].toFixed(2)}</span>` +
+    `<span style="display:inline-block;width:160px;height:12px;border:1px solid #999;background:linear-gradient(to right, ${gradient.join(', ')})"></span>` +
+    `<span class="hi">${curvatureRange[1].toFixed(2)}+</span><span>(1 = a kink: curvature radius = tube radius)</span>`;
+  legend.style.visibility = visible ? 'visible' : 'hidden';
+}
 const scaled = (v) => (v - curvatureRange[0]) / (curvatureRange[1] - curvatureRange[0]);
 
 function showCurve(components, curvature, colourByCurvature) {
@@ -109,7 +123,11 @@ function strutGeometry(d) {
   geometry.setAttribute('position', new THREE.Float32BufferAttribute(d.struts || [], 3));
   return geometry;
 }
-const struts = new THREE.LineSegments(strutGeometry(data), new THREE.LineBasicMaterial({ color: 0xc0392b }));
+// Struts lie inside the tube (each joins two points of the core curve): drawn over it, so that
+// ticking "struts" shows them without the see-through tube (transparent, as the tube is, so that
+// renderOrder puts them after it).
+const struts = new THREE.LineSegments(strutGeometry(data), new THREE.LineBasicMaterial({ color: 0xc0392b, depthTest: false, transparent: true }));
+struts.renderOrder = 1;
 scene.add(struts);
 
 const surface = (() => {
@@ -166,6 +184,7 @@ function showFrame(index) {
   const final = index >= lastFrame;
   if (final) showCurve(data.curve.components, data.curve.curvature, ui.colour.checked);
   else showCurve(frames[index].components, null, false);
+  updateLegend(final && ui.colour.checked && Boolean(data.curve.curvature));
   struts.visible = final && ui.struts.checked;
   const step = final ? 0 : frames[index].step;
   // Negative steps lead in: the start, then a relaxation before the run's step 0.

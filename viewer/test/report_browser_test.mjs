@@ -38,6 +38,17 @@ function pixelStatistics(buffer, background) {
   return { width: png.width, height: png.height, away: away / (png.width * png.height), colours: colours.size };
 }
 
+// Pixels of the struts' red (0xc0392b) in a PNG.
+function redPixels(buffer) {
+  const png = PNG.sync.read(buffer);
+  let red = 0;
+  for (let i = 0; i < png.data.length; i += 4) {
+    const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
+    if (r > 150 && g < 90 && b < 80) ++red;
+  }
+  return red;
+}
+
 const browser = await chromium.launch({
   executablePath: executable,
   headless: true,
@@ -90,6 +101,25 @@ for (const report of reports) {
     await page.locator('#taut-play').click();
     await page.waitForTimeout(500);
     await page.locator('#taut-play').click();
+  }
+  if (frames > 0) {  // back to the final curve: its legend and struts
+    await page.locator('#taut-frame').fill(String(frames));
+    await page.waitForTimeout(200);
+  }
+  const legend = page.locator('#taut-legend');
+  const legendShown = (await legend.count()) === 1 && (await legend.evaluate((e) => getComputedStyle(e).visibility)) === 'visible';
+  const legendText = legendShown ? await legend.textContent() : '';
+  const kind = await page.evaluate(() => JSON.parse(document.getElementById('taut-data').textContent).kind);
+  if (kind === 'tighten') check(legendShown && /thickness \/ MinRad/.test(legendText), 'the tube\'s colour legend');
+  // Struts on: red strut lines drawn over the (opaque) tube.
+  if (kind === 'tighten' && (await page.locator('#taut-struts').isEnabled())) {
+    await page.locator('#taut-struts').uncheck();
+    await page.waitForTimeout(200);
+    const off = redPixels(await canvas.screenshot());
+    await page.locator('#taut-struts').check();
+    await page.waitForTimeout(200);
+    const on = redPixels(await canvas.screenshot());
+    check(on > off + 50, `toggling struts shows struts (${off} -> ${on} red pixels)`);
   }
   const svgs = await page.locator('figure svg').count();
   check(svgs >= 2, `${svgs} plots`);
