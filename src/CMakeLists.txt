@@ -76,6 +76,7 @@ add_library(taut
   atlas/starts.cpp
   atlas/settings.cpp
   atlas/shipped.cpp
+  atlas/run_row.cpp
   report/plots.cpp
   report/frames.cpp
   report/report.cpp

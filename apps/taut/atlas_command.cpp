@@ -1,7 +1,8 @@
 // `taut atlas INPUTS... --db atlas.sqlite`: many tightenings, one row each in SQLite, with a local
 // pool of worker processes or (with --mpi, under mpirun) a coordinator and worker ranks;
 // `taut atlas --db atlas.sqlite --summary [--against TABLE.csv]`: the results as a table.
-// Parsing, processes and printing only: jobs, store and pool are libtaut's (atlas/).
+// Parsing, processes and printing only: jobs, runs, store, pool and pages are libtaut's (atlas/,
+// report/atlas_page).
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -17,25 +18,19 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "atlas_mpi.hpp"
 #include "commands.hpp"
-#include "curve_input.hpp"
 #include "taut/atlas/jobs.hpp"
 #include "taut/atlas/pool.hpp"
+#include "taut/atlas/run_row.hpp"
 #include "taut/atlas/settings.hpp"
 #include "taut/atlas/shipped.hpp"
-#include "taut/atlas/starts.hpp"
 #include "taut/atlas/store.hpp"
 #include "taut/atlas/summary.hpp"
 #include "taut/catalog/curve_spec.hpp"
-#include "taut/report/atlas_page.hpp"
 #include "taut/io/curve_file.hpp"
-#include "taut/thickness/smooth_bound.hpp"
-#include "taut/thickness/thickness.hpp"
-#include "taut/tighten/run_directory.hpp"
-#include "taut/topology/identify.hpp"
+#include "taut/report/atlas_page.hpp"
 
 namespace taut::cli {
 namespace {
@@ -94,13 +89,6 @@ int run_child(const std::vector<std::string>& args, const fs::path& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// Eight hex digits of the settings (FNV-1a): the run folders of different settings apart.
-std::string settings_digest(const std::string& settings) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const unsigned char c : settings) h = (h ^ c) * 1099511628211ull;
-  return fmt::format("{:08x}", static_cast<std::uint32_t>(h ^ (h >> 32)));
-}
-
 // The arguments of `taut atlas` that run one job in a child process.
 std::vector<std::string> child_arguments(const AtlasArgs& a, const atlas::Job& job,
                                          const fs::path& row_file) {
@@ -109,93 +97,6 @@ std::vector<std::string> child_arguments(const AtlasArgs& a, const atlas::Job& j
   const auto settings = a.run.arguments();
   args.insert(args.end(), settings.begin(), settings.end());
   return args;
-}
-
-// One run: the input identified, stick polygons rounded, the tightening pipeline (tighten_in_directory, as `taut tighten`) in RUNS/NAME (resumed
-// from its checkpoint when an earlier atlas was killed during it), the final curve measured and
-// identified again.
-atlas::Row run_one(const AtlasArgs& a, const std::string& settings, const atlas::Job& job) {
-  atlas::Row row;
-  row.input = job.input;
-  row.name = job.name;
-  row.settings = settings;
-  row.machine = atlas::machine_description();
-  const fs::path runs(a.runs);
-  // One run folder per input and settings: a re-run with other settings must not take up the
-  // results of the first.
-  const std::string key = job.name + "." + settings_digest(settings);
-  const fs::path rundir = runs / key, start = runs / (key + ".start.vect");
-  row.rundir = rundir.string();
-  auto failed = [&](const std::string& why) {
-    row.termination = "failed";
-    row.error = why;
-    return row;
-  };
-  // An input that is not a curve (a bad file, an unknown name) is refused, not failed.
-  auto refused = [&](const std::string& why) {
-    failed(why);
-    row.termination = "refused";
-    return row;
-  };
-  geom::Link raw;
-  try {
-    raw = load_curve(job.input, "");
-  } catch (const io::ParseError& e) {
-    return refused(e.what());
-  } catch (const std::exception& e) {
-    return refused(job.input + ": " + e.what());
-  }
-  std::optional<topology::Identification> type;
-  try {
-    type = topology::identify(raw);
-    row.knot_type = topology::describe(*type);
-  } catch (const std::exception&) {
-  }
-  geom::Link curve = raw;
-  try {
-    curve = atlas::atlas_start(raw);
-  } catch (const std::exception& e) {  // a stick polygon that meets itself
-    return refused(job.input + ": " + e.what());
-  }
-  fs::create_directories(runs);
-  // The pipeline of `taut tighten`, in this process (already a child of the atlas): resumed from
-  // its checkpoint where an earlier atlas was stopped during it (a no-op for a finished run).
-  io::write_curve_file(start.string(), curve, io::CurveFormat::vect, true);
-  tighten::RunRequest request;
-  request.input_name = start.string();
-  request.input = curve;
-  request.options = a.run.pipeline_options();
-  request.dir = rundir.string();
-  request.resume = fs::exists(rundir / "checkpoint.json");
-  const auto keep_going = [](const tighten::TightenProgress&, int) { return !g_stop.load(); };
-  try {
-    try {
-      tighten::tighten_in_directory(request, keep_going);
-    } catch (const std::invalid_argument&) {
-      if (!request.resume) throw;
-      request.resume = false;  // a checkpoint of an older taut, or unreadable: the run starts again
-      tighten::tighten_in_directory(request, keep_going);
-    }
-  } catch (const std::exception& e) {
-    return failed(start.string() + ": " + e.what());
-  }
-  nlohmann::json summary;
-  try {
-    summary = nlohmann::json::parse(std::ifstream(rundir / "summary.json"));
-    const geom::Link final_curve = io::read_curve_file((rundir / "final.vect").string());
-    row.components = final_curve.component_count();
-    row.vertices = final_curve.vertex_count();
-    row.ropelength = summary.at("ropelength").get<double>();
-    row.residual = summary.at("residual").get<double>();
-    row.steps = summary.at("steps").get<long>();
-    row.cpu_seconds = summary.at("cpu_seconds").get<double>();
-    row.termination = summary.at("termination").get<std::string>();
-    row.smooth_ropelength = thickness::smooth_ropelength_bound(final_curve).ropelength;
-    if (type) row.type_preserved = topology::same_type(*type, topology::identify(final_curve));
-  } catch (const std::exception& e) {
-    return failed((rundir / "summary.json").string() + ": " + e.what());
-  }
-  return row;
 }
 
 std::string row_line(const atlas::Row& r) {
@@ -252,10 +153,7 @@ int run_export(const AtlasArgs& a) {
     atlas::write_shipped(a.export_dir, curves);
     std::cout << fmt::format("{} rows shipped to {}/atlas.csv ({} without a result, {} of other settings left out)\n",
                              curves.size(), a.export_dir, without_result, other_settings);
-  } catch (const io::ParseError& e) {
-    std::cerr << "taut atlas: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // a missing database, a malformed shipped table
     std::cerr << "taut atlas: " << e.what() << "\n";
     return kExitBadInput;
   }
@@ -351,7 +249,8 @@ int run_atlas(AtlasArgs& a) {
     // Ctrl-C reaches the whole process group: the run stops with a checkpoint to resume from.
     std::signal(SIGINT, request_stop);
     std::signal(SIGTERM, request_stop);
-    const atlas::Row row = run_one(a, settings, {a.run_one_input, a.run_one_name});
+    const atlas::Row row =
+        atlas::run_row({a.run_one_input, a.run_one_name}, a.run, a.runs, [] { return !g_stop.load(); });
     io::write_file_atomically(a.row_file, row_to_json(row).dump() + "\n", true);
     return kExitOk;
   }
