@@ -126,6 +126,8 @@ if(TAUT_VIEWER)
     COMMAND ${CMAKE_COMMAND} -E env TAUT_SHARED=${PROJECT_SOURCE_DIR}/../shared
             bash -c "rm -f '${TAUT_REPORTS}/atlas.html' && mkdir -p '${TAUT_REPORTS}' && '$<TARGET_FILE:taut_cli>' atlas --page '${TAUT_REPORTS}/atlas.html' --shipped '${PROJECT_SOURCE_DIR}/data/atlas' $([ -f '${PROJECT_SOURCE_DIR}/../shared/data/reference_values/ashton2011_ropelength.csv' ] && echo --against '${PROJECT_SOURCE_DIR}/../shared/data/reference_values/ashton2011_ropelength.csv')")
   set_tests_properties(report.write_atlas_page PROPERTIES FIXTURES_SETUP atlas_page TIMEOUT 300)
+  configure_file(${PROJECT_SOURCE_DIR}/viewer/test/browser_support.mjs
+                 ${PROJECT_BINARY_DIR}/viewer/test/browser_support.mjs COPYONLY)
   configure_file(${PROJECT_SOURCE_DIR}/viewer/test/atlas_browser_test.mjs
                  ${PROJECT_BINARY_DIR}/viewer/test/atlas_browser_test.mjs COPYONLY)
   add_test(NAME report.atlas_page_chromium

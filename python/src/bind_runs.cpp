@@ -182,31 +182,34 @@ py::object identify_any(const py::object& what, int directions) {
   return to_python(report::identification_json(id));
 }
 
+// A row as a dict (the database's columns; a shipped row has no rundir or error).
+py::dict row_dict(const atlas::Row& r) {
+  py::dict d;
+  d["input"] = r.input;
+  d["name"] = r.name;
+  d["settings"] = r.settings;
+  d["type"] = r.knot_type;
+  d["components"] = r.components;
+  d["vertices"] = r.vertices;
+  d["ropelength"] = r.ropelength;
+  d["smooth_ropelength"] = r.smooth_ropelength;
+  d["residual"] = r.residual;
+  d["steps"] = r.steps;
+  d["cpu_seconds"] = r.cpu_seconds;
+  d["termination"] = r.termination;
+  d["type_preserved"] = r.type_preserved;
+  d["rundir"] = r.rundir;
+  d["error"] = r.error;
+  d["machine"] = r.machine;
+  d["finished_at"] = r.finished_at;
+  return d;
+}
+
 py::list atlas_rows(const std::string& db) {
   if (!std::filesystem::exists(db)) throw py::value_error(db + ": no such atlas database");
   const atlas::Store store(db);
   py::list out;
-  for (const auto& r : store.rows()) {
-    py::dict d;
-    d["input"] = r.input;
-    d["name"] = r.name;
-    d["settings"] = r.settings;
-    d["type"] = r.knot_type;
-    d["components"] = r.components;
-    d["vertices"] = r.vertices;
-    d["ropelength"] = r.ropelength;
-    d["smooth_ropelength"] = r.smooth_ropelength;
-    d["residual"] = r.residual;
-    d["steps"] = r.steps;
-    d["cpu_seconds"] = r.cpu_seconds;
-    d["termination"] = r.termination;
-    d["type_preserved"] = r.type_preserved;
-    d["rundir"] = r.rundir;
-    d["error"] = r.error;
-    d["machine"] = r.machine;
-    d["finished_at"] = r.finished_at;
-    out.append(d);
-  }
+  for (const auto& r : store.rows()) out.append(row_dict(r));
   return out;
 }
 
@@ -220,25 +223,10 @@ py::list shipped_atlas(const std::string& dir) {
   }
   py::list out;
   for (const auto& r : rows) {
-    py::dict d;
-    d["name"] = r.name;
-    d["input"] = r.input;
-    d["type"] = r.type;
-    d["components"] = r.components;
-    d["vertices"] = r.vertices;
-    d["ropelength"] = r.rop_p;
-    d["smooth_ropelength"] = r.smooth_rop;
-    d["residual"] = r.residual;
+    py::dict d = row_dict(atlas::row_of_shipped(r));
     d["struts"] = r.struts;
     d["kinks"] = r.kinks;
-    d["steps"] = r.steps;
-    d["cpu_seconds"] = r.cpu_seconds;
-    d["termination"] = r.termination;
-    d["type_preserved"] = r.type_preserved;
-    d["settings"] = r.settings;
     d["command"] = r.command;
-    d["machine"] = r.machine;
-    d["finished_at"] = r.finished_at;
     try {
       d["link"] = io::read_curve_file((std::filesystem::path(dir) / r.curve).string());
     } catch (const io::ParseError& e) {

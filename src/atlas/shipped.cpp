@@ -138,7 +138,7 @@ std::vector<ShippedRow> read_shipped(const std::string& dir) {
     const auto fields = io::csv_fields(line);
     if (fields.empty() || fields[0].empty()) continue;
     if (fields[0] == "name") {
-      if (fields != kHeader) throw io::ParseError(file, line_number, "expected the header name,type,components,...,finished_at");
+      if (fields != kHeader) throw io::ParseError(file, line_number, "expected the header name,input,type,...,finished_at");
       continue;
     }
     rows.push_back(parse_line(fields, file, line_number));
@@ -181,6 +181,7 @@ Row row_of_shipped(const ShippedRow& s) {
   r.termination = s.termination;
   r.type_preserved = s.type_preserved;
   r.machine = s.machine;
+  r.finished_at = s.finished_at;  // (a database stores its own time instead)
   return r;
 }
 

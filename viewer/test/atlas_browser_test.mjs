@@ -8,54 +8,25 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { chromium } from 'playwright-core';
-import { PNG } from 'pngjs';
+import { check, finish, launchBrowser, pixelStatistics, watch } from './browser_support.mjs';
 
 const args = process.argv.slice(2);
 const shotsAt = args.indexOf('--screenshots');
 const shotsDir = shotsAt >= 0 ? args.splice(shotsAt, 2)[1] : null;
 const [pageFile] = args;
-const executable = process.env.TAUT_CHROMIUM || '/usr/bin/chromium';
-if (!fs.existsSync(executable)) {
-  console.log(`SKIP: no browser at ${executable} (scripts/install-deps.sh installs Debian's chromium)`);
-  process.exit(77);
-}
 if (!pageFile) {
   console.error('usage: atlas_browser_test.mjs ATLAS.html [--screenshots DIR]');
   process.exit(2);
 }
-
-function drawn(buffer) {
-  const png = PNG.sync.read(buffer);
-  let away = 0;
-  for (let i = 0; i < png.data.length; i += 4) {
-    const d = Math.abs(png.data[i] - 0xf7) + Math.abs(png.data[i + 1] - 0xf7) + Math.abs(png.data[i + 2] - 0xf4);
-    if (d > 24) ++away;
-  }
-  return away / (png.width * png.height);
-}
-
-const browser = await chromium.launch({
-  executablePath: executable,
-  headless: true,
-  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
-});
-let failures = 0;
-function check(ok, what) {
-  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
-  if (!ok) ++failures;
-}
+const drawn = (buffer) => pixelStatistics(buffer).away;
+const browser = await launchBrowser();
 
 const file = path.resolve(pageFile);
 const url = pathToFileURL(file).href;
 console.log(`# ${file} (${(fs.statSync(file).size / 1024).toFixed(0)} kB)`);
 const context = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
 const page = await context.newPage();
-const errors = [];
-const requests = [];
-page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
-page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
-page.on('request', (r) => { if (!r.url().startsWith(url.split('#')[0]) && !r.url().startsWith('data:')) requests.push(r.url()); });
+const pageErrors = watch(page, url);
 
 async function open(at) {
   await page.goto(url + at, { waitUntil: 'load' });
@@ -102,11 +73,7 @@ if (rows > 1) {
 // Struts off and on.
 await page.locator('#taut-struts').click();
 await page.locator('#taut-struts').click();
-for (const e of errors) console.log(`     ${e}`);
-check(errors.length === 0, 'no console or page errors');
-for (const r of requests) console.log(`     request: ${r}`);
-check(requests.length === 0, 'no network requests');
+pageErrors();
 await context.close();
 await browser.close();
-console.log(failures === 0 ? 'PASS' : `${failures} checks failed`);
-process.exit(failures === 0 ? 0 : 1);
+finish();

@@ -7,58 +7,17 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { chromium } from 'playwright-core';
-import { PNG } from 'pngjs';
+import { check, finish, launchBrowser, pixelStatistics, redPixels, watch } from './browser_support.mjs';
 
 const args = process.argv.slice(2);
 const shotsAt = args.indexOf('--screenshots');
 const shotsDir = shotsAt >= 0 ? args.splice(shotsAt, 2)[1] : null;
 const reports = args;
-const executable = process.env.TAUT_CHROMIUM || '/usr/bin/chromium';
-if (!fs.existsSync(executable)) {
-  console.log(`SKIP: no browser at ${executable} (scripts/install-deps.sh installs Debian's chromium)`);
-  process.exit(77);
-}
 if (reports.length === 0) {
   console.error('usage: report_browser_test.mjs REPORT.html... [--screenshots DIR]');
   process.exit(2);
 }
-
-// Pixel statistics of a PNG: the fraction of pixels away from the background colour, and the
-// number of distinct (quantised) colours.
-function pixelStatistics(buffer, background) {
-  const png = PNG.sync.read(buffer);
-  let away = 0;
-  const colours = new Set();
-  for (let i = 0; i < png.data.length; i += 4) {
-    const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
-    if (Math.abs(r - background[0]) + Math.abs(g - background[1]) + Math.abs(b - background[2]) > 24) ++away;
-    colours.add(((r >> 4) << 8) | ((g >> 4) << 4) | (b >> 4));
-  }
-  return { width: png.width, height: png.height, away: away / (png.width * png.height), colours: colours.size };
-}
-
-// Pixels of the struts' red (0xc0392b) in a PNG.
-function redPixels(buffer) {
-  const png = PNG.sync.read(buffer);
-  let red = 0;
-  for (let i = 0; i < png.data.length; i += 4) {
-    const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
-    if (r > 150 && g < 90 && b < 80) ++red;
-  }
-  return red;
-}
-
-const browser = await chromium.launch({
-  executablePath: executable,
-  headless: true,
-  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
-});
-let failures = 0;
-function check(ok, what) {
-  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
-  if (!ok) ++failures;
-}
+const browser = await launchBrowser();
 
 for (const report of reports) {
   const file = path.resolve(report);
@@ -66,11 +25,7 @@ for (const report of reports) {
   console.log(`# ${file} (${(fs.statSync(file).size / 1024).toFixed(0)} kB)`);
   const context = await browser.newContext({ viewport: { width: 1200, height: 900 } });
   const page = await context.newPage();
-  const errors = [];
-  const requests = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
-  page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
-  page.on('request', (r) => { if (r.url() !== url && !r.url().startsWith('data:')) requests.push(r.url()); });
+  const reportErrors = watch(page, url);
   await page.goto(url, { waitUntil: 'load' });
   const ready = await page.waitForFunction(() => document.body.dataset.viewer === 'ready', null, { timeout: 60000 })
     .then(() => true, () => false);
@@ -124,12 +79,8 @@ for (const report of reports) {
   const svgs = await page.locator('figure svg').count();
   check(svgs >= 2, `${svgs} plots`);
   check((await page.locator('table.summary tr').count()) > 5, 'the summary table');
-  for (const e of errors) console.log(`     ${e}`);
-  check(errors.length === 0, 'no console or page errors');
-  for (const r of requests) console.log(`     request: ${r}`);
-  check(requests.length === 0, 'no network requests');
+  reportErrors();
   await context.close();
 }
 await browser.close();
-console.log(failures === 0 ? 'PASS' : `${failures} checks failed`);
-process.exit(failures === 0 ? 0 : 1);
+finish();
