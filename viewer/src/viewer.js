@@ -202,7 +202,11 @@ ui.struts.addEventListener('change', () => showFrame(Number(ui.slider.value)));
 ui.colour.disabled = !data.curve.curvature;
 ui.colour.addEventListener('change', () => showFrame(Number(ui.slider.value)));
 if (surface) ui.surface.addEventListener('change', () => { surface.visible = ui.surface.checked; });
-else ui.surface.disabled = true;
+else {  // no surface (a tighten run): no control for it
+  ui.surface.disabled = true;
+  const label = ui.surface.closest('label');
+  if (label) label.style.display = 'none';
+}
 
 let timer = null;
 ui.play.addEventListener('click', () => {

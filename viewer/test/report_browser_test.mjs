@@ -65,6 +65,7 @@ for (const report of reports) {
   const legendShown = (await legend.count()) === 1 && (await legend.evaluate((e) => getComputedStyle(e).visibility)) === 'visible';
   const legendText = legendShown ? await legend.textContent() : '';
   const kind = await page.evaluate(() => JSON.parse(document.getElementById('taut-data').textContent).kind);
+  if (kind === 'tighten') check(!(await page.locator('#taut-surface').isVisible()), 'no surface control on a run without a surface');
   if (kind === 'tighten') check(legendShown && /thickness \/ MinRad/.test(legendText), 'the tube\'s colour legend');
   // Struts on: red strut lines drawn over the (opaque) tube.
   if (kind === 'tighten' && (await page.locator('#taut-struts').isEnabled())) {
