@@ -128,7 +128,7 @@ TEST(Pipeline, ACoarseResultIsPolishedToTheMinimumResolution) {
 // the starts stop at (1 - kPolishShare) of the limit. (7_2 as the atlas draws it: the second of
 // its four starts was still running at the limit, and the run ended at 2.6 vertices per unit.)
 TEST(Pipeline, ARunOutOfTimeStillEndsAtTheMinimumResolution) {
-  const geom::Link drawn = catalog::curve_of_spec("7_2");
+  const geom::Link drawn = catalog::curve_of_spec("dt:4 10 14 12 2 8 6");  // 7_2, drawn without the shared data
   PipelineOptions o;
   o.tighten.time_limit = 3;
   PipelineState st;
