@@ -107,12 +107,16 @@ std::string row_line(const atlas::Row& r) {
       r.type_preserved ? "" : "  TYPE NOT PRESERVED");
 }
 
+// The published values of --against (none without it).
+std::map<std::string, atlas::Published> published_of(const AtlasArgs& a) {
+  return a.against.empty() ? std::map<std::string, atlas::Published>{} : atlas::read_published(a.against);
+}
+
 int run_summary(const AtlasArgs& a) {
   try {
     if (!fs::exists(a.db)) throw std::invalid_argument(a.db + ": no such database");
     const atlas::Store store(a.db);
-    const auto published =
-        a.against.empty() ? std::map<std::string, atlas::Published>{} : atlas::read_published(a.against);
+    const auto published = published_of(a);
     const std::string table = atlas::summary_table(store.rows(), a.format, published);
     if (a.output.empty())
       std::cout << table;
@@ -188,8 +192,7 @@ int run_import(const AtlasArgs& a) {
 // `--page FILE --shipped DIR`: the atlas's web page (report/atlas_page.hpp).
 int run_page(const AtlasArgs& a) {
   try {
-    const auto published =
-        a.against.empty() ? std::map<std::string, atlas::Published>{} : atlas::read_published(a.against);
+    const auto published = published_of(a);
     const report::AtlasPage page = report::build_atlas_page(a.shipped, published);
     io::write_file_atomically(a.page, page.html, false);
     std::cout << fmt::format("wrote {} ({} types)\n", a.page, page.types);

@@ -81,7 +81,10 @@ ShippedRow parse_line(const std::vector<std::string>& f, const std::string& file
 
 // The curve scaled so that its polygonal thickness is 1/2.
 geom::Link at_thickness_half(const geom::Link& curve) {
-  const double thickness = thickness::measure_thickness(curve, {}).thickness;
+  thickness::ThicknessOptions thickness_only;  // the scale only: no contact sets, no rho_G
+  thickness_only.contact_sets = false;
+  thickness_only.rho_g = false;
+  const double thickness = thickness::measure_thickness(curve, thickness_only).thickness;
   if (!(thickness > 0)) throw std::invalid_argument("the final curve has no thickness (it meets itself)");
   geom::Link out = curve;
   for (auto& c : out.components) c.vertices *= 0.5 / thickness;

@@ -107,11 +107,7 @@ AtlasPage build_atlas_page(const std::string& shipped_dir, const std::map<std::s
   const json first = panels.front()["viewer"];
   const std::string title = fmt::format("taut atlas: {} tight knots and links", page.types);
   std::string& h = page.html;
-  h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  h += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src 'unsafe-inline'; "
-       "style-src 'unsafe-inline'; img-src data: blob:\">\n";
-  h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-  h += fmt::format("<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n", detail::escape_html(title), kStyle);
+  h = detail::page_head(title, kStyle);
   h += fmt::format("<h1>{}</h1>\n<p>From <code>{}</code>: each type's final curve (tube of diameter 1), measured "
                    "again. Click a row (or open the page at <code>#NAME</code>) to see it; drag to rotate, scroll to "
                    "zoom.</p>\n",
@@ -130,7 +126,7 @@ AtlasPage build_atlas_page(const std::string& shipped_dir, const std::map<std::s
        table + "</div>\n</div>\n";
   h += "<script id=\"taut-atlas\" type=\"application/json\">" + detail::inside_script(panels.dump()) + "</script>\n";
   h += "<script id=\"taut-data\" type=\"application/json\">" + detail::inside_script(first.dump()) + "</script>\n";
-  h += "<script>" + detail::inside_script(kViewerScript) + "</script>\n</body>\n</html>\n";
+  h += detail::page_end(kViewerScript);
   return page;
 }
 

@@ -262,13 +262,7 @@ Report build_report(const std::string& rundir, const ReportOptions& options) {
   std::string notes;
   for (const std::string& n : report.notes) notes += "<li>" + detail::escape_html(n) + "</li>";
   std::string& h = report.html;
-  h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  h += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src "
-       "'unsafe-inline'; "
-       "style-src 'unsafe-inline'; img-src data: blob:\">\n";
-  h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-  h += fmt::format("<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n", detail::escape_html(title),
-                   kStyle);
+  h = detail::page_head(title, kStyle);
   h += fmt::format(
       "<h1>{}</h1>\n<p>Run directory <code>{}</code>. Drag to rotate, scroll to zoom, right-drag "
       "to "
@@ -296,7 +290,7 @@ Report build_report(const std::string& rundir, const ReportOptions& options) {
   h += "<h2>Plots</h2>\n" + plots;
   h += "<script id=\"taut-data\" type=\"application/json\">" + detail::inside_script(data.dump()) +
        "</script>\n";
-  h += "<script>" + detail::inside_script(kViewerScript) + "</script>\n</body>\n</html>\n";
+  h += detail::page_end(kViewerScript);
   return report;
 }
 

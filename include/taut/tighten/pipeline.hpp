@@ -106,7 +106,7 @@ constexpr double kMinimumResolution = 4;
 constexpr int kPolishAttempt = -1;
 /// The share of a run's time limit (TightenOptions::time_limit) kept for the polish stage: the
 /// starts stop at the rest, so that a run out of time still ends at the resolution it promises
-/// (without it, 6 of the atlas's first 24 rows ended at 2.6 vertices per unit, their polish never
+/// (without it, 11 of the atlas's first 33 rows ended at 2.6 vertices per unit, their polish never
 /// reached).
 constexpr double kPolishShare = 0.25;
 
